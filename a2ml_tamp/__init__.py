@@ -1,0 +1,17 @@
+"""a2ml-tamp: task-and-motion planning for 7-DoF anthropomorphic arms with A²ML.
+
+The facade (DESIGN.md, "Python facade"):
+
+    from a2ml_tamp import load_arm, robot_names
+    arm = load_arm("coman_right_arm")
+    s = arm.cpsa(q); h = arm.hat(q)
+    arm.jacobian_cpsa(q), arm.jacobian_hat(q)
+    arm.ik_cpsa(s, q_seed), arm.ik_hat(h, q_seed)
+"""
+
+from a2ml_tamp.arm import Arm, CpsaState, HatState, load_arm, robot_names
+from a2ml_tamp.errors import A2mlError
+
+__version__ = "0.1.0"
+
+__all__ = ["A2mlError", "Arm", "CpsaState", "HatState", "__version__", "load_arm", "robot_names"]

@@ -1,0 +1,506 @@
+"""A 7-DoF anthropomorphic arm: forward maps to CPSA and HAT, their Jacobians, IK.
+
+Built once from a descriptor and its URDF (pinocchio), then reused; an `Arm` holds one
+pinocchio Data, so one Arm should not be shared between threads.
+
+Conventions (DESIGN.md): everything in the base frame (z up), P_w = W − S, r = (E − S)/l_u,
+l ∝ (W − E) × (E − S), α the angle at E, θ_sw full-circle (eq. 10).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pinocchio as pin
+
+from a2ml_tamp.arm.chain import ArmGeometry, analyse_chain
+from a2ml_tamp.arm.descriptor import ArmDescriptor
+from a2ml_tamp.arm.ik import AnalyticIk, IkCandidate, hand_rotation_of
+from a2ml_tamp.arm.mapping import cpsa_to_hat, hat_to_cpsa, triangle_of_cpsa
+from a2ml_tamp.arm.states import CpsaState, HatState
+from a2ml_tamp.arm.swivel import swivel_angle, swivel_jacobian_row
+from a2ml_tamp.errors import (
+    A2mlError,
+    Location,
+    NotAnthropomorphicError,
+    OutOfLimitsError,
+    RobotModelError,
+    UnreachableError,
+)
+
+_WRIST_FRAME = "a2ml_wrist_centre"
+_TWO_PI = 2.0 * math.pi
+
+
+def _unchecked(cls: type, **values: object) -> object:
+    """A state built from values the FK computed (already valid): skip re-validation."""
+    state = object.__new__(cls)
+    state.__dict__.update(values)
+    return state
+
+
+class ArmPose:
+    """The arm's key points and frames at one configuration (base frame).
+
+    q, shoulder S, elbow E, wrist W, hand_position, hand_rotation, O_w = [f, p, f×p],
+    r, l, alpha (the triangle angle at E), elbow_axis z_4. Read-only by convention; built
+    on every forward-kinematics call, so it is a plain slotted object.
+    """
+
+    __slots__ = (
+        "O_w",
+        "alpha",
+        "elbow",
+        "elbow_axis",
+        "hand_position",
+        "hand_rotation",
+        "l",
+        "q",
+        "r",
+        "shoulder",
+        "wrist",
+    )
+
+    def __init__(
+        self,
+        q: np.ndarray,
+        shoulder: np.ndarray,
+        elbow: np.ndarray,
+        wrist: np.ndarray,
+        hand_position: np.ndarray,
+        hand_rotation: np.ndarray,
+        O_w: np.ndarray,
+        r: np.ndarray,
+        l: np.ndarray,
+        alpha: float,
+        elbow_axis: np.ndarray,
+    ) -> None:
+        self.q = q
+        self.shoulder = shoulder
+        self.elbow = elbow
+        self.wrist = wrist
+        self.hand_position = hand_position
+        self.hand_rotation = hand_rotation
+        self.O_w = O_w
+        self.r = r
+        self.l = l
+        self.alpha = alpha
+        self.elbow_axis = elbow_axis
+
+    @property
+    def P_w(self) -> np.ndarray:
+        return self.wrist - self.shoulder
+
+
+class ArmDifferential:
+    """A pose with both 7×7 Jacobians (eq. 8): V_cs = J_cs Q', V_tr = J_tr Q'.
+
+    J_cs rows: P_w' (0:3), O_w' (3:6), θ_sw' (6); J_tr rows: O_s' (0:3), θ_e' (3),
+    O_w' (4:7). J_w (3×7): wrist-centre velocity; J_s (3×7): upper-arm angular velocity
+    (joints 1–3); J_hand (3×7): hand angular velocity. `cpsa` and `hat` are the states.
+    """
+
+    __slots__ = ("J_cs", "J_hand", "J_s", "J_tr", "J_w", "_cpsa", "_hat", "pose")
+
+    def __init__(self, pose: ArmPose, J_cs: np.ndarray, J_tr: np.ndarray) -> None:
+        self.pose = pose
+        self.J_cs = J_cs
+        self.J_tr = J_tr
+        self.J_w = J_cs[0:3]
+        self.J_hand = J_cs[3:6]
+        self.J_s = J_tr[0:3]
+        self._cpsa: CpsaState | None = None
+        self._hat: HatState | None = None
+
+    @property
+    def cpsa(self) -> CpsaState:
+        if self._cpsa is None:
+            self._cpsa = Arm._cpsa_of(self.pose)
+        return self._cpsa
+
+    @property
+    def hat(self) -> HatState:
+        if self._hat is None:
+            self._hat = Arm._hat_of(self.pose)
+        return self._hat
+
+
+class Arm:
+    """A 7-DoF anthropomorphic arm in both A²ML representation spaces."""
+
+    def __init__(self, descriptor: ArmDescriptor) -> None:
+        self.descriptor = descriptor
+        self.name = descriptor.name
+        self.description = descriptor.description
+        self.urdf_text = descriptor.urdf_text
+        self.model, self.collision_model = _build_models(descriptor)
+        self.data = self.model.createData()
+        self.joint_names: tuple[str, ...] = tuple(self.model.names[1:8])
+        self.lower = self.model.lowerPositionLimit.copy()
+        self.upper = self.model.upperPositionLimit.copy()
+        self.velocity_limit = self.model.velocityLimit.copy()
+        for array in (self.lower, self.upper, self.velocity_limit):
+            array.flags.writeable = False
+        self._hand_frame = self.model.getFrameId(descriptor.hand_frame)
+        try:
+            self.geometry: ArmGeometry = analyse_chain(
+                self.model, self._hand_frame, descriptor.axis_tolerance, descriptor.source
+            )
+        except NotAnthropomorphicError as exc:
+            raise NotAnthropomorphicError(
+                f"{descriptor.name}: {exc.message}", Location(descriptor.source)
+            ) from None
+        g = self.geometry
+        self.l_u = g.l_u
+        self.l_f = g.l_f
+        self.shoulder_centre = g.shoulder_centre.copy()
+        self.shoulder_centre.flags.writeable = False
+        self._wrist_frame = self.model.addFrame(
+            pin.Frame(_WRIST_FRAME, 4, pin.SE3(np.eye(3), g.wrist_in_link4), pin.FrameType.OP_FRAME)
+        )
+        self.data = self.model.createData()
+        hand_placement = self.model.frames[self._hand_frame].placement
+        axes = np.column_stack(
+            [
+                descriptor.finger_axis,
+                descriptor.palm_axis,
+                np.cross(descriptor.finger_axis, descriptor.palm_axis),
+            ]
+        )
+        self._hand_axes_rows = tuple(axes.T.reshape(9).tolist())  # Hᵀ, row-major
+        # link-7 columns: hand rotation (3), hand origin (1), O_w = R_hand [f, p, f×p] (3)
+        self._hand_in_7 = np.zeros((4, 7))
+        self._hand_in_7[0:3, 0:3] = hand_placement.rotation
+        self._hand_in_7[0:3, 3] = hand_placement.translation
+        self._hand_in_7[3, 3] = 1.0
+        self._hand_in_7[0:3, 4:7] = hand_placement.rotation @ axes
+        self._link3_vectors = np.zeros((4, 3))
+        self._link3_vectors[0:3] = np.column_stack(
+            [g.elbow_in_link3, g.upper_arm_in_link3, g.elbow_axis_in_link3]
+        )
+        self._link3_vectors[3, 0] = 1.0
+        self._wrist_in_4 = np.append(g.wrist_in_link4, 1.0)
+        self._elbow_offset = float(g.elbow_angle_offset)
+        self._ik = AnalyticIk(g, self.lower, self.upper)
+        home = descriptor.home
+        if home is not None:
+            self._check_in_limits(home, "home")
+            self.home = np.array(home, dtype=float)
+        else:
+            self.home = 0.5 * (self.lower + self.upper)
+        self.home.flags.writeable = False
+
+    def __repr__(self) -> str:
+        return f"Arm({self.name!r}, l_u={self.l_u:.4f} m, l_f={self.l_f:.4f} m)"
+
+    # ------------------------------------------------------------------ limits
+    def within_limits(self, q: np.ndarray, tolerance: float = 0.0) -> bool:
+        q = np.asarray(q, dtype=float)
+        return bool(np.all(q >= self.lower - tolerance) and np.all(q <= self.upper + tolerance))
+
+    def limit_violations(self, q: np.ndarray) -> tuple[tuple[str, float, float, float], ...]:
+        """(joint, value, lower, upper) for every joint of q outside its limits."""
+        return tuple(
+            (name, float(value), float(lo), float(hi))
+            for name, value, lo, hi in zip(self.joint_names, q, self.lower, self.upper, strict=True)
+            if value < lo or value > hi
+        )
+
+    def _check_in_limits(self, q: np.ndarray, what: str) -> None:
+        violations = self.limit_violations(q)
+        if violations:
+            text = ", ".join(
+                f"{n} = {v:.4f} not in [{lo:.4f}, {hi:.4f}]" for n, v, lo, hi in violations
+            )
+            raise RobotModelError(f"{what} configuration outside the joint limits: {text}")
+
+    def _as_q(self, q: np.ndarray | list[float]) -> np.ndarray:
+        q = np.asarray(q, dtype=float)
+        if q.shape != (7,) or not math.isfinite(math.fsum(q.tolist())):
+            raise A2mlError(f"a configuration is 7 finite joint values, got {q!r}")
+        return q
+
+    # ------------------------------------------------------------------ forward maps
+    def _pose_from_data(self, q: np.ndarray) -> ArmPose:
+        data = self.data
+        # one homogeneous product per link for all of its local points (w = 1) and
+        # directions (w = 0): E, r, z_4 in link 3; W in link 4; the hand frame's axes,
+        # origin and O_w = R_hand [f, p, f×p] in link 7
+        link3 = data.oMi[3].homogeneous @ self._link3_vectors
+        wrist = (data.oMi[4].homogeneous @ self._wrist_in_4)[0:3]
+        link7 = data.oMi[7].homogeneous @ self._hand_in_7
+        elbow_axis = link3[0:3, 2]
+        psi = math.remainder(self._elbow_offset + float(q[3]), _TWO_PI)
+        # With a = S − E, b = W − E and ψ the signed angle from a to b about z_4 (the triangle
+        # is ⟂ z_4): l ∝ (W − E) × (E − S) = a × b = |a||b| sin ψ z_4. At sin ψ = 0 (arm
+        # straight or folded) l is undefined and takes the value z_4.
+        l_axis = -elbow_axis if math.sin(psi) < 0.0 else elbow_axis
+        return ArmPose(
+            q,
+            self.shoulder_centre,
+            link3[0:3, 0],
+            wrist,
+            link7[0:3, 3],
+            link7[0:3, 0:3],
+            link7[0:3, 4:7],
+            link3[0:3, 1],
+            l_axis,
+            abs(psi),
+            elbow_axis,
+        )
+
+    def pose(self, q: np.ndarray | list[float]) -> ArmPose:
+        """Key points S, E, W, the hand frame and the triangle at configuration q."""
+        q = self._as_q(q)
+        pin.forwardKinematics(self.model, self.data, q)
+        return self._pose_from_data(q)
+
+    @staticmethod
+    def _cpsa_of(pose: ArmPose) -> CpsaState:
+        P_w = pose.wrist - pose.shoulder
+        return _unchecked(CpsaState, P_w=P_w, O_w=pose.O_w, theta_sw=swivel_angle(P_w, pose.l))
+
+    @staticmethod
+    def _hat_of(pose: ArmPose) -> HatState:
+        frame = pose.O_w.T  # rows f, p, f×p
+        return _unchecked(HatState, r=pose.r, l=pose.l, alpha=pose.alpha, f=frame[0], p=frame[1])
+
+    def cpsa(self, q: np.ndarray | list[float]) -> CpsaState:
+        """The CPSA state (P_w, O_w, θ_sw) at q (eq. 10; θ_sw conventions: `swivel`)."""
+        return self._cpsa_of(self.pose(q))
+
+    def hat(self, q: np.ndarray | list[float]) -> HatState:
+        """The HAT state (r, l, α, f, p) at q."""
+        return self._hat_of(self.pose(q))
+
+    def states(self, q: np.ndarray | list[float]) -> tuple[CpsaState, HatState]:
+        """Both states from one forward-kinematics pass."""
+        pose = self.pose(q)
+        return self._cpsa_of(pose), self._hat_of(pose)
+
+    # ------------------------------------------------------------------ Jacobians
+    def differential(self, q: np.ndarray | list[float]) -> ArmDifferential:
+        """Pose and both Jacobians (eq. 8) from one pinocchio pass."""
+        q = self._as_q(q)
+        model, data = self.model, self.data
+        pin.computeJointJacobians(model, data, q)
+        pose = self._pose_from_data(q)
+        wrist_jacobian = pin.getFrameJacobian(
+            model, data, self._wrist_frame, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        )
+        hand_jacobian = pin.getJointJacobian(model, data, 7, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+        J_cs = np.empty((7, 7))
+        J_cs[0:3] = wrist_jacobian[0:3]
+        J_cs[3:6] = hand_jacobian[3:6]
+        J_tr = np.zeros((7, 7))
+        J_tr[0:3, 0:3] = hand_jacobian[3:6, 0:3]  # O_s' = angular velocity of the upper arm
+        J_tr[3, 3] = 1.0 if pose.l is pose.elbow_axis else -1.0  # θ_e' = (l · z_4) q_4'
+        J_tr[4:7] = J_cs[3:6]
+        J_cs[6] = swivel_jacobian_row(pose.wrist - pose.shoulder, pose.l, J_cs[0:3], J_tr[0:3])
+        return ArmDifferential(pose, J_cs, J_tr)
+
+    def jacobian_cpsa(self, q: np.ndarray | list[float]) -> np.ndarray:
+        """J_cs (7×7, eq. 8): [P_w'; O_w'; θ_sw'] = J_cs Q'."""
+        return self.differential(q).J_cs
+
+    def jacobian_hat(self, q: np.ndarray | list[float]) -> np.ndarray:
+        """J_tr (7×7, eq. 8): [O_s'; θ_e'; O_w'] = J_tr Q'."""
+        return self.differential(q).J_tr
+
+    # ------------------------------------------------------------------ space maps
+    def cpsa_to_hat(self, state: CpsaState) -> HatState:
+        """Eqs. 10–11 with this arm's l_u, l_f."""
+        return cpsa_to_hat(state, self.l_u, self.l_f)
+
+    def hat_to_cpsa(self, state: HatState) -> CpsaState:
+        return hat_to_cpsa(state, self.l_u, self.l_f)
+
+    # ------------------------------------------------------------------ inverse kinematics
+    def _seed(self, q_seed: np.ndarray | list[float] | None) -> np.ndarray:
+        return self.home if q_seed is None else self._as_q(q_seed)
+
+    def _hat_candidates(
+        self, state: HatState, seed: np.ndarray, within_limits_only: bool
+    ) -> list[IkCandidate]:
+        hand = hand_rotation_of(
+            tuple(state.f.tolist()), tuple(state.p.tolist()), self._hand_axes_rows
+        )
+        return self._ik.candidates(
+            tuple(state.r.tolist()),
+            tuple(state.l.tolist()),
+            state.alpha,
+            hand,
+            seed,
+            within_limits_only=within_limits_only,
+        )
+
+    def _cpsa_candidates(
+        self, state: CpsaState, seed: np.ndarray, within_limits_only: bool
+    ) -> list[IkCandidate]:
+        r, l_axis, alpha = triangle_of_cpsa(
+            tuple(state.P_w.tolist()), state.theta_sw, self.l_u, self.l_f
+        )
+        frame = state.O_w.T.tolist()  # rows f, p, f×p
+        hand = hand_rotation_of(tuple(frame[0]), tuple(frame[1]), self._hand_axes_rows)
+        return self._ik.candidates(
+            r, l_axis, alpha, hand, seed, within_limits_only=within_limits_only
+        )
+
+    def _solve(self, candidates_of, state, q_seed) -> np.ndarray:  # type: ignore[no-untyped-def]
+        seed = self._seed(q_seed)
+        candidates = candidates_of(state, seed, True)
+        if candidates:
+            return candidates[0].q
+        candidates = candidates_of(state, seed, False)
+        if not candidates:
+            raise UnreachableError("no joint configuration realises this state")
+        violations = self.limit_violations(candidates[0].q)
+        text = ", ".join(
+            f"{n} = {v:.4f} not in [{lo:.4f}, {hi:.4f}]" for n, v, lo, hi in violations
+        )
+        raise OutOfLimitsError(
+            f"the state is reachable only outside the joint limits (nearest solution: {text})",
+            violations,
+        )
+
+    def ik_hat_all(
+        self, state: HatState, q_seed: np.ndarray | list[float] | None = None
+    ) -> list[np.ndarray]:
+        """Every IK solution of a HAT state within the joint limits, nearest the seed first."""
+        return [c.q for c in self._hat_candidates(state, self._seed(q_seed), True)]
+
+    def ik_hat(self, state: HatState, q_seed: np.ndarray | list[float] | None = None) -> np.ndarray:
+        """The IK solution of a HAT state within the limits nearest `q_seed` (default: home).
+
+        Raises UnreachableError when no configuration realises the state, OutOfLimitsError
+        when every one lies outside the joint limits (naming the joints of the nearest one).
+        """
+        return self._solve(self._hat_candidates, state, q_seed)
+
+    def ik_cpsa_all(
+        self, state: CpsaState, q_seed: np.ndarray | list[float] | None = None
+    ) -> list[np.ndarray]:
+        """Every IK solution of a CPSA state within the limits, nearest the seed first."""
+        return [c.q for c in self._cpsa_candidates(state, self._seed(q_seed), True)]
+
+    def ik_cpsa(
+        self, state: CpsaState, q_seed: np.ndarray | list[float] | None = None
+    ) -> np.ndarray:
+        """The IK solution of a CPSA state nearest `q_seed`: eqs. 10–11, then as `ik_hat`.
+
+        Raises UnreachableError when the wrist is out of reach, OutOfLimitsError as `ik_hat`.
+        """
+        return self._solve(self._cpsa_candidates, state, q_seed)
+
+
+def _build_models(descriptor: ArmDescriptor) -> tuple[pin.Model, pin.GeometryModel]:
+    """The 7-joint pinocchio model and collision model, rooted at the descriptor's base frame."""
+    where = descriptor.source
+    try:
+        full = pin.buildModelFromXML(descriptor.urdf_text)
+    except (RuntimeError, ValueError) as exc:
+        raise RobotModelError(
+            f"cannot read URDF {descriptor.urdf_path}: {exc}", Location(where)
+        ) from None
+    for name in descriptor.joints:
+        if not full.existJointName(name):
+            raise RobotModelError(
+                f"joint {name!r} is not in the URDF; its joints: {', '.join(full.names[1:])}",
+                Location(where),
+            )
+    ids = [full.getJointId(name) for name in descriptor.joints]
+    for previous, current, name in zip(ids, ids[1:], descriptor.joints[1:], strict=False):
+        ancestor = full.parents[current]
+        while ancestor != 0 and ancestor != previous and ancestor not in ids:
+            ancestor = full.parents[ancestor]
+        if ancestor != previous:
+            raise RobotModelError(
+                f"joints must be listed in chain order from the shoulder; {name!r} does not "
+                f"follow {full.names[previous]!r}",
+                Location(where),
+            )
+    for name in descriptor.locked_joints:
+        if not full.existJointName(name) or name in descriptor.joints:
+            raise RobotModelError(
+                f"locked joint {name!r} is not a URDF joint outside the 7", Location(where)
+            )
+    for joint_id, name in zip(ids, descriptor.joints, strict=True):
+        joint = full.joints[joint_id]
+        if joint.nq != 1 or not joint.shortname().startswith("JointModelR"):
+            raise NotAnthropomorphicError(
+                f"joint {name!r} is {joint.shortname()}; an anthropomorphic arm needs 7 "
+                "revolute joints with limits (continuous or prismatic joints are refused)",
+                Location(where),
+            )
+    try:
+        geometry = pin.buildGeomFromUrdfString(
+            full,
+            descriptor.urdf_text,
+            pin.GeometryType.COLLISION,
+            package_dirs=[str(descriptor.urdf_path.parent)],
+        )
+    except (RuntimeError, ValueError) as exc:
+        raise RobotModelError(
+            f"cannot read the URDF's collision geometry: {exc}", Location(where)
+        ) from None
+    reference = pin.neutral(full)
+    locked = []
+    for joint_id in range(1, full.njoints):
+        name = full.names[joint_id]
+        if joint_id in ids:
+            continue
+        joint = full.joints[joint_id]
+        if name in descriptor.locked_joints:
+            reference[joint.idx_q] = descriptor.locked_joints[name]
+        locked.append(joint_id)
+    if locked:
+        model, geometry = pin.buildReducedModel(full, geometry, locked, reference)
+    else:
+        model = full
+    if not model.existFrame(descriptor.base_frame):
+        raise RobotModelError(
+            f"base_frame {descriptor.base_frame!r} is not a frame of the URDF", Location(where)
+        )
+    if not model.existFrame(descriptor.hand_frame):
+        raise RobotModelError(
+            f"hand frame {descriptor.hand_frame!r} is not a frame of the URDF", Location(where)
+        )
+    base_id = model.getFrameId(descriptor.base_frame)
+    if model.frames[base_id].parentJoint != 0:
+        raise RobotModelError(
+            f"base_frame {descriptor.base_frame!r} is moved by the arm's joints; it must be "
+            "fixed to the mount",
+            Location(where),
+        )
+    _reroot(model, geometry, model.frames[base_id].placement)
+    for joint_id, name in enumerate(model.names[1:], start=1):
+        lo, hi = model.lowerPositionLimit[joint_id - 1], model.upperPositionLimit[joint_id - 1]
+        velocity = model.velocityLimit[joint_id - 1]
+        if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+            raise RobotModelError(
+                f"joint {name!r} has no valid position limits [{lo}, {hi}]", Location(where)
+            )
+        if not (np.isfinite(velocity) and velocity > 0):
+            raise RobotModelError(f"joint {name!r} has no positive velocity limit", Location(where))
+    return model, geometry
+
+
+def _reroot(model: pin.Model, geometry: pin.GeometryModel, base: pin.SE3) -> None:
+    """Express everything in the base frame: premultiply what hangs on the universe by base⁻¹."""
+    if np.allclose(base.homogeneous, np.eye(4)):
+        return
+    inverse = base.inverse()
+    for joint_id in range(1, model.njoints):
+        if model.parents[joint_id] == 0:
+            model.jointPlacements[joint_id] = inverse * model.jointPlacements[joint_id]
+    for index in range(len(model.frames)):
+        frame = model.frames[index]
+        if frame.parentJoint == 0:
+            frame.placement = inverse * frame.placement
+            model.frames[index] = frame
+    for index in range(len(geometry.geometryObjects)):
+        item = geometry.geometryObjects[index]
+        if item.parentJoint == 0:
+            item.placement = inverse * item.placement
+            geometry.geometryObjects[index] = item

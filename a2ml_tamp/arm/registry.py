@@ -1,0 +1,47 @@
+"""Shipped arms by name, and any user's arm by descriptor path."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+from a2ml_tamp.arm.descriptor import read_descriptor
+from a2ml_tamp.arm.model import Arm
+from a2ml_tamp.errors import UnknownNameError
+from a2ml_tamp.resources import shipped_dir
+
+DESCRIPTOR_NAME = "arm.yaml"
+
+
+def robot_names() -> list[str]:
+    """Names of the shipped robots (folders of robots/ holding an arm.yaml)."""
+    root = shipped_dir("robots")
+    return sorted(p.parent.name for p in root.glob(f"*/{DESCRIPTOR_NAME}"))
+
+
+def descriptor_path(name_or_path: str | Path) -> Path:
+    """The descriptor file of a shipped robot's name, a descriptor file, or a folder with one."""
+    text = str(name_or_path)
+    if text in robot_names():
+        return shipped_dir("robots") / text / DESCRIPTOR_NAME
+    path = Path(text)
+    if path.is_dir() and (path / DESCRIPTOR_NAME).is_file():
+        return path / DESCRIPTOR_NAME
+    if path.is_file():
+        return path
+    raise UnknownNameError("robot", text, robot_names())
+
+
+@lru_cache(maxsize=16)
+def _load(path: str, stamp: float) -> Arm:
+    return Arm(read_descriptor(path))
+
+
+def load_arm(name_or_path: str | Path) -> Arm:
+    """A shipped robot by name (see `robot_names()`), or a user's descriptor file / folder.
+
+    Arms are cached per descriptor file (and its modification time); an Arm holds
+    pinocchio buffers, so use one per thread.
+    """
+    path = descriptor_path(name_or_path).resolve()
+    return _load(str(path), path.stat().st_mtime)

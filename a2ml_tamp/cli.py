@@ -1,0 +1,158 @@
+"""The `a2ml-tamp` command line.
+
+Exit codes (DESIGN.md): 0 solved / ok; 1 no plan found; 2 bad input (the message names
+the file, line and what is wrong); 3 timeout. Errors are printed without tracebacks.
+Heavy modules are imported inside the commands, so `a2ml-tamp --help` starts fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Callable, Sequence
+from typing import TextIO
+
+from a2ml_tamp.errors import A2mlError
+
+EXIT_OK = 0
+EXIT_NO_PLAN = 1
+EXIT_BAD_INPUT = 2
+EXIT_TIMEOUT = 3
+
+
+def _parse_q(text: str, degrees: bool) -> list[float]:
+    parts = [p for p in text.replace(" ", "").split(",") if p]
+    if len(parts) != 7:
+        raise A2mlError(f"--q needs 7 comma-separated joint values, got {len(parts)}")
+    try:
+        values = [float(p) for p in parts]
+    except ValueError:
+        raise A2mlError(f"--q: not a number in {text!r}") from None
+    return [math.radians(v) for v in values] if degrees else values
+
+
+def _command_robots(args: argparse.Namespace, out: TextIO) -> int:
+    from a2ml_tamp.arm import load_arm, robot_names
+
+    rows = []
+    for name in robot_names():
+        arm = load_arm(name)
+        rows.append(
+            {
+                "name": name,
+                "description": arm.description,
+                "joint_names": list(arm.joint_names),
+                "lower": arm.lower.tolist(),
+                "upper": arm.upper.tolist(),
+                "velocity_limit": arm.velocity_limit.tolist(),
+                "l_u": arm.l_u,
+                "l_f": arm.l_f,
+            }
+        )
+    if args.json:
+        json.dump(rows, out, indent=2)
+        out.write("\n")
+        return EXIT_OK
+    for row in rows:
+        out.write(f"{row['name']}  (upper arm {row['l_u']:.4f} m, forearm {row['l_f']:.4f} m)\n")
+        if row["description"]:
+            out.write(f"  {row['description']}\n")
+        for joint, lo, hi, vel in zip(
+            row["joint_names"], row["lower"], row["upper"], row["velocity_limit"], strict=True
+        ):
+            out.write(f"  {joint:<20} [{lo:+8.4f}, {hi:+8.4f}] rad   {vel:6.2f} rad/s\n")
+    return EXIT_OK
+
+
+def _fmt(vector: Sequence[float]) -> str:
+    return "[" + ", ".join(f"{v:+.4f}" for v in vector) + "]"
+
+
+def _command_inspect(args: argparse.Namespace, out: TextIO) -> int:
+    from a2ml_tamp.arm import load_arm
+
+    arm = load_arm(args.robot)
+    q = arm.home.tolist() if args.q is None else _parse_q(args.q, args.deg)
+    violations = arm.limit_violations(q)
+    cpsa, hat = arm.states(q)
+    if args.json:
+        payload = {
+            "robot": arm.name,
+            "joint_names": list(arm.joint_names),
+            "q": list(q),
+            "within_limits": not violations,
+            "cpsa": cpsa.as_dict(),
+            "hat": hat.as_dict(),
+            "l_u": arm.l_u,
+            "l_f": arm.l_f,
+        }
+        json.dump(payload, out, indent=2)
+        out.write("\n")
+        return EXIT_OK
+    out.write(f"{arm.name}   q = {_fmt(q)} rad\n")
+    for name, value, lo, hi in violations:
+        out.write(f"  warning: {name} = {value:.4f} outside [{lo:.4f}, {hi:.4f}]\n")
+    out.write("CPSA  (base frame, relative to the shoulder centre)\n")
+    out.write(f"  P_w      = {_fmt(cpsa.P_w)} m   |P_w| = {math.dist(cpsa.P_w, (0, 0, 0)):.4f} m\n")
+    out.write(f"  f        = {_fmt(cpsa.f)}\n  p        = {_fmt(cpsa.p)}\n")
+    out.write(f"  theta_sw = {cpsa.theta_sw:+.4f} rad ({math.degrees(cpsa.theta_sw):+.2f}°)\n")
+    out.write("HAT\n")
+    out.write(f"  r        = {_fmt(hat.r)}\n  l        = {_fmt(hat.l)}\n")
+    out.write(f"  alpha    = {hat.alpha:.4f} rad ({math.degrees(hat.alpha):.2f}°)\n")
+    out.write(f"  f        = {_fmt(hat.f)}\n  p        = {_fmt(hat.p)}\n")
+    return EXIT_OK
+
+
+def _command_parse(args: argparse.Namespace, out: TextIO) -> int:
+    from a2ml_tamp.language.command import run_parse_command
+
+    return run_parse_command(args.text, out, sys.stderr)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="a2ml-tamp",
+        description="Task-and-motion planning for 7-DoF anthropomorphic arms with A²ML.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    robots = sub.add_parser("robots", help="list the shipped robots, their joints and limits")
+    robots.add_argument("--json", action="store_true", help="machine-readable output")
+    robots.set_defaults(handler=_command_robots)
+
+    inspect = sub.add_parser("inspect", help="print an arm's CPSA and HAT states at q")
+    inspect.add_argument("robot", help="a shipped robot's name or a descriptor path")
+    inspect.add_argument("--q", help="7 comma-separated joint values (default: the arm's home)")
+    inspect.add_argument("--deg", action="store_true", help="--q is in degrees")
+    inspect.add_argument("--json", action="store_true", help="machine-readable output")
+    inspect.set_defaults(handler=_command_inspect)
+
+    parse = sub.add_parser("parse", help="check an A²ML text or file; print its normal form")
+    parse.add_argument("text", metavar="TEXT|FILE")
+    parse.set_defaults(handler=_command_parse)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
+    """Run the CLI; returns the exit code."""
+    out = out or sys.stdout
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    handler: Callable[[argparse.Namespace, TextIO], int] = args.handler
+    try:
+        return handler(args, out)
+    except A2mlError as exc:
+        sys.stderr.write(f"a2ml-tamp {args.command}: {exc}\n")
+        return EXIT_BAD_INPUT
+    except BrokenPipeError:  # e.g. piped into `head`
+        sys.stdout = open(__import__("os").devnull, "w")  # noqa: SIM115
+        return EXIT_OK
+    except KeyboardInterrupt:
+        sys.stderr.write("interrupted\n")
+        return 130
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

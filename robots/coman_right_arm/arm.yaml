@@ -1,0 +1,11 @@
+# a2ml-tamp arm descriptor (format: README, "Robot descriptors")
+name: coman_right_arm
+description: COMAN humanoid, right arm (IIT); shoulder y-x-z, wrist z-y-x, elbow offset 0.015 m
+urdf: coman_right_arm.urdf
+base_frame: DWYTorso
+joints: [RShSag, RShLat, RShYaw, RElbj, RForearmPlate, RWrj1, RWrj2]
+hand:
+  frame: RSoftHand
+  finger_axis: [0, 0, -1]   # f: out of the hand, along the forearm at q = 0
+  palm_axis: [0, 1, 0]      # p: outward palm normal (the palm faces the body at q = 0)
+home: [-0.3, -0.25, 0.0, -1.4, 0.0, 0.0, 0.0]

@@ -1,0 +1,12 @@
+# a2ml-tamp arm descriptor (format: README, "Robot descriptors")
+name: human_right_arm
+description: human-proportioned right arm (0.30 / 0.27 / 0.09 m); shoulder y-x-z, wrist z-x-y, no elbow offset
+urdf: human_right_arm.urdf
+base_frame: torso
+joints: [shoulder_flexion, shoulder_abduction, shoulder_rotation, elbow_flexion,
+         forearm_pronation, wrist_deviation, wrist_flexion]
+hand:
+  frame: palm
+  finger_axis: [0, 0, -1]
+  palm_axis: [0, 1, 0]
+home: [-0.3, -0.25, 0.0, -1.4, 0.0, 0.0, 0.0]

@@ -1,0 +1,82 @@
+"""The layers of DESIGN.md, enforced: a module imports only its own layer and those below.
+
+Also: only the collision module imports coal, only the OMPL adapter imports ompl.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+PACKAGE = Path(__file__).resolve().parents[1] / "a2ml_tamp"
+API = Path(__file__).resolve().parents[1] / "api"
+
+LAYERS = {
+    "errors": 0,
+    "config_file": 0,
+    "resources": 0,
+    "trajectory": 0,
+    "arm": 1,
+    "scene": 2,
+    "language": 3,
+    "decompose": 4,
+    "backends": 5,
+    "execution": 6,
+    "pddl": 7,
+    "tamp": 7,
+    "outputs": 8,
+    "facade": 8,
+    "cli": 9,
+    "api": 9,
+    "__init__": 9,
+}
+ONLY_IMPORTER = {
+    "coal": "a2ml_tamp/scene/collision.py",
+    "ompl": "a2ml_tamp/backends/ompl_adapter.py",
+}
+
+
+def _modules():
+    for path in sorted(PACKAGE.rglob("*.py")):
+        parts = path.relative_to(PACKAGE).with_suffix("").parts
+        yield path, "a2ml_tamp." + ".".join(parts), parts[0]
+    for path in sorted(API.rglob("*.py")):
+        yield path, "a2ml_tamp.api", "api"
+
+
+def _imports(path: Path):
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                yield alias.name
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            yield node.module
+
+
+def test_every_top_level_module_has_a_layer():
+    for _, _, top in _modules():
+        assert top in LAYERS, f"{top} has no layer in tests/test_layering.py"
+
+
+def test_lower_layers_never_import_higher_ones():
+    problems = []
+    for path, _, top in _modules():
+        own = LAYERS[top]
+        for name in _imports(path):
+            if not name.startswith("a2ml_tamp.") and name != "a2ml_tamp":
+                continue
+            parts = name.split(".")
+            target = parts[1] if len(parts) > 1 else "__init__"
+            if LAYERS.get(target, 99) > own:
+                problems.append(f"{path.relative_to(PACKAGE.parent)} imports {name}")
+    assert not problems, "\n".join(problems)
+
+
+def test_coal_and_ompl_have_one_importer_each():
+    for path, _, _ in _modules():
+        relative = str(path.relative_to(PACKAGE.parent))
+        for name in _imports(path):
+            root = name.split(".")[0]
+            if root in ONLY_IMPORTER:
+                assert relative == ONLY_IMPORTER[root], f"{relative} imports {root}"
