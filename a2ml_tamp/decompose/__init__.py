@@ -1,0 +1,1 @@
+"""Action types I–VII: GC(A), PC(A) in, movement segments out, with Opt1 / Opt2."""

@@ -1,0 +1,1 @@
+"""Plan results: JSON, CSV, ROS-style exports, plots, the HTML viewer."""

@@ -1,0 +1,1 @@
+"""Annotated PDDL domains and the symbolic planners (unified-planning)."""

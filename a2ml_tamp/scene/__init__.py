@@ -1,0 +1,1 @@
+"""The scene layer: obstacles, the arm's collision geometry, distances, trajectory validation."""

@@ -1,0 +1,1 @@
+"""Task-and-motion planning: grounding, the geometric world state, the feedback loop."""
