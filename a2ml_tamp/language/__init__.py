@@ -1,3 +1,55 @@
-"""The A²ML motion language (Fang et al., RAS 2019, sec. 4): state variables, primitives,
-segments, actions, tasks, action constraints, the notation (parser and printer), the timing of
-eq. 9 and the connections of App. A. See NOTATION.md for the notation."""
+"""The A²ML motion language (Fang et al., RAS 2019, sec. 4): state variables and spaces,
+basic and combined primitives, segments, actions and tasks (eq. 4), the goal and path
+constraints of actions, the text notation (grammar a2ml.lark; see NOTATION.md), the reference
+motions of eq. 9 and the transitional blending of eq. A.1.
+
+This layer knows nothing of a particular arm: values are plain numbers, 3-vectors and 3x3
+rotation matrices in the arm's base frame (z up), SI units and radians.
+"""
+
+from a2ml_tamp.language.constraints import GoalConstraint, PathConstraint, Strength
+from a2ml_tamp.language.expressions import Expr, MappingResolver, Resolver, evaluate
+from a2ml_tamp.language.features import Axis, Feature, Linear, Monotonic, Rotation, Void
+from a2ml_tamp.language.primitives import BasicPrimitive, Primitive, all_primitives, complement
+from a2ml_tamp.language.structure import DEFAULT_OVERLAP_FRACTION, Action, Segment, Task
+from a2ml_tamp.language.values import Orientation, Position
+from a2ml_tamp.language.variables import (
+    Kind,
+    Space,
+    StateVariable,
+    ValueKind,
+    complete_variables,
+    velocity_rows,
+)
+
+__all__ = [
+    "DEFAULT_OVERLAP_FRACTION",
+    "Action",
+    "Axis",
+    "BasicPrimitive",
+    "Expr",
+    "Feature",
+    "GoalConstraint",
+    "Kind",
+    "Linear",
+    "MappingResolver",
+    "Monotonic",
+    "Orientation",
+    "PathConstraint",
+    "Position",
+    "Primitive",
+    "Resolver",
+    "Rotation",
+    "Segment",
+    "Space",
+    "StateVariable",
+    "Strength",
+    "Task",
+    "ValueKind",
+    "Void",
+    "all_primitives",
+    "complement",
+    "complete_variables",
+    "evaluate",
+    "velocity_rows",
+]
