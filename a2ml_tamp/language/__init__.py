@@ -10,7 +10,10 @@ rotation matrices in the arm's base frame (z up), SI units and radians.
 from a2ml_tamp.language.constraints import GoalConstraint, PathConstraint, Strength
 from a2ml_tamp.language.expressions import Expr, MappingResolver, Resolver, evaluate
 from a2ml_tamp.language.features import Axis, Feature, Linear, Monotonic, Rotation, Void
+from a2ml_tamp.language.grounding import ground
+from a2ml_tamp.language.parser import parse, parse_file
 from a2ml_tamp.language.primitives import BasicPrimitive, Primitive, all_primitives, complement
+from a2ml_tamp.language.printer import to_text
 from a2ml_tamp.language.structure import DEFAULT_OVERLAP_FRACTION, Action, Segment, Task
 from a2ml_tamp.language.values import Orientation, Position
 from a2ml_tamp.language.variables import (
@@ -51,5 +54,9 @@ __all__ = [
     "complement",
     "complete_variables",
     "evaluate",
+    "ground",
+    "parse",
+    "parse_file",
+    "to_text",
     "velocity_rows",
 ]

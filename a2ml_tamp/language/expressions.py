@@ -284,21 +284,28 @@ _OPERATORS = ("+", "-", "*", "/")
 def _arithmetic(
     op: str, left: object, right: object, location: Location | None, unary: bool = False
 ) -> object:
-    numbers = isinstance(left, float) and isinstance(right, float)
-    vectors = isinstance(left, np.ndarray) and isinstance(right, np.ndarray)
-    if unary and isinstance(right, (float, np.ndarray)):
-        result: object = -right
-    elif op in "+-" and numbers:
-        result = left + right if op == "+" else left - right
-    elif op in "+-" and vectors and left.shape == right.shape and left.ndim == 1:
-        result = left + right if op == "+" else left - right
-    elif op == "*" and (numbers or (isinstance(left, float) and isinstance(right, np.ndarray))):
-        result = left * right
-    elif op in "*/" and isinstance(right, float) and isinstance(left, (float, np.ndarray)):
-        if op == "/" and right == 0.0:
+    """number ± number, vector ± vector, number * vector, vector * number, x / number, -x."""
+    number_left, number_right = isinstance(left, float), isinstance(right, float)
+    vector_left = isinstance(left, np.ndarray) and left.ndim == 1
+    vector_right = isinstance(right, np.ndarray) and right.ndim == 1
+    result: object = None
+    if unary:
+        if number_right or vector_right:
+            result = -right
+    elif op in "+-":
+        same = (number_left and number_right) or (
+            vector_left and vector_right and left.shape == right.shape
+        )
+        if same:
+            result = left + right if op == "+" else left - right
+    elif op == "*":
+        if (number_left and (number_right or vector_right)) or (vector_left and number_right):
+            result = left * right
+    elif number_right and (number_left or vector_left):
+        if right == 0.0:
             raise InputError("division by zero", location)
-        result = left * right if op == "*" else left / right
-    else:
+        result = left / right
+    if result is None:
         operands = _kind_of(right) if unary else f"{_kind_of(left)} and {_kind_of(right)}"
         raise InputError(f"cannot apply {op!r} to {operands}", location)
     if not np.all(np.isfinite(result)):

@@ -44,7 +44,8 @@ class Segment:
         if self._space_of(mp.variables + rest_variables) is None:
             given = " ".join(v.symbol for v in in_space_order(mp.variables + rest_variables))
             raise LanguageRuleError(
-                f"{given} is not a complete primitive (Ow Pw theta_sw or Os theta_e Ow)", SEGMENT_RULE
+                f"{given} is not a complete primitive (Ow Pw theta_sw or Os theta_e Ow)",
+                SEGMENT_RULE,
             )
         if rest is not None and rest.duration != mp.duration:
             raise LanguageRuleError(
@@ -130,13 +131,14 @@ class Action:
         durations = [_known(s.duration) for s in segments]
         for i in range(len(segments) - 1):
             overlap, before, after = self._explicit(i), durations[i], durations[i + 1]
-            if overlap is not None and before is not None and after is not None:
-                if overlap > min(before, after):
-                    raise LanguageRuleError(
-                        f"+Tr {i + 1} overlaps {overlap!r} s, longer than segment "
-                        f"{i + 1 if before < after else i + 2} ({min(before, after)!r} s)",
-                        TRANSITION_RULE,
-                    )
+            if overlap is None or before is None or after is None:
+                continue
+            if overlap > min(before, after):
+                raise LanguageRuleError(
+                    f"+Tr {i + 1} overlaps {overlap!r} s, longer than segment "
+                    f"{i + 1 if before < after else i + 2} ({min(before, after)!r} s)",
+                    TRANSITION_RULE,
+                )
         for i in range(1, len(segments) - 1):
             first, second, own = self._explicit(i - 1), self._explicit(i), durations[i]
             if (

@@ -69,7 +69,12 @@ def test_basics_are_kept_in_the_spaces_order_so_equal_primitives_compare_equal()
 
 @pytest.mark.parametrize(
     ("variable", "feature"),
-    [(Pw, Linear((0, 0, 1))), (Os, Rotation(Axis.R)), (Ow, Rotation((0, 0, 1))), (th_e, Monotonic())],
+    [
+        (Pw, Linear((0, 0, 1))),
+        (Os, Rotation(Axis.R)),
+        (Ow, Rotation((0, 0, 1))),
+        (th_e, Monotonic()),
+    ],
 )
 def test_each_feature_fits_its_variables(variable: StateVariable, feature: object) -> None:
     BasicPrimitive.path_constrained(variable, feature, 0.1, 1.0)  # type: ignore[arg-type]
