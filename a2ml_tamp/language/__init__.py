@@ -7,6 +7,7 @@ This layer knows nothing of a particular arm: values are plain numbers, 3-vector
 rotation matrices in the arm's base frame (z up), SI units and radians.
 """
 
+from a2ml_tamp.language.connections import blend, transition_weight
 from a2ml_tamp.language.constraints import GoalConstraint, PathConstraint, Strength
 from a2ml_tamp.language.expressions import Expr, MappingResolver, Resolver, evaluate
 from a2ml_tamp.language.features import Axis, Feature, Linear, Monotonic, Rotation, Void
@@ -14,6 +15,7 @@ from a2ml_tamp.language.grounding import ground
 from a2ml_tamp.language.parser import parse, parse_file
 from a2ml_tamp.language.primitives import BasicPrimitive, Primitive, all_primitives, complement
 from a2ml_tamp.language.printer import to_text
+from a2ml_tamp.language.profiles import BasicReference, SegmentReference, SpaceState, progress
 from a2ml_tamp.language.structure import DEFAULT_OVERLAP_FRACTION, Action, Segment, Task
 from a2ml_tamp.language.values import Orientation, Position
 from a2ml_tamp.language.variables import (
@@ -30,6 +32,7 @@ __all__ = [
     "Action",
     "Axis",
     "BasicPrimitive",
+    "BasicReference",
     "Expr",
     "Feature",
     "GoalConstraint",
@@ -44,19 +47,24 @@ __all__ = [
     "Resolver",
     "Rotation",
     "Segment",
+    "SegmentReference",
     "Space",
+    "SpaceState",
     "StateVariable",
     "Strength",
     "Task",
     "ValueKind",
     "Void",
     "all_primitives",
+    "blend",
     "complement",
     "complete_variables",
     "evaluate",
     "ground",
     "parse",
     "parse_file",
+    "progress",
     "to_text",
+    "transition_weight",
     "velocity_rows",
 ]

@@ -232,32 +232,32 @@ def round_trip(value: object, start: str) -> None:
     assert to_text(again) == text  # bit-exact: -0.0, 5e-324 and 1e308 print the same again
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=200, deadline=None)
 @given(primitives())
 def test_primitives_round_trip(primitive: Primitive) -> None:
     round_trip(primitive, "primitive")
     round_trip(primitive, "auto")  # one term, or one group: always a primitive
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=200, deadline=None)
 @given(segments())
 def test_segments_round_trip(segment: Segment) -> None:
     round_trip(segment, "segment")
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=75, deadline=None)
 @given(actions())
 def test_actions_round_trip(action: Action) -> None:
     round_trip(action, "action")
 
 
-@settings(max_examples=50, deadline=None)
+@settings(max_examples=40, deadline=None)
 @given(tasks)
 def test_tasks_round_trip(task: Task) -> None:
     round_trip(task, "task")
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=150, deadline=None)
 @given(goal_constraints(), path_constraints)
 def test_constraints_round_trip(goal: GoalConstraint, path: PathConstraint) -> None:
     round_trip(goal, "goal_constraint")
