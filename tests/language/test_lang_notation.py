@@ -3,8 +3,10 @@
 import math
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from a2ml_tamp.errors import A2mlSyntaxError, InputError
+from a2ml_tamp.errors import A2mlError, A2mlSyntaxError, InputError
 from a2ml_tamp.language import (
     Action,
     Axis,
@@ -314,3 +316,23 @@ def test_a_transition_into_a_group() -> None:
     action = parse(text)
     assert action.overlaps == (None,)
     assert action.segments[1].primitive.kind is None
+
+
+PIECES = [
+    "Pw", "Ow", "Os", "theta_e", "^g", "^-p", "(", ")", "[", "]", "{", "}", ",", "=", ";", "\n",
+    " ", "+Pa", "-Pa", "+Tr", "+Tr(0.3)", "+Se", "//", "'+Pa'", "void", "linear", "rotation",
+    "axis", "r", "-z_b", "S", "T", "G5", "t1", "0", "1.5", "1e400", "90deg", "?x", "a.b", "f(",
+    "hard", "*", "/", "-", "#c\n", "[CPSA]", "MS1", "MS1 =",
+]  # fmt: skip
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    st.one_of(st.text(max_size=40), st.lists(st.sampled_from(PIECES), max_size=20).map("".join)),
+    st.sampled_from(["auto", "segment", "action", "primitive", "path_constraint"]),
+)
+def test_no_text_gets_anything_but_an_a2ml_error(text: str, start: str) -> None:
+    try:
+        parse(text, start=start)
+    except A2mlError as error:
+        assert "Traceback" not in str(error)

@@ -8,6 +8,7 @@ from a2ml_tamp.errors import InputError, LanguageRuleError
 from a2ml_tamp.language import (
     Axis,
     BasicPrimitive,
+    Feature,
     Kind,
     Linear,
     Monotonic,
@@ -42,6 +43,10 @@ def test_the_library_has_the_50_primitives_of_footnote_1() -> None:
     assert len({p.variables for p in library}) == 13
     assert all(p.space is not None or p.variables == (Ow,) for p in library)
     assert not any(p.is_complete() for p in library)
+    assert len({p.signature for p in library}) == 50
+    assert {s for p in library for s in p.signature} == {
+        (v, k) for v in StateVariable for k in Kind
+    }
 
 
 def test_a_primitive_stays_in_one_space() -> None:
@@ -76,12 +81,12 @@ def test_basics_are_kept_in_the_spaces_order_so_equal_primitives_compare_equal()
         (th_e, Monotonic()),
     ],
 )
-def test_each_feature_fits_its_variables(variable: StateVariable, feature: object) -> None:
-    BasicPrimitive.path_constrained(variable, feature, 0.1, 1.0)  # type: ignore[arg-type]
+def test_each_feature_fits_its_variables(variable: StateVariable, feature: Feature) -> None:
+    BasicPrimitive.path_constrained(variable, feature, 0.1, 1.0)
     for other in StateVariable:
-        if other not in feature.variables:  # type: ignore[attr-defined]
+        if other not in feature.variables:
             with pytest.raises(LanguageRuleError, match="path of"):
-                BasicPrimitive.path_constrained(other, feature, 0.1, 1.0)  # type: ignore[arg-type]
+                BasicPrimitive.path_constrained(other, feature, 0.1, 1.0)
 
 
 def test_a_void_path_has_size_zero() -> None:
@@ -99,6 +104,15 @@ def test_goal_and_path_parameters_do_not_mix() -> None:
         BasicPrimitive(Pw, Kind.PATH, goal=Position((0, 0, 0)))
     with pytest.raises(InputError, match="positive"):
         BasicPrimitive.goal_directed(Pw, (0, 0, 0), duration=0.0)
+
+
+def test_the_decomposition_fills_a_duration_in_every_part() -> None:
+    mp = Primitive.of(
+        BasicPrimitive(Pw, Kind.GOAL, goal=Position((0, 0, 0))), BasicPrimitive.held(Ow)
+    )
+    timed = mp.with_duration(1.5)
+    assert [b.duration for b in timed.basics] == [1.5, 1.5] and timed.is_complete()
+    assert StateVariable.THETA_SW.paper_symbol == "θ_sw" and Pw.symbol == "Pw"
 
 
 def test_goals_are_converted_to_their_value_type() -> None:

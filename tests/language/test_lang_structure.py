@@ -64,6 +64,8 @@ def test_a_segment_must_cover_one_space() -> None:
 def test_the_parts_of_a_segment_last_the_same_time() -> None:
     with pytest.raises(LanguageRuleError, match="same T"):
         Segment(goal(Os, duration=1.0), held(th_e, Ow, duration=2.0))
+    timed = Segment(goal(Os), held(th_e, Ow)).with_duration(2.0)
+    assert {b.duration for b in timed.basics} == {2.0}
 
 
 def test_holding_the_rest_gives_types_I_to_III_their_segments() -> None:
