@@ -243,7 +243,13 @@ class BasicReference:
 
     def value(self, t: ArrayLike) -> np.ndarray | float:
         """x_ref(t): (…, 3) position, (…, 3, 3) rotation, or (…) angle."""
-        sigma, _ = progress(t, self.duration)
+        return self._value(progress(t, self.duration)[0])
+
+    def rate(self, t: ArrayLike) -> np.ndarray | float:
+        """v_ref(t): (…, 3) linear or angular velocity (base frame), or (…) angle rate."""
+        return self._rate(progress(t, self.duration)[1])
+
+    def _value(self, sigma: np.ndarray) -> np.ndarray | float:
         if self.variable.value_kind is ValueKind.ROTATION:
             phase = sigma[..., None, None] * self._angle
             return self._start + np.sin(phase) * self._first + (1.0 - np.cos(phase)) * self._second
@@ -252,9 +258,7 @@ class BasicReference:
         value = self._start + sigma * self._delta
         return float(value) if value.ndim == 0 else value
 
-    def rate(self, t: ArrayLike) -> np.ndarray | float:
-        """v_ref(t): (…, 3) linear or angular velocity (base frame), or (…) angle rate."""
-        _, speed = progress(t, self.duration)
+    def _rate(self, speed: np.ndarray) -> np.ndarray | float:
         if self.variable.value_kind is ValueKind.ROTATION:
             return speed[..., None] * self._omega
         if self.variable.value_kind is ValueKind.VECTOR3:
@@ -279,18 +283,18 @@ class SegmentReference:
             b.variable: BasicReference(b, initial.value(b.variable), initial.O_s)
             for b in segment.basics
         }
+        self._rows = [(velocity_rows(self.space, v), r) for v, r in self.references.items()]
 
     def state(self, t: ArrayLike) -> SpaceState:
         """x_ref(t) of every variable of the segment's space."""
-        values = {_FIELDS[v]: ref.value(t) for v, ref in self.references.items()}
-        return SpaceState(**values)
+        sigma = progress(t, self.duration)[0]
+        return SpaceState(**{_FIELDS[v]: r._value(sigma) for v, r in self.references.items()})
 
     def velocity(self, t: ArrayLike) -> np.ndarray:
         """V_ref(t): (…, 7), [P_w', O_w', θ_sw'] in CPSA or [O_s', θ_e', O_w'] in HAT."""
-        times = np.asarray(t, dtype=float)
-        result = np.empty((*times.shape, VELOCITY_SIZE))
-        for variable, reference in self.references.items():
-            rows = velocity_rows(self.space, variable)
-            rate = np.asarray(reference.rate(times))
-            result[..., rows] = rate if rate.ndim > times.ndim else rate[..., None]
+        speed = progress(t, self.duration)[1]
+        result = np.empty((*speed.shape, VELOCITY_SIZE))
+        for rows, reference in self._rows:
+            rate = np.asarray(reference._rate(speed))
+            result[..., rows] = rate if rate.ndim > speed.ndim else rate[..., None]
         return result
