@@ -81,7 +81,7 @@ class BasicPrimitive:
                 self.feature.check(self.variable)
             size = self.size
             if isinstance(self.feature, Void):
-                if size is not None and not isinstance(size, Expr) and as_float(size, "S") != 0:
+                if size is not None and (isinstance(size, Expr) or as_float(size, "S") != 0.0):
                     raise InputError(f"a void path has S = 0, got S = {size!r}")
                 size = 0.0
             elif size is not None and not isinstance(size, Expr):

@@ -22,6 +22,7 @@ from a2ml_tamp.language import (
     all_primitives,
     complement,
 )
+from a2ml_tamp.language.expressions import Name
 
 Os, th_e, Ow, Pw, th_sw = (
     StateVariable.O_S,
@@ -95,6 +96,8 @@ def test_a_void_path_has_size_zero() -> None:
     assert BasicPrimitive.held(Os, 1.0).is_complete()
     with pytest.raises(InputError, match="S = 0"):
         BasicPrimitive.path_constrained(Pw, Void(), 0.1)
+    with pytest.raises(InputError, match="S = 0"):
+        BasicPrimitive.path_constrained(Pw, Void(), Name("s"))
 
 
 def test_goal_and_path_parameters_do_not_mix() -> None:
