@@ -99,16 +99,17 @@ class ArmDifferential:
     J_cs rows: P_w' (0:3), O_w' (3:6), θ_sw' (6); J_tr rows: O_s' (0:3), θ_e' (3),
     O_w' (4:7). J_w (3×7): wrist-centre velocity; J_s (3×7): upper-arm angular velocity
     (joints 1–3); J_hand (3×7): hand angular velocity. `cpsa` and `hat` are the states.
+    J_cs and J_w are None when only the HAT space was asked for.
     """
 
     __slots__ = ("J_cs", "J_hand", "J_s", "J_tr", "J_w", "_cpsa", "_hat", "pose")
 
-    def __init__(self, pose: ArmPose, J_cs: np.ndarray, J_tr: np.ndarray) -> None:
+    def __init__(self, pose: ArmPose, J_cs: np.ndarray | None, J_tr: np.ndarray) -> None:
         self.pose = pose
         self.J_cs = J_cs
         self.J_tr = J_tr
-        self.J_w = J_cs[0:3]
-        self.J_hand = J_cs[3:6]
+        self.J_w = J_cs[0:3] if J_cs is not None else None
+        self.J_hand = J_tr[4:7]
         self.J_s = J_tr[0:3]
         self._cpsa: CpsaState | None = None
         self._hat: HatState | None = None
@@ -280,23 +281,30 @@ class Arm:
         return self._cpsa_of(pose), self._hat_of(pose)
 
     # ------------------------------------------------------------------ Jacobians
-    def differential(self, q: np.ndarray | list[float]) -> ArmDifferential:
-        """Pose and both Jacobians (eq. 8) from one pinocchio pass."""
+    def differential(self, q: np.ndarray | list[float], space: str = "both") -> ArmDifferential:
+        """Pose and Jacobians (eq. 8) from one pinocchio pass.
+
+        space: "both", "cpsa" or "hat". With "hat", J_cs is not computed (it is None): the
+        wrist-centre Jacobian and the swivel row are the costly part, and a HAT-space
+        controller does not need them.
+        """
         q = self._as_q(q)
         model, data = self.model, self.data
         pin.computeJointJacobians(model, data, q)
         pose = self._pose_from_data(q)
-        wrist_jacobian = pin.getFrameJacobian(
-            model, data, self._wrist_frame, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-        )
         hand_jacobian = pin.getJointJacobian(model, data, 7, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-        J_cs = np.empty((7, 7))
-        J_cs[0:3] = wrist_jacobian[0:3]
-        J_cs[3:6] = hand_jacobian[3:6]
         J_tr = np.zeros((7, 7))
         J_tr[0:3, 0:3] = hand_jacobian[3:6, 0:3]  # O_s' = angular velocity of the upper arm
         J_tr[3, 3] = 1.0 if pose.l is pose.elbow_axis else -1.0  # θ_e' = (l · z_4) q_4'
-        J_tr[4:7] = J_cs[3:6]
+        J_tr[4:7] = hand_jacobian[3:6]
+        if space == "hat":
+            return ArmDifferential(pose, None, J_tr)
+        wrist_jacobian = pin.getFrameJacobian(
+            model, data, self._wrist_frame, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        )
+        J_cs = np.empty((7, 7))
+        J_cs[0:3] = wrist_jacobian[0:3]
+        J_cs[3:6] = J_tr[4:7]
         J_cs[6] = swivel_jacobian_row(pose.wrist - pose.shoulder, pose.l, J_cs[0:3], J_tr[0:3])
         return ArmDifferential(pose, J_cs, J_tr)
 

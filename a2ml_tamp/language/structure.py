@@ -47,6 +47,14 @@ class Segment:
                 f"{given} is not a complete primitive (Ow Pw theta_sw or Os theta_e Ow)",
                 SEGMENT_RULE,
             )
+        if rest is not None and (rest.duration is None) != (mp.duration is None):
+            # parallel parts last the same T (sec. 4.3): a part written without T takes the other's
+            if rest.duration is None:
+                rest = rest.with_duration(mp.duration)
+                object.__setattr__(self, "complement", rest)
+            else:
+                mp = mp.with_duration(rest.duration)
+                object.__setattr__(self, "primitive", mp)
         if rest is not None and rest.duration != mp.duration:
             raise LanguageRuleError(
                 f"MP lasts T={mp.duration!r} but MP^- lasts T={rest.duration!r}", PARALLEL_RULE
