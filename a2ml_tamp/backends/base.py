@@ -1,0 +1,108 @@
+"""The one protocol every segment solver implements, its result, and the registry.
+
+A solver turns one complete movement segment (every parameter numeric) into a joint
+trajectory from a start configuration. Expected failures are results: a solver that
+cannot finish a segment returns a `SegmentResult` whose status says why (stalled
+against an obstacle or a limit, no valid goal, search exhausted, budget spent), with the
+closest configuration it reached. Misuse (an incomplete segment, an unknown solver)
+raises.
+
+Solvers are registered by name and imported on first use (`get_solver`).
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
+
+import numpy as np
+
+from a2ml_tamp.errors import UnknownNameError
+from a2ml_tamp.trajectory import JointTrajectory
+
+if TYPE_CHECKING:
+    from a2ml_tamp.arm import Arm
+    from a2ml_tamp.language import Segment
+
+
+class SegmentStatus(str, Enum):
+    """How a segment solve ended."""
+
+    REACHED = "reached"  # the segment's goal / path end was reached within tolerance
+    STALLED = "stalled"  # stopped short (an obstacle, a limit, a local minimum)
+    NO_VALID_GOAL = "no_valid_goal"  # no goal configuration is valid (IK, limits, collision)
+    NOT_FOUND = "not_found"  # the search ended without a path
+    TIMEOUT = "timeout"  # the time budget ran out
+    UNSAFE = "unsafe"  # a trajectory was produced but breaks limits or collides
+
+
+@dataclass(frozen=True, eq=False)
+class SegmentResult:
+    """A solver's answer for one segment.
+
+    `trajectory` starts at the start configuration and ends at `q_final` (the goal, or
+    the closest configuration reached). `residuals` maps each state variable's ascii name
+    to its final error [m or rad]; `stats` holds solver-specific counters.
+    """
+
+    status: SegmentStatus
+    backend: str
+    trajectory: JointTrajectory
+    message: str = ""
+    residuals: Mapping[str, float] = field(default_factory=dict)
+    stats: Mapping[str, Any] = field(default_factory=dict)
+
+    @property
+    def q_final(self) -> np.ndarray:
+        return self.trajectory.q[-1]
+
+    @property
+    def reached(self) -> bool:
+        return self.status is SegmentStatus.REACHED
+
+
+@runtime_checkable
+class SegmentSolver(Protocol):
+    """Solves one complete segment. `world` is an `a2ml_tamp.scene.CollisionWorld`."""
+
+    name: str
+
+    def supports(self, segment: Segment) -> bool:
+        """Whether this solver can solve `segment` at all (e.g. the GPM baseline needs
+        a CPSA segment)."""
+
+    def solve(
+        self,
+        arm: Arm,
+        world: Any,
+        segment: Segment,
+        q_start: np.ndarray,
+        *,
+        time_budget: float,
+        seed: int = 0,
+    ) -> SegmentResult:
+        """The segment's joint trajectory from `q_start`, within `time_budget` seconds."""
+
+
+# name -> "module:factory"; imported when first asked for
+_REGISTRY: dict[str, str] = {
+    "qp": "a2ml_tamp.backends.qp:QpSolver",
+    "rrt": "a2ml_tamp.backends.rrt:RrtSolver",
+    "gpm": "a2ml_tamp.backends.gpm:GpmSolver",
+}
+
+
+def solver_names() -> list[str]:
+    return sorted(_REGISTRY)
+
+
+def get_solver(name: str, **options: Any) -> SegmentSolver:
+    """A new solver instance by name ('qp', 'rrt', 'gpm'), with its options."""
+    if name not in _REGISTRY:
+        raise UnknownNameError("segment solver", name, solver_names())
+    module_name, factory = _REGISTRY[name].split(":")
+    module = importlib.import_module(module_name)
+    return getattr(module, factory)(**options)

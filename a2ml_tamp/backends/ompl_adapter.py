@@ -1,0 +1,263 @@
+"""The one module that imports OMPL: sampling-based planning over a flat parameter vector.
+
+Callers describe a space as components — bounded real intervals, SO(2) angles, SO(3)
+rotations (as unit quaternions x, y, z, w) — and give plain-Python callbacks on flat
+numpy vectors: state validity and motion validity. The adapter owns every OMPL object
+(OMPL 2.0's nanobind bindings differ from older examples: states come from
+`space.allocState()`, compound sub-states are indexed, some introspection calls are
+missing), runs the planner within a time budget, simplifies the path with the same
+motion check (so shortcuts keep whatever the callbacks enforce), and returns data.
+
+Failure is a result: `SamplingResult.status` says whether a path was found, and the
+counters say how hard the planner tried.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from ompl import base as ob
+from ompl import geometric as og
+from ompl import util as ou
+
+from a2ml_tamp.errors import UnknownNameError
+
+# OMPL reports through its own log; failures come back as results here, so keep it quiet
+ou.setLogLevel(ou.LogLevel.LOG_NONE)
+
+PLANNERS: dict[str, Callable[[ob.SpaceInformation], ob.Planner]] = {
+    "rrtconnect": og.RRTConnect,
+    "rrt": og.RRT,
+    "rrtstar": og.RRTstar,
+    "informedrrtstar": og.InformedRRTstar,
+    "prm": og.PRM,
+}
+ASYMPTOTICALLY_OPTIMAL = frozenset({"rrtstar", "informedrrtstar"})
+
+
+@dataclass(frozen=True)
+class RealInterval:
+    """`dims` real coordinates, each in [low, high]."""
+
+    low: Sequence[float]
+    high: Sequence[float]
+
+    @property
+    def size(self) -> int:
+        return len(self.low)
+
+
+@dataclass(frozen=True)
+class Angle:
+    """One SO(2) angle in (−π, π]."""
+
+    size: int = 1
+
+
+@dataclass(frozen=True)
+class Rotation3:
+    """One SO(3) rotation, as a unit quaternion (x, y, z, w)."""
+
+    size: int = 4
+
+
+Component = RealInterval | Angle | Rotation3
+
+
+@dataclass
+class SamplingProblem:
+    """What to plan: the space, the start, one or more goals, and the two checks.
+
+    `is_valid(x)` and `motion_is_valid(x1, x2)` take flat vectors laid out as the
+    components in order. The motion check must validate the whole motion (OMPL's own
+    discrete check steps a fraction of the space's extent, which misses thin obstacles).
+    """
+
+    components: Sequence[Component]
+    start: np.ndarray
+    goals: Sequence[np.ndarray]
+    is_valid: Callable[[np.ndarray], bool]
+    motion_is_valid: Callable[[np.ndarray, np.ndarray], bool]
+    weights: Sequence[float] | None = None  # distance weight of each component
+    planner_range: float | None = None  # RRT step length in the space's metric
+
+
+@dataclass
+class SamplingResult:
+    """What the planner did. `path` is the simplified list of states (start first)."""
+
+    status: str  # "exact" | "approximate" | "not_found" | "invalid_start" | "invalid_goal"
+    path: list[np.ndarray] = field(default_factory=list)
+    planning_time: float = 0.0
+    simplification_time: float = 0.0
+    states_checked: int = 0
+    invalid_states: int = 0
+    motions_checked: int = 0
+    invalid_motions: int = 0
+    planner: str = "rrtconnect"
+
+    @property
+    def found(self) -> bool:
+        return self.status == "exact"
+
+
+def planner_names() -> list[str]:
+    return sorted(PLANNERS)
+
+
+class _Counters:
+    def __init__(self) -> None:
+        self.states = 0
+        self.invalid_states = 0
+        self.motions = 0
+        self.invalid_motions = 0
+
+
+def _build_space(components: Sequence[Component], weights: Sequence[float] | None) -> ob.StateSpace:
+    spaces = []
+    for component in components:
+        if isinstance(component, RealInterval):
+            space = ob.RealVectorStateSpace(component.size)
+            bounds = ob.RealVectorBounds(component.size)
+            for i, (low, high) in enumerate(zip(component.low, component.high, strict=True)):
+                bounds.setLow(i, float(low))
+                bounds.setHigh(i, float(high))
+            space.setBounds(bounds)
+        elif isinstance(component, Angle):
+            space = ob.SO2StateSpace()
+        else:
+            space = ob.SO3StateSpace()
+        spaces.append(space)
+    compound = ob.CompoundStateSpace()
+    for index, space in enumerate(spaces):
+        compound.addSubspace(space, 1.0 if weights is None else float(weights[index]))
+    return compound
+
+
+class _Codec:
+    """Flat numpy vector ↔ OMPL compound state."""
+
+    def __init__(self, components: Sequence[Component]) -> None:
+        self.components = tuple(components)
+        self.size = sum(c.size for c in self.components)
+
+    def read(self, state: ob.State) -> np.ndarray:
+        out = np.empty(self.size)
+        offset = 0
+        for index, component in enumerate(self.components):
+            sub = state[index]
+            if isinstance(component, RealInterval):
+                for i in range(component.size):
+                    out[offset + i] = sub[i]
+            elif isinstance(component, Angle):
+                out[offset] = sub.value
+            else:
+                out[offset : offset + 4] = (sub.x, sub.y, sub.z, sub.w)
+            offset += component.size
+        return out
+
+    def write(self, vector: np.ndarray, state: ob.State) -> None:
+        offset = 0
+        for index, component in enumerate(self.components):
+            sub = state[index]
+            if isinstance(component, RealInterval):
+                for i in range(component.size):
+                    sub[i] = float(vector[offset + i])
+            elif isinstance(component, Angle):
+                sub.value = float(vector[offset])
+            else:
+                x, y, z, w = (float(v) for v in vector[offset : offset + 4])
+                norm = (x * x + y * y + z * z + w * w) ** 0.5
+                sub.x, sub.y, sub.z, sub.w = x / norm, y / norm, z / norm, w / norm
+            offset += component.size
+
+
+def plan(
+    problem: SamplingProblem,
+    *,
+    planner: str = "rrtconnect",
+    seed: int = 0,
+    time_budget: float = 5.0,
+    simplify: bool = True,
+) -> SamplingResult:
+    """Plan from `problem.start` to any of `problem.goals` within `time_budget` seconds.
+
+    Reproducible for a given seed (OMPL's global RNG is seeded before each run).
+    Asymptotically optimal planners use the whole budget to improve the path.
+    """
+    if planner not in PLANNERS:
+        raise UnknownNameError("sampling planner", planner, planner_names())
+    counters = _Counters()
+    codec = _Codec(problem.components)
+    ou.RNG.setSeed(int(seed) % (2**31 - 1) + 1)
+    space = _build_space(problem.components, problem.weights)
+    setup = og.SimpleSetup(space)
+    information = setup.getSpaceInformation()
+
+    def state_valid(state: ob.State) -> bool:
+        counters.states += 1
+        ok = bool(problem.is_valid(codec.read(state)))
+        if not ok:
+            counters.invalid_states += 1
+        return ok
+
+    class _Motion(ob.MotionValidator):
+        def checkMotion(self, s1: ob.State, s2: ob.State, *rest: object) -> bool:
+            counters.motions += 1
+            ok = bool(problem.motion_is_valid(codec.read(s1), codec.read(s2)))
+            if not ok:
+                counters.invalid_motions += 1
+            return ok
+
+    setup.setStateValidityChecker(state_valid)
+    motion = _Motion(information)
+    information.setMotionValidator(motion)
+
+    result = SamplingResult(status="not_found", planner=planner)
+    if not problem.is_valid(np.asarray(problem.start, dtype=float)):
+        result.status = "invalid_start"
+        return result
+    goals = [np.asarray(g, dtype=float) for g in problem.goals if problem.is_valid(np.asarray(g))]
+    if not goals:
+        result.status = "invalid_goal"
+        return result
+    start_state = space.allocState()
+    codec.write(np.asarray(problem.start, dtype=float), start_state)
+    setup.setStartState(start_state)
+    goal_states = ob.GoalStates(information)
+    goal_buffers = []
+    for goal in goals:
+        buffer = space.allocState()
+        codec.write(goal, buffer)
+        goal_states.addState(buffer)
+        goal_buffers.append(buffer)
+    setup.setGoal(goal_states)
+    instance = PLANNERS[planner](information)
+    if problem.planner_range is not None and hasattr(instance, "setRange"):
+        instance.setRange(float(problem.planner_range))
+    setup.setPlanner(instance)
+    setup.setup()
+    started = time.perf_counter()
+    # the budget covers search and simplification: search first, simplify with what is left
+    status = setup.solve(float(time_budget) * (0.8 if simplify else 1.0))
+    result.planning_time = time.perf_counter() - started
+    status_text = str(status)
+    if setup.haveExactSolutionPath() and status_text == "Exact solution":
+        remaining = float(time_budget) - result.planning_time
+        if simplify and remaining > 0.0:
+            started = time.perf_counter()
+            setup.simplifySolution(remaining)
+            result.simplification_time = time.perf_counter() - started
+        path = setup.getSolutionPath()
+        result.path = [codec.read(path.getState(i)) for i in range(path.getStateCount())]
+        result.status = "exact"
+    elif status_text == "Approximate solution":
+        result.status = "approximate"
+    result.states_checked = counters.states
+    result.invalid_states = counters.invalid_states
+    result.motions_checked = counters.motions
+    result.invalid_motions = counters.invalid_motions
+    return result
