@@ -1,0 +1,414 @@
+"""The scene: fixed obstacles, movable objects and named hand poses, with its file format.
+
+Everything is expressed in the arm's base frame (z up, metres, radians). A scene file is
+YAML or JSON:
+
+    robot: coman_right_arm          # optional default robot name
+    initial_q: [7 numbers]          # optional start configuration [rad]
+    obstacles:                      # fixed bodies
+      - name: table
+        shape: box                  # box | cylinder | sphere | capsule
+        size: [0.6, 1.0, 0.04]      # box: full extents [m]; cylinder/capsule: radius, length;
+                                    # sphere: radius
+        pose: {xyz: [0.45, 0.0, -0.35], rpy: [0, 0, 0]}   # or quat_xyzw: [x, y, z, w]
+    objects:                        # movable bodies (pushed boxes, a held item); same fields
+      - {name: box_a, shape: box, size: [0.06, 0.06, 0.08], pose: {xyz: [0.35, 0.05, -0.29]}}
+    named_poses:                    # hand poses referred to by name (grounding)
+      above_table: {position: [0.3, -0.1, 0.0], f: [1, 0, 0], p: [0, 1, 0]}  # or rpy / quat_xyzw
+
+A pose defaults to the identity; a quaternion within 1e-6 of unit norm is normalised. Every
+bad field is refused with its file, line, column and field path (`obstacles[2].size`).
+Body and pose names share one namespace and match [A-Za-z_][A-Za-z0-9_-]*.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any, ClassVar
+
+import numpy as np
+
+from a2ml_tamp.config_file import (
+    ConfigDocument,
+    FieldPath,
+    FieldReader,
+    field_name,
+    from_data,
+    load_config_file,
+    parse_config_text,
+)
+from a2ml_tamp.errors import A2mlError, InputError, UnknownNameError
+from a2ml_tamp.scene.pose import UNIT_TOLERANCE, Pose, Vector3, unit_quaternion
+from a2ml_tamp.scene.shapes import SHAPE_FIELDS, SHAPES, Box, Shape
+
+NAME_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_\-]*\Z")
+"""What a body or named-pose name looks like (it is used in PDDL and in A²ML expressions)."""
+
+
+def _check_name(name: Any, what: str) -> str:
+    if not isinstance(name, str) or not NAME_PATTERN.match(name):
+        raise InputError(
+            f"{what} name must match [A-Za-z_][A-Za-z0-9_-]* (letters, digits, _ and -), "
+            f"got {name!r}"
+        )
+    return name
+
+
+@dataclass(frozen=True)
+class _Body:
+    """A named rigid body: its `shape` and the `pose` of the shape's frame in the base frame."""
+
+    name: str
+    shape: Shape
+    pose: Pose = field(default_factory=Pose.identity)
+    kind: ClassVar[str] = "body"
+
+    def __post_init__(self) -> None:
+        _check_name(self.name, f"an {self.kind}")
+        if not isinstance(self.shape, Shape):
+            raise InputError(f"{self.kind} {self.name!r}: shape must be a Box, Cylinder, ...")
+        if not isinstance(self.pose, Pose):
+            raise InputError(f"{self.kind} {self.name!r}: pose must be a Pose")
+
+    def to_data(self) -> dict[str, Any]:
+        """{"name", "shape", <size fields>, "pose": {"xyz", "quat_xyzw"}} (plan-result form)."""
+        return {
+            "name": self.name,
+            "shape": self.shape.kind,
+            **self.shape.dimensions(),
+            "pose": self.pose.to_data(),
+        }
+
+
+@dataclass(frozen=True)
+class Obstacle(_Body):
+    """A fixed body of the scene."""
+
+    kind: ClassVar[str] = "obstacle"
+
+
+@dataclass(frozen=True)
+class SceneObject(_Body):
+    """A movable body: the plan may push it or carry it (its pose is TAMP world state)."""
+
+    kind: ClassVar[str] = "object"
+
+
+def _unit_axis(value: Any, what: str) -> Vector3:
+    array = np.asarray(value, dtype=float)
+    if array.shape != (3,) or not np.all(np.isfinite(array)):
+        raise InputError(f"{what} must be 3 finite numbers, got {value!r}")
+    norm = float(np.linalg.norm(array))
+    if abs(norm - 1.0) > UNIT_TOLERANCE:
+        raise InputError(f"{what} must be a unit vector (within {UNIT_TOLERANCE}), norm {norm:.9g}")
+    return (float(array[0]), float(array[1]), float(array[2]))
+
+
+@dataclass(frozen=True)
+class NamedPose:
+    """A hand pose referred to by name: `position` [m] in the base frame and the hand axes
+    f (finger direction) and p (outward palm normal), unit and perpendicular, in the base
+    frame, so that O_w = [f, p, f×p] (sec. 4.2). Which hand point `position` designates (the
+    wrist centre or the hand frame) is the grounding's choice; P_w = position − S."""
+
+    name: str
+    position: Vector3
+    f: Vector3 = (1.0, 0.0, 0.0)
+    p: Vector3 = (0.0, 1.0, 0.0)
+
+    def __post_init__(self) -> None:
+        _check_name(self.name, "a named pose")
+        position = np.asarray(self.position, dtype=float)
+        if position.shape != (3,) or not np.all(np.isfinite(position)):
+            raise InputError(f"named pose {self.name!r}: position must be 3 finite numbers")
+        object.__setattr__(self, "position", tuple(float(v) for v in position))
+        f = _unit_axis(self.f, f"named pose {self.name!r}: f")
+        p = _unit_axis(self.p, f"named pose {self.name!r}: p")
+        dot = f[0] * p[0] + f[1] * p[1] + f[2] * p[2]
+        if abs(dot) > UNIT_TOLERANCE:
+            raise InputError(
+                f"named pose {self.name!r}: f and p must be perpendicular (dot {dot:.3g})"
+            )
+        object.__setattr__(self, "f", f)
+        object.__setattr__(self, "p", p)
+
+    @classmethod
+    def from_rotation(cls, name: str, position: Any, rotation: Any) -> NamedPose:
+        """From a rotation O_w whose columns are f, p, f×p."""
+        r = Pose.from_rotation(position, rotation).rotation
+        return cls(name, position, tuple(r[:, 0].tolist()), tuple(r[:, 1].tolist()))
+
+    @property
+    def rotation(self) -> np.ndarray:
+        """O_w = [f, p, f×p] (columns), exactly orthonormal (Gram-Schmidt from f)."""
+        f = np.array(self.f) / math.sqrt(sum(v * v for v in self.f))
+        p = np.array(self.p) - float(f @ np.array(self.p)) * f
+        p /= float(np.linalg.norm(p))
+        third = np.array(
+            [f[1] * p[2] - f[2] * p[1], f[2] * p[0] - f[0] * p[2], f[0] * p[1] - f[1] * p[0]]
+        )
+        return np.column_stack([f, p, third])
+
+    @property
+    def pose(self) -> Pose:
+        """The same pose as a Pose (position, rotation O_w)."""
+        return Pose.from_rotation(self.position, self.rotation)
+
+    def to_data(self) -> dict[str, Any]:
+        return {"position": list(self.position), "f": list(self.f), "p": list(self.p)}
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Obstacles, objects and named poses in the base frame; an optional robot name and start
+    configuration. Immutable: the world state of a plan is a sequence of Scenes
+    (`with_object_pose`)."""
+
+    obstacles: tuple[Obstacle, ...] = ()
+    objects: tuple[SceneObject, ...] = ()
+    named_poses: tuple[NamedPose, ...] = ()
+    robot: str | None = None
+    initial_q: tuple[float, ...] | None = None
+    source: str = field(default="<data>", compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "obstacles", tuple(self.obstacles))
+        object.__setattr__(self, "objects", tuple(self.objects))
+        object.__setattr__(self, "named_poses", tuple(self.named_poses))
+        for what, items, cls in (
+            ("obstacles", self.obstacles, Obstacle),
+            ("objects", self.objects, SceneObject),
+            ("named_poses", self.named_poses, NamedPose),
+        ):
+            for item in items:
+                if type(item) is not cls:
+                    raise InputError(f"scene {what} must be {cls.__name__}s, got {item!r}")
+        seen: set[str] = set()
+        for name in self.names:
+            if name in seen:
+                raise InputError(f"duplicate name {name!r} in the scene")
+            seen.add(name)
+        if self.robot is not None and (not isinstance(self.robot, str) or not self.robot):
+            raise InputError(f"scene robot must be a non-empty name, got {self.robot!r}")
+        if self.initial_q is not None:
+            q = np.asarray(self.initial_q, dtype=float)
+            if q.shape != (7,) or not np.all(np.isfinite(q)):
+                raise InputError(f"initial_q must be 7 finite joint values [rad], got {q!r}")
+            object.__setattr__(self, "initial_q", tuple(float(v) for v in q))
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """Every name of the scene: obstacles, objects, then named poses."""
+        return (
+            tuple(o.name for o in self.obstacles)
+            + tuple(o.name for o in self.objects)
+            + tuple(p.name for p in self.named_poses)
+        )
+
+    @property
+    def bodies(self) -> tuple[Obstacle | SceneObject, ...]:
+        """Obstacles, then objects."""
+        return self.obstacles + self.objects
+
+    def body(self, name: str) -> Obstacle | SceneObject:
+        for body in self.bodies:
+            if body.name == name:
+                return body
+        raise UnknownNameError("scene body", name, [b.name for b in self.bodies])
+
+    def object(self, name: str) -> SceneObject:
+        for item in self.objects:
+            if item.name == name:
+                return item
+        raise UnknownNameError("scene object", name, [o.name for o in self.objects])
+
+    def named_pose(self, name: str) -> NamedPose:
+        for item in self.named_poses:
+            if item.name == name:
+                return item
+        raise UnknownNameError("named pose", name, [p.name for p in self.named_poses])
+
+    def with_object_pose(self, name: str, pose: Pose) -> Scene:
+        """A new Scene in which object `name` is at `pose` (obstacles cannot move)."""
+        if not isinstance(pose, Pose):
+            raise A2mlError(f"with_object_pose needs a Pose, got {type(pose).__name__}")
+        if any(o.name == name for o in self.obstacles):
+            raise A2mlError(f"{name!r} is an obstacle (fixed); only objects move")
+        target = self.object(name)
+        objects = tuple(replace(o, pose=pose) if o is target else o for o in self.objects)
+        return replace(self, objects=objects)
+
+    def to_data(self) -> dict[str, Any]:
+        """The scene as plain data, in the file format (`scene_from_data` reads it back)."""
+        data: dict[str, Any] = {}
+        if self.robot is not None:
+            data["robot"] = self.robot
+        if self.initial_q is not None:
+            data["initial_q"] = list(self.initial_q)
+        data["obstacles"] = [o.to_data() for o in self.obstacles]
+        data["objects"] = [o.to_data() for o in self.objects]
+        data["named_poses"] = {p.name: p.to_data() for p in self.named_poses}
+        return data
+
+
+# ---------------------------------------------------------------------- reading
+_SCENE_FIELDS = frozenset({"robot", "initial_q", "obstacles", "objects", "named_poses"})
+_BODY_FIELDS = frozenset({"name", "shape", "pose"})
+_POSE_FIELDS = frozenset({"xyz", "rpy", "quat_xyzw"})
+_NAMED_POSE_FIELDS = frozenset({"position", "f", "p", "rpy", "quat_xyzw"})
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Read and validate a scene file (YAML or JSON); errors give file, line, column, field."""
+    return scene_from_document(load_config_file(path))
+
+
+def scene_from_text(text: str, source: str = "<text>") -> Scene:
+    """Parse and validate scene text (YAML or JSON)."""
+    return scene_from_document(parse_config_text(text, source))
+
+
+def scene_from_data(data: Any, source: str = "<data>") -> Scene:
+    """Validate already-parsed data (e.g. an HTTP body); errors name the field path."""
+    return scene_from_document(from_data(data, source))
+
+
+def scene_from_document(document: ConfigDocument) -> Scene:
+    """Validate a parsed document into a Scene."""
+    fields = FieldReader(document)
+    fields.reject_unknown(_SCENE_FIELDS)
+    robot = fields.string("robot") if fields.has("robot") else None
+    initial_q = tuple(fields.vector("initial_q", 7).tolist()) if fields.has("initial_q") else None
+    seen: dict[str, FieldPath] = {}
+    obstacles = tuple(
+        Obstacle(name, shape, pose)
+        for name, shape, pose in _read_bodies(document, fields, "obstacles", seen)
+    )
+    objects = tuple(
+        SceneObject(name, shape, pose)
+        for name, shape, pose in _read_bodies(document, fields, "objects", seen)
+    )
+    named_poses = _read_named_poses(document, fields, seen)
+    return Scene(obstacles, objects, named_poses, robot, initial_q, document.source)
+
+
+def _claim_name(
+    reader: FieldReader, key: str | None, name: Any, path: FieldPath, seen: dict[str, FieldPath]
+) -> str:
+    try:
+        _check_name(name, "a")
+    except InputError as exc:
+        raise reader.error(key, exc.message) from None
+    if name in seen:
+        raise reader.error(key, f"duplicate name {name!r} (first used at {field_name(seen[name])})")
+    seen[name] = path
+    return name
+
+
+def _read_bodies(
+    document: ConfigDocument, fields: FieldReader, key: str, seen: dict[str, FieldPath]
+) -> list[tuple[str, Shape, Pose]]:
+    if not fields.has(key):
+        return []
+    items = fields.get(key)
+    if items is None:
+        return []
+    if not isinstance(items, list):
+        raise fields.error(key, "must be a list of bodies")
+    bodies = []
+    for index in range(len(items)):
+        reader = FieldReader(document, (key, index))
+        kind = reader.string("shape")
+        if kind not in SHAPES:
+            raise reader.error(
+                "shape", f"unknown shape {kind!r}; valid: {', '.join(sorted(SHAPES))}"
+            )
+        reader.reject_unknown(_BODY_FIELDS | set(SHAPE_FIELDS[kind]))
+        name = _claim_name(reader, "name", reader.string("name"), (key, index, "name"), seen)
+        shape = _read_shape(reader, kind)
+        pose = _read_pose(reader.child("pose")) if reader.has("pose") else Pose.identity()
+        bodies.append((name, shape, pose))
+    return bodies
+
+
+def _read_shape(reader: FieldReader, kind: str) -> Shape:
+    cls = SHAPES[kind]
+    if cls is Box:
+        size = reader.vector("size", 3)
+        if not np.all(size > 0.0):
+            raise reader.error(
+                "size", f"a box size must be 3 positive lengths [m], got {size.tolist()}"
+            )
+        return Box(tuple(size.tolist()))
+    values = {name: reader.number(name, exclusive_minimum=0.0) for name in SHAPE_FIELDS[kind]}
+    return cls(**values)
+
+
+def _read_orientation(reader: FieldReader, allowed: tuple[str, ...]) -> str | None:
+    given = [key for key in allowed if reader.has(key)]
+    if len(given) > 1:
+        raise reader.error(given[1], f"give one orientation, not both {given[0]} and {given[1]}")
+    return given[0] if given else None
+
+
+def _read_quaternion(reader: FieldReader) -> tuple[float, float, float, float]:
+    try:
+        return unit_quaternion(reader.vector("quat_xyzw", 4))
+    except InputError as exc:
+        raise reader.error("quat_xyzw", exc.message) from None
+
+
+def _read_pose(reader: FieldReader) -> Pose:
+    reader.reject_unknown(_POSE_FIELDS)
+    xyz = reader.vector("xyz", 3, default=[0.0, 0.0, 0.0])
+    how = _read_orientation(reader, ("rpy", "quat_xyzw"))
+    if how == "rpy":
+        return Pose.from_xyz_rpy(xyz, reader.vector("rpy", 3))
+    if how == "quat_xyzw":
+        return Pose(tuple(xyz.tolist()), _read_quaternion(reader))
+    return Pose(tuple(xyz.tolist()))
+
+
+def _read_named_poses(
+    document: ConfigDocument, fields: FieldReader, seen: dict[str, FieldPath]
+) -> tuple[NamedPose, ...]:
+    if not fields.has("named_poses") or fields.get("named_poses") is None:
+        return ()
+    poses_reader = fields.child("named_poses")
+    poses = []
+    for key in list(poses_reader.keys()):
+        _claim_name(poses_reader, key, key, ("named_poses", key), seen)
+        reader = poses_reader.child(key)
+        reader.reject_unknown(_NAMED_POSE_FIELDS)
+        position = tuple(reader.vector("position", 3).tolist())
+        if reader.has("f") != reader.has("p"):
+            missing = "p" if reader.has("f") else "f"
+            raise reader.error(None, f"the axes f and p go together; {missing!r} is missing")
+        how = _read_orientation(reader, ("f", "rpy", "quat_xyzw"))
+        try:
+            if how == "f":
+                f = reader.vector("f", 3)
+                p = reader.vector("p", 3)
+                for axis_name, axis in (("f", f), ("p", p)):
+                    norm = float(np.linalg.norm(axis))
+                    if abs(norm - 1.0) > UNIT_TOLERANCE:
+                        raise reader.error(axis_name, f"must be a unit vector, norm {norm:.9g}")
+                if abs(float(f @ p)) > UNIT_TOLERANCE:
+                    raise reader.error("p", f"must be perpendicular to f (dot {float(f @ p):.3g})")
+                poses.append(NamedPose(key, position, tuple(f.tolist()), tuple(p.tolist())))
+            elif how == "rpy":
+                rotation = Pose.from_xyz_rpy(position, reader.vector("rpy", 3)).rotation
+                poses.append(NamedPose.from_rotation(key, position, rotation))
+            elif how == "quat_xyzw":
+                rotation = Pose(position, _read_quaternion(reader)).rotation
+                poses.append(NamedPose.from_rotation(key, position, rotation))
+            else:
+                raise reader.error(None, "needs an orientation: f and p, rpy, or quat_xyzw")
+        except InputError as exc:
+            if exc.location.source == document.source:
+                raise
+            raise reader.error(None, exc.message) from None
+    return tuple(poses)
