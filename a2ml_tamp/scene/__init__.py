@@ -1,10 +1,16 @@
 """The scene layer: obstacles, the arm's collision geometry, distances, trajectory validation.
 
     scene = load_scene("table.scene.yaml")          # or scene_from_data(dict)
+    world = CollisionWorld(arm, scene)               # built once, queried often
+    world.distances(q)        # DistanceSet: distances, witness points, normals of all pairs
+    world.clearance(q), world.in_collision(q)
+    world.distance_rows(q, influence)                # (d, J_d, pairs) with ḋ = J_d Q'
 
 Everything is in the arm's base frame (z up), metres, radians.
 """
 
+from a2ml_tamp.scene.collision import CollisionWorld
+from a2ml_tamp.scene.distance_set import BodyPair, DistanceRows, DistanceSet
 from a2ml_tamp.scene.pose import Pose
 from a2ml_tamp.scene.scene import (
     NamedPose,
@@ -18,9 +24,13 @@ from a2ml_tamp.scene.scene import (
 from a2ml_tamp.scene.shapes import Box, Capsule, Cylinder, Shape, Sphere
 
 __all__ = [
+    "BodyPair",
     "Box",
     "Capsule",
+    "CollisionWorld",
     "Cylinder",
+    "DistanceRows",
+    "DistanceSet",
     "NamedPose",
     "Obstacle",
     "Pose",
