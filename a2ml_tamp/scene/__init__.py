@@ -5,6 +5,7 @@
     world.distances(q)        # DistanceSet: distances, witness points, normals of all pairs
     world.clearance(q), world.in_collision(q)
     world.distance_rows(q, influence)                # (d, J_d, pairs) with ḋ = J_d Q'
+    report = validate_trajectory(arm, world, trajectory)   # limits + collisions at 5 mm
 
 Everything is in the arm's base frame (z up), metres, radians.
 """
@@ -22,6 +23,12 @@ from a2ml_tamp.scene.scene import (
     scene_from_text,
 )
 from a2ml_tamp.scene.shapes import Box, Capsule, Cylinder, Shape, Sphere
+from a2ml_tamp.scene.validate import (
+    ValidationReport,
+    Violation,
+    validate_configuration,
+    validate_trajectory,
+)
 
 __all__ = [
     "BodyPair",
@@ -38,7 +45,11 @@ __all__ = [
     "SceneObject",
     "Shape",
     "Sphere",
+    "ValidationReport",
+    "Violation",
     "load_scene",
     "scene_from_data",
     "scene_from_text",
+    "validate_configuration",
+    "validate_trajectory",
 ]

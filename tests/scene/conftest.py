@@ -38,9 +38,7 @@ def arm_capsules(arm, q) -> list[CapsuleAt]:
     geometry_data = arm.collision_model.createData()
     pin.updateGeometryPlacements(arm.model, data, arm.collision_model, geometry_data, q)
     capsules = []
-    for item, placement in zip(
-        arm.collision_model.geometryObjects, geometry_data.oMg, strict=True
-    ):
+    for item, placement in zip(arm.collision_model.geometryObjects, geometry_data.oMg, strict=True):
         shape = item.geometry
         if item.parentJoint == 0:
             continue
