@@ -5,7 +5,10 @@ Run: `python benchmarks/scene_distances.py [--calls N] [--repeats R]`.
 Each figure is the median over R repeats of N calls at N random configurations inside the
 limits (min and max shown), in µs per call. Obstacles (boxes, cylinders, spheres, capsules
 in turn, random sizes 2–12 cm and orientations) are placed at random in the arm's reach:
-centres 0.15–0.6 m from the shoulder, so some are near the arm and most are not.
+centres 0.15–0.6 m from the shoulder, so some are near the arm and most are not. Many random
+configurations are in collision (the arm with itself, or with an obstacle), and the collision
+test stops at the first colliding pair; `in_collision (free q)` times it on the
+collision-free configurations alone, where it must test every pair.
 """
 
 from __future__ import annotations
@@ -91,13 +94,20 @@ def main() -> None:
                 ),
             )
             near = np.mean([len(world.distance_rows(q, options.influence).pairs) for q in qs])
-            for query, function in rows:
-                median, low, high = per_call_us(function, arguments, options.repeats)
+            free = [(q,) for q in qs if world.clearance(q) > 0.0]
+            for query, function in (*rows, ("in_collision (free q)", world.in_collision)):
+                chosen = free if query.endswith("(free q)") else arguments
+                if not chosen:
+                    continue
+                median, low, high = per_call_us(function, chosen, options.repeats)
                 print(
                     f"{name:<20} {count:>4} {len(world.pairs):>5} {query:<22} "
                     f"{median:>9.1f} {low:>7.1f} {high:>7.1f}"
                 )
-            print(f"{'':<20} {'':>4} {'':>5} mean rows within {options.influence} m: {near:.1f}")
+            print(
+                f"{'':<20} {'':>4} {'':>5} mean rows within {options.influence} m: {near:.1f}; "
+                f"collision-free configurations: {len(free)} of {len(qs)}"
+            )
 
 
 if __name__ == "__main__":

@@ -22,8 +22,8 @@ Watched pairs (see `distance_set` for the sign and direction conventions):
 Object × object and obstacle × obstacle pairs are not watched (neither moves).
 
 Cost: coal's narrow phase for one primitive pair takes about 0.3–0.4 µs in C++ (its
-collision test, which rejects far pairs early, about 0.05 µs), while each numpy call costs
-several µs here; a numpy-side broad phase (bounding spheres, per-query pair masks) was
+collision test about 0.2 µs, and it stops at the first collision), while each numpy call
+costs several µs here; a numpy-side broad phase (bounding spheres, per-query pair masks) was
 measured at ≈ 25–30 µs per query and paid for itself only beyond ~200 pairs, so every query
 runs coal over all pairs in one C++ call and touches the results with a handful of numpy
 calls (`benchmarks/scene_distances.py`).
@@ -372,7 +372,7 @@ class CollisionWorld:
 
     def in_collision(self, q: np.ndarray) -> bool:
         """Whether some watched pair touches or penetrates at q (coal's collision test, which
-        rejects far pairs early and stops at the first collision)."""
+        stops at the first collision)."""
         q = self._as_q(q)
         return bool(
             pin.computeCollisions(
