@@ -94,25 +94,26 @@ def _compile(engine, problem):
     def lacking(kind) -> set:
         return set(kind.features) - supported
 
-    while not engine.supports(problem.kind):
-        missing = lacking(problem.kind)
+    kind = problem.kind  # computing a problem's kind walks the whole problem: once a round
+    while not engine.supports(kind):
+        missing = lacking(kind)
         chosen = None
         for module, name, kind_name in _STAGES:
             if name in used:
                 continue
             path = f"unified_planning.engines.compilers.{module}"
             compiler = getattr(importlib.import_module(path), name)()
-            kind = CompilationKind[kind_name]
-            if not (compiler.supports(problem.kind) and compiler.supports_compilation(kind)):
+            compilation = CompilationKind[kind_name]
+            if not (compiler.supports(kind) and compiler.supports_compilation(compilation)):
                 continue
-            if lacking(compiler.resulting_problem_kind(problem.kind, kind)) < missing:
-                chosen = (name, kind_name, compiler.compile(problem, kind))
+            if lacking(compiler.resulting_problem_kind(kind, compilation)) < missing:
+                chosen = (name, kind_name, compiler.compile(problem, compilation))
                 break
         if chosen is None and "Grounder" not in used:
             from unified_planning.engines.compilers.grounder import Grounder
 
             used.add("Grounder")
-            if Grounder.supports(problem.kind):
+            if Grounder.supports(kind):
                 result = Grounder().compile(problem, CompilationKind.GROUNDING)
                 if lacking(result.problem.kind) < missing:
                     chosen = ("Grounder", "GROUNDING", result)
@@ -123,6 +124,7 @@ def _compile(engine, problem):
         name, kind_name, result = chosen
         applied.append((kind_name.lower().replace("_", "-"), result))
         problem = result.problem
+        kind = problem.kind
         used.add(name)
     return problem, applied, []
 
@@ -142,6 +144,7 @@ def _plan(request: dict, classes: dict, missing: dict) -> dict:
     if compiled is None:
         return {"status": "unsupported", "missing": lacking, "compilations": names}
     remaining = max(request["budget"] - (time.perf_counter() - start), 0.01)
+    remaining = min(remaining, 86400.0)  # subprocess timeouts overflow beyond about 2**31 s
     _engine = engine
     try:
         if planner == "fast-downward":

@@ -219,9 +219,9 @@ class PlannerWorker:
             left = deadline - time.perf_counter()
             if left <= 0:
                 return None
-            readable, _, _ = select.select([descriptor], [], [], left)
+            readable, _, _ = select.select([descriptor], [], [], min(left, 60.0))
             if not readable:
-                return None
+                continue
             chunk = os.read(descriptor, 1 << 16)
             if not chunk:
                 raise _WorkerDied(self._why_dead())

@@ -91,6 +91,7 @@ def test_misuse_raises(worker) -> None:
     problem = load_problem(load_domain(PLAIN_DOMAIN), PLAIN_PROBLEM)
     with pytest.raises(UnknownNameError, match="valid: pyperplan, fast-downward"):
         worker.plan(problem, "lama")
+    assert worker.plan(problem, "fast-downward", 1e12).solved  # a huge budget is no budget
     for budget in (0, -1.0, float("nan")):
         with pytest.raises(InputError) as caught:
             worker.plan(problem, "pyperplan", budget)
