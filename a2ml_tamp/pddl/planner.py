@@ -92,6 +92,7 @@ class PlannerWorker:
         self._buffer = b""
         self._ready: dict | None = None
         self._spawned_at = 0.0
+        self._owner = os.getpid()  # a forked child must not talk to its parent's worker
 
     @property
     def pid(self) -> int | None:
@@ -105,6 +106,9 @@ class PlannerWorker:
 
     def start(self) -> None:
         """Start the worker if none runs; returns at once (it imports in the background)."""
+        if self._owner != os.getpid():  # forked: the pipes are the parent's; start afresh
+            self._process, self._stderr, self._ready, self._owner = None, None, None, os.getpid()
+            self._lock = threading.Lock()
         if self._process is not None and self._process.poll() is None:
             return
         self._stderr = tempfile.TemporaryFile()  # noqa: SIM115 - lives as long as the worker
@@ -170,9 +174,17 @@ class PlannerWorker:
         return self._result(answer, problem, text, planner, elapsed, startup)
 
     def close(self) -> None:
-        """Stop the worker (it is started again by the next `plan`)."""
-        with self._lock:
-            self._discard()
+        """Stop the worker (it is started again by the next `plan`). If a call is running
+        and does not end within 5 s, the worker is killed under it."""
+        if self._owner != os.getpid():
+            return  # the parent's worker is the parent's to stop
+        if self._lock.acquire(timeout=5.0):
+            try:
+                self._discard()
+            finally:
+                self._lock.release()
+        else:
+            self._kill()
 
     def __enter__(self) -> PlannerWorker:
         return self

@@ -3,6 +3,7 @@ compilations chosen, misuse, unsupported features, time bounds and reproducibili
 
 from __future__ import annotations
 
+import os
 import time
 
 import pytest
@@ -215,3 +216,17 @@ def test_the_module_level_plan_uses_the_shared_worker(worker) -> None:
     second = plan(problem)
     assert first.startup_time_s == second.startup_time_s == 0.0 and second.plan == first.plan
     assert isinstance(first.plan[0], GroundAction) and str(first.plan[0]) == "(go c1 c2)"
+
+
+def test_a_forked_child_starts_its_own_worker(worker) -> None:
+    """A pre-fork server's children must not talk through their parent's pipes."""
+    problem = load_problem(load_domain(PLAIN_DOMAIN), PLAIN_PROBLEM)
+    assert worker.plan(problem).solved
+    parent = worker.pid
+    child = os.fork()
+    if child == 0:  # the child: its first start() spawns a worker of its own
+        worker.start()
+        os._exit(0 if worker.pid not in (None, parent) else 1)
+    _, status = os.waitpid(child, 0)
+    assert os.WEXITSTATUS(status) == 0
+    assert worker.pid == parent and worker.plan(problem).solved
