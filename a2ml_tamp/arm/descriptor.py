@@ -15,6 +15,10 @@ Format (YAML or JSON; documented in the README, "Robot descriptors"):
     axis_tolerance: 1.0e-5            # optional [m]: how far shoulder / wrist axes may miss
     locked_joints: {waist: 0.1}       # optional: values [rad or m] of URDF joints that are not
                                       # among the 7 (all such joints are locked; default 0)
+    collision:                        # optional
+      exclude: [[forearm, hand]]      # link pairs never checked against each other (as an
+                                      # SRDF's disabled collisions: e.g. links that meet at the
+                                      # wrist's spherical joint, which capsules cannot model)
 """
 
 from __future__ import annotations
@@ -38,6 +42,7 @@ _FIELDS = frozenset(
         "description",
         "axis_tolerance",
         "locked_joints",
+        "collision",
     }
 )
 
@@ -58,6 +63,7 @@ class ArmDescriptor:
     description: str
     axis_tolerance: float
     locked_joints: dict[str, float]
+    collision_exclude: tuple[tuple[str, str], ...]
     source: str
 
 
@@ -103,6 +109,20 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
         locked_fields = fields.child("locked_joints")
         for key in list(locked_fields.keys()):
             locked[key] = locked_fields.number(key)
+    exclude: list[tuple[str, str]] = []
+    if fields.has("collision"):
+        collision = fields.child("collision")
+        collision.reject_unknown(frozenset({"exclude"}))
+        pairs = collision.get("exclude", [])
+        if not isinstance(pairs, list):
+            raise collision.error("exclude", "must be a list of [link, link] pairs")
+        for index, pair in enumerate(pairs):
+            ok = isinstance(pair, list) and len(pair) == 2 and all(isinstance(n, str) for n in pair)
+            if not ok or pair[0] == pair[1]:
+                raise document.error(
+                    ("collision", "exclude", index), "must be two different link names"
+                )
+            exclude.append((pair[0], pair[1]))
     return ArmDescriptor(
         name=name,
         urdf_path=urdf_path,
@@ -116,5 +136,6 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
         description=str(fields.get("description", "")),
         axis_tolerance=tolerance,
         locked_joints=locked,
+        collision_exclude=tuple(exclude),
         source=document.source,
     )

@@ -250,6 +250,51 @@ class AnalyticIk:
         self._link4_in_link3 = _mat(geometry.link4_in_link3_zero)
         self._hand_zero_t = _mat(geometry.hand_in_link4_zero.T)
 
+    def arm_candidates(
+        self,
+        r: Vec,
+        l: Vec,
+        alpha: float,
+        seed: np.ndarray,
+        *,
+        within_limits_only: bool = False,
+    ) -> list[tuple[list[float], float, Mat, int, int]]:
+        """Steps 2–4: the shoulder and elbow joints (q1..q4) of upper-arm direction r, triangle
+        normal l and elbow angle α, whatever the wrist does: (values, limit excess, R_4
+        row-major, elbow sign index, shoulder branch) per solution."""
+        lower, upper = self.lower, self.upper
+        seed_values = seed.tolist()
+        rl = _cross(r, l)
+        post = self._shoulder_post
+        out: list[tuple[list[float], float, Mat, int, int]] = []
+        for s_index, s in enumerate((1.0, -1.0)):
+            q4, excess4 = wrap_into_limits(
+                s * alpha - self._elbow_offset, lower[3], upper[3], seed_values[3]
+            )
+            if within_limits_only and excess4 > 0.0:
+                continue
+            frame = (
+                r[0], s * l[0], s * rl[0],
+                r[1], s * l[1], s * rl[1],
+                r[2], s * l[2], s * rl[2],
+            )  # fmt: skip
+            shoulder_target = _mm(frame, post)
+            elbow_rel = _mm(_rodrigues(self._elbow_axis, q4), self._link4_in_link3)
+            # the shoulder solutions realise shoulder_target = R_3 R_3(0)ᵀ exactly
+            rotation4 = _mm(_mm(shoulder_target, self._link3_zero), elbow_rel)
+            for sh_index, angles in enumerate(self.shoulder.solve(shoulder_target, seed_values[0])):
+                values = [0.0, 0.0, 0.0, q4]
+                excess = excess4
+                for j in range(3):
+                    values[j], joint_excess = wrap_into_limits(
+                        angles[j], lower[j], upper[j], seed_values[j]
+                    )
+                    excess = max(excess, joint_excess)
+                if within_limits_only and excess > 0.0:
+                    continue
+                out.append((values, excess, rotation4, s_index, sh_index))
+        return out
+
     def candidates(
         self,
         r: Vec,
@@ -268,49 +313,21 @@ class AnalyticIk:
         """
         lower, upper = self.lower, self.upper
         seed_values = seed.tolist()
-        rv, lv = r, l
-        rl = _cross(rv, lv)
-        post = self._shoulder_post
         out: list[IkCandidate] = []
-        for s_index, s in enumerate((1.0, -1.0)):
-            q4, excess4 = wrap_into_limits(
-                s * alpha - self._elbow_offset, lower[3], upper[3], seed_values[3]
-            )
-            if within_limits_only and excess4 > 0.0:
-                continue
-            frame = (
-                rv[0], s * lv[0], s * rl[0],
-                rv[1], s * lv[1], s * rl[1],
-                rv[2], s * lv[2], s * rl[2],
-            )  # fmt: skip
-            shoulder_target = _mm(frame, post)
-            elbow_rel = _mm(_rodrigues(self._elbow_axis, q4), self._link4_in_link3)
-            for sh_index, angles in enumerate(self.shoulder.solve(shoulder_target, seed_values[0])):
-                values = [0.0] * 7
-                excess = excess4
+        for arm_values, excess, rotation4, s_index, sh_index in self.arm_candidates(
+            r, l, alpha, seed, within_limits_only=within_limits_only
+        ):
+            wrist_target = _mm(_mtm(rotation4, hand), self._hand_zero_t)
+            for wr_index, wrist_angles in enumerate(self.wrist.solve(wrist_target, seed_values[4])):
+                values = [*arm_values, 0.0, 0.0, 0.0]
+                total = excess
                 for j in range(3):
-                    values[j], joint_excess = wrap_into_limits(
-                        angles[j], lower[j], upper[j], seed_values[j]
+                    values[4 + j], joint_excess = wrap_into_limits(
+                        wrist_angles[j], lower[4 + j], upper[4 + j], seed_values[4 + j]
                     )
-                    excess = max(excess, joint_excess)
-                if within_limits_only and excess > 0.0:
+                    total = max(total, joint_excess)
+                if within_limits_only and total > 0.0:
                     continue
-                values[3] = q4
-                # the shoulder solution realises shoulder_target = R_3 R_3(0)ᵀ exactly
-                rotation3 = _mm(shoulder_target, self._link3_zero)
-                rotation4 = _mm(rotation3, elbow_rel)
-                wrist_target = _mm(_mtm(rotation4, hand), self._hand_zero_t)
-                for wr_index, wrist_angles in enumerate(
-                    self.wrist.solve(wrist_target, seed_values[4])
-                ):
-                    total = excess
-                    for j in range(3):
-                        values[4 + j], joint_excess = wrap_into_limits(
-                            wrist_angles[j], lower[4 + j], upper[4 + j], seed_values[4 + j]
-                        )
-                        total = max(total, joint_excess)
-                    if within_limits_only and total > 0.0:
-                        continue
-                    out.append(IkCandidate(np.array(values), total, (s_index, sh_index, wr_index)))
+                out.append(IkCandidate(np.array(values), total, (s_index, sh_index, wr_index)))
         out.sort(key=lambda c: (c.limit_excess, float((c.q - seed) @ (c.q - seed))))
         return out

@@ -378,6 +378,43 @@ class Arm:
         """Every IK solution of a HAT state within the joint limits, nearest the seed first."""
         return [c.q for c in self._hat_candidates(state, self._seed(q_seed), True)]
 
+    def ik_branches(
+        self, state: CpsaState | HatState, q_seed: np.ndarray | list[float] | None = None
+    ) -> list[IkCandidate]:
+        """Every solution within the limits with its branch (elbow sign, shoulder branch,
+        wrist branch), nearest the seed first. Along a continuous motion away from
+        singularities the branch stays the same, so a planner can follow one branch."""
+        seed = self._seed(q_seed)
+        if isinstance(state, CpsaState):
+            return self._cpsa_candidates(state, seed, True)
+        return self._hat_candidates(state, seed, True)
+
+    def ik_arm_joints(
+        self, state: CpsaState | HatState, q_seed: np.ndarray | list[float] | None = None
+    ) -> list[np.ndarray]:
+        """The shoulder and elbow joints (q1..q4, within the limits, nearest the seed first)
+        that realise the arm triangle of a state — P_w and θ_sw of a CPSA state, or O_s and
+        θ_e of a HAT state — whatever the wrist does (the state's O_w is ignored)."""
+        seed = self._seed(q_seed)
+        if isinstance(state, CpsaState):
+            r, l_axis, alpha = triangle_of_cpsa(
+                tuple(state.P_w.tolist()), state.theta_sw, self.l_u, self.l_f
+            )
+        else:
+            r, l_axis, alpha = tuple(state.r.tolist()), tuple(state.l.tolist()), state.alpha
+        found = self._ik.arm_candidates(r, l_axis, alpha, seed, within_limits_only=True)
+        solutions = [np.array(values) for values, *_ in found]
+        solutions.sort(key=lambda q4: float(np.sum((q4 - seed[0:4]) ** 2)))
+        return solutions
+
+    def branch_of(self, q: np.ndarray | list[float]) -> tuple[int, int, int]:
+        """The IK branch configuration q lies on."""
+        q = self._as_q(q)
+        for candidate in self.ik_branches(self.cpsa(q), q):
+            if float(np.max(np.abs(candidate.q - q))) < 1e-6:
+                return candidate.branch
+        raise A2mlError("internal error: a configuration is not among its own IK solutions")
+
     def ik_hat(self, state: HatState, q_seed: np.ndarray | list[float] | None = None) -> np.ndarray:
         """The IK solution of a HAT state within the limits nearest `q_seed` (default: home).
 

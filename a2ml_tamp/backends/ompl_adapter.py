@@ -246,10 +246,13 @@ def plan(
     result.planning_time = time.perf_counter() - started
     status_text = str(status)
     if setup.haveExactSolutionPath() and status_text == "Exact solution":
+        # shortcutting is worth about as long as the search took (at least 0.1 s), and
+        # never more than the budget has left
         remaining = float(time_budget) - result.planning_time
-        if simplify and remaining > 0.0:
+        allowance = min(remaining, max(0.1, result.planning_time))
+        if simplify and allowance > 0.0:
             started = time.perf_counter()
-            setup.simplifySolution(remaining)
+            setup.simplifySolution(allowance)
             result.simplification_time = time.perf_counter() - started
         path = setup.getSolutionPath()
         result.path = [codec.read(path.getState(i)) for i in range(path.getStateCount())]

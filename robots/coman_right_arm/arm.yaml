@@ -9,3 +9,6 @@ hand:
   finger_axis: [0, 0, -1]   # f: out of the hand, along the forearm at q = 0
   palm_axis: [0, 1, 0]      # p: outward palm normal (the palm faces the body at q = 0)
 home: [-0.3, -0.25, 0.0, -1.4, 0.0, 0.0, 0.0]
+collision:
+  # forearm and hand meet at the wrist's spherical joint; their capsules overlap there
+  exclude: [[RElb, RWrMot3]]

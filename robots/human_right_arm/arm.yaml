@@ -10,3 +10,6 @@ hand:
   finger_axis: [0, 0, -1]
   palm_axis: [0, 1, 0]
 home: [-0.3, -0.25, 0.0, -1.4, 0.0, 0.0, 0.0]
+collision:
+  # forearm and hand meet at the wrist's spherical joint; their capsules overlap there
+  exclude: [[forearm, hand]]

@@ -1,0 +1,479 @@
+"""The RRT backend: the global solver of movement segments (sec. 5.3.2, fig. 7 b).
+
+It samples in joint space for an all-goal segment and in the segment's constrained CPSA or
+HAT space otherwise (`a2ml_tamp.backends.rrt_space`), through the one OMPL adapter
+(RRTConnect by default; RRT, RRT*, informed RRT* and PRM selectable; seeded; within a time
+budget). Every state is checked for the joint limits and collisions; every motion is
+checked at the validator's resolution — no point of the arm moves more than `resolution`
+(5 mm) between two checked configurations — because OMPL's own discrete check steps a
+fraction of the space's extent and misses thin bars. In the constrained space a motion is
+subdivided through the IK until consecutive configurations are that close; an IK branch
+jump shows up as a step that never gets small, and makes the motion invalid.
+
+The path found is shortcut (with the same motion check, so shortcuts keep the path
+constraint), made dense, and time-parameterised with eq. 9's cosine profile along its
+length (one bell-shaped speed profile), slowed until every joint stays within
+`velocity_fraction` of its velocity limit. The trajectory passes the validator before it is
+returned as reached.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from scipy.interpolate import PchipInterpolator
+
+from a2ml_tamp.arm import Arm
+from a2ml_tamp.backends import ompl_adapter
+from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
+from a2ml_tamp.backends.rrt_space import ConstrainedSpace, _state, _values_at, segment_is_all_goal
+from a2ml_tamp.errors import A2mlError, UnreachableError
+from a2ml_tamp.language import Segment, StateVariable, progress
+from a2ml_tamp.scene import CollisionWorld, validate_trajectory
+from a2ml_tamp.trajectory import JointTrajectory
+
+_MAX_DEPTH = 24
+_MIN_STEP = 1e-4  # smallest fraction of a motion one tracking step may cover
+_MAX_JOINT_STEP = 0.1  # [rad] largest joint change between two tracked configurations
+_MAX_STEPS = 2000  # configurations one motion may take; more means the map x → q jumps
+
+
+@dataclass(frozen=True)
+class _DensePath:
+    q: list[np.ndarray]
+    x: list[np.ndarray] | None  # the constrained coordinates of each q, if any
+
+
+def _error(variable: StateVariable, a: object, b: object) -> float:
+    if variable is StateVariable.P_W:
+        return float(np.linalg.norm(np.asarray(a) - np.asarray(b)))
+    if variable in (StateVariable.O_W, StateVariable.O_S):
+        cosine = (float(np.trace(np.asarray(a) @ np.asarray(b).T)) - 1.0) / 2.0
+        return math.acos(min(1.0, max(-1.0, cosine)))
+    difference = float(a) - float(b)  # type: ignore[arg-type]
+    if variable is StateVariable.THETA_SW:
+        difference = math.remainder(difference, 2.0 * math.pi)
+    return abs(difference)
+
+
+def _shortcut(path: list[np.ndarray], motion_is_valid: Any, deadline: float) -> list[np.ndarray]:
+    """Greedy shortcutting with the planner's own motion check (so it keeps the path
+    constraint): from each kept waypoint, jump to the farthest one it connects to directly."""
+    kept = [path[0]]
+    i = 0
+    while i < len(path) - 1:
+        j = len(path) - 1
+        while (
+            j > i + 1 and time.perf_counter() < deadline and not motion_is_valid(path[i], path[j])
+        ):
+            j -= 1
+        if time.perf_counter() >= deadline:
+            j = i + 1
+        kept.append(path[j])
+        i = j
+    return kept
+
+
+class RrtSolver:
+    """Sampling-based segment solver (see the module docstring)."""
+
+    name = "rrt"
+
+    def __init__(
+        self,
+        planner: str = "rrtconnect",
+        resolution: float = 0.005,
+        dt: float = 0.01,
+        velocity_fraction: float = 0.9,
+        simplify: bool = True,
+    ) -> None:
+        if planner not in ompl_adapter.PLANNERS:
+            from a2ml_tamp.errors import UnknownNameError
+
+            raise UnknownNameError("sampling planner", planner, ompl_adapter.planner_names())
+        if not (resolution > 0 and dt > 0 and 0 < velocity_fraction <= 1):
+            raise A2mlError("resolution and dt must be positive, velocity_fraction in (0, 1]")
+        self.planner = planner
+        self.resolution = resolution
+        self.dt = dt
+        self.velocity_fraction = velocity_fraction
+        self.simplify = simplify
+
+    def supports(self, segment: Segment) -> bool:
+        return True
+
+    # ---------------------------------------------------------------------------------
+    def solve(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        segment: Segment,
+        q_start: np.ndarray,
+        *,
+        time_budget: float,
+        seed: int = 0,
+    ) -> SegmentResult:
+        if not segment.is_complete():
+            raise A2mlError("the RRT solves complete segments: fill every parameter first")
+        q_start = np.asarray(q_start, dtype=float)
+        started = time.perf_counter()
+        self._deadline = started + time_budget
+        radii = world.motion_radii()
+        if segment_is_all_goal(segment):
+            problem, goal_info = self._joint_problem(arm, world, segment, q_start, radii)
+            space = None
+        else:
+            space = ConstrainedSpace(arm, segment, q_start)
+            problem, goal_info = self._constrained_problem(arm, world, space, radii)
+        mode = "joint space" if space is None else f"constrained {segment.space.name} space"
+        stats: dict[str, Any] = {"mode": mode, "planner": self.planner, **goal_info}
+        if problem is None:
+            return SegmentResult(
+                SegmentStatus.NO_VALID_GOAL,
+                self.name,
+                JointTrajectory.stationary(q_start),
+                message=f"no valid goal configuration ({goal_info.get('reason', '')})",
+                stats=stats,
+            )
+        budget = max(0.05, time_budget - (time.perf_counter() - started))
+        result = ompl_adapter.plan(
+            problem, planner=self.planner, seed=seed, time_budget=budget, simplify=False
+        )
+        if result.found and self.simplify:
+            shortcut_started = time.perf_counter()
+            deadline = started + time_budget
+            result.path = _shortcut(result.path, problem.motion_is_valid, deadline)
+            result.simplification_time = time.perf_counter() - shortcut_started
+        stats.update(
+            planning_time=result.planning_time,
+            simplification_time=result.simplification_time,
+            states_checked=result.states_checked,
+            invalid_states=result.invalid_states,
+            motions_checked=result.motions_checked,
+            invalid_motions=result.invalid_motions,
+            waypoints=len(result.path),
+        )
+        if not result.found:
+            status = SegmentStatus.NOT_FOUND
+            if result.status == "invalid_start":
+                message = "the start configuration is invalid (in collision or off the constraint)"
+            else:
+                message = (
+                    f"search exhausted: no path within {budget:.2f} s "
+                    f"({result.states_checked} states checked, {result.invalid_states} invalid)"
+                )
+                if time.perf_counter() - started >= time_budget:
+                    status = SegmentStatus.TIMEOUT
+            return SegmentResult(
+                status, self.name, JointTrajectory.stationary(q_start), message=message, stats=stats
+            )
+        dense = self._dense(result.path, space, radii, q_start)
+        trajectory = self._time_parameterise(arm, dense, space, float(segment.duration))  # type: ignore[arg-type]
+        report = validate_trajectory(arm, world, trajectory)
+        stats["validation"] = report.to_data()
+        stats["solve_time"] = time.perf_counter() - started
+        residuals = self._residuals(arm, segment, space, trajectory.q[-1])
+        if not report.ok:
+            return SegmentResult(
+                SegmentStatus.UNSAFE,
+                self.name,
+                trajectory,
+                message=f"the time-parameterised path fails validation: {report.first_violation}",
+                residuals=residuals,
+                stats=stats,
+            )
+        return SegmentResult(
+            SegmentStatus.REACHED,
+            self.name,
+            trajectory,
+            message=f"path found in {mode} ({len(dense.q)} checked configurations)",
+            residuals=residuals,
+            stats=stats,
+        )
+
+    # -- problems --------------------------------------------------------------------
+    def _joint_problem(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        segment: Segment,
+        q_start: np.ndarray,
+        radii: np.ndarray,
+    ) -> tuple[ompl_adapter.SamplingProblem | None, dict[str, Any]]:
+        values = {
+            b.variable: (
+                b.goal.array
+                if hasattr(b.goal, "array")
+                else b.goal.matrix
+                if hasattr(b.goal, "matrix")
+                else float(b.goal)  # type: ignore[union-attr, arg-type]
+            )
+            for b in segment.basics
+        }
+        try:
+            candidates = arm.ik_branches(_state(segment.space, values), q_start)
+        except UnreachableError as exc:
+            return None, {"goal_configurations": 0, "reason": str(exc)}
+        if not candidates:
+            return None, {
+                "goal_configurations": 0,
+                "reason": "the goal is reachable only outside the joint limits",
+            }
+        goals = [c.q for c in candidates if not world.in_collision(c.q)]
+        info: dict[str, Any] = {"goal_configurations": len(goals), "goal_branches": len(candidates)}
+        if not goals:
+            info["reason"] = f"all {len(candidates)} goal configurations collide"
+            return None, info
+        resolution = self.resolution
+
+        def valid(q: np.ndarray) -> bool:
+            return not world.in_collision(q)
+
+        def motion(q1: np.ndarray, q2: np.ndarray) -> bool:
+            if time.perf_counter() > self._deadline:
+                return False
+            steps = math.ceil(float(radii @ np.abs(q2 - q1)) / resolution)
+            return all(
+                not world.in_collision(q1 + (k / steps) * (q2 - q1)) for k in range(1, steps)
+            )
+
+        problem = ompl_adapter.SamplingProblem(
+            components=[ompl_adapter.RealInterval(arm.lower.tolist(), arm.upper.tolist())],
+            start=q_start,
+            goals=goals,
+            is_valid=valid,
+            motion_is_valid=motion,
+        )
+        return problem, info
+
+    def _constrained_problem(
+        self, arm: Arm, world: CollisionWorld, space: ConstrainedSpace, radii: np.ndarray
+    ) -> tuple[ompl_adapter.SamplingProblem | None, dict[str, Any]]:
+        goal = space.goal()  # the IK solution nearest the start
+        info: dict[str, Any] = {"goal_configurations": 0}
+        if goal is None:
+            info["reason"] = "the goal state has no IK solution within the joint limits"
+            return None, info
+        goal_x, goal_q = goal
+        if world.in_collision(goal_q):
+            info["reason"] = "the goal configuration collides"
+            return None, info
+        info["goal_configurations"] = 1
+        info["goal_q"] = [goal_q.tolist()]
+        # the configuration each search state was reached with (continuity, see rrt_space)
+        reached: dict[bytes, np.ndarray] = {
+            space.start.tobytes(): space.q_start,
+            goal_x.tobytes(): goal_q,
+        }
+
+        def valid(x: np.ndarray) -> bool:
+            q = reached.get(x.tobytes())
+            if q is None:
+                q = space.configuration(x)
+            return q is not None and not world.in_collision(q)
+
+        def motion(x1: np.ndarray, x2: np.ndarray) -> bool:
+            if time.perf_counter() > self._deadline:
+                return False  # the budget is spent: let the search end
+            points = self._track(space, world, radii, x1, x2, reached)
+            return points is not None
+
+        problem = ompl_adapter.SamplingProblem(
+            components=space.components,
+            start=space.start,
+            goals=[goal_x],
+            is_valid=valid,
+            motion_is_valid=motion,
+        )
+        self._reached = reached
+        return problem, info
+
+    def _track(
+        self,
+        space: ConstrainedSpace,
+        world: CollisionWorld | None,
+        radii: np.ndarray,
+        x1: np.ndarray,
+        x2: np.ndarray,
+        reached: dict[bytes, np.ndarray],
+    ) -> list[tuple[np.ndarray, np.ndarray]] | None:
+        """Configurations from x1 to x2, each the IK solution nearest the previous one and no
+        more than `resolution` from it (point motion), or None if IK is lost, a step never
+        gets that small (a jump: the map x → q is discontinuous there), the motion collides,
+        or it arrives at x2 in another configuration than x2 was reached with before."""
+        key1, key2 = x1.tobytes(), x2.tobytes()
+        q1 = reached.get(key1)
+        first_seen = q1 is None
+        if q1 is None:
+            # a new state (OMPL's goal tree checks motions from the new state to its node)
+            q1 = space.configuration(x1)
+            if q1 is None:
+                return None
+        points: list[tuple[np.ndarray, np.ndarray]] = []
+        # walk from x1: each step halves until the point motion is within the resolution
+        qa = q1
+        fraction, step = 0.0, 1.0
+        depth = 0
+        while fraction < 1.0:
+            if len(points) > _MAX_STEPS or step < _MIN_STEP:
+                return None  # near a singularity, or a jump between IK branches
+            target = min(1.0, fraction + step)
+            xb = x2 if target >= 1.0 else space.interpolate(x1, x2, target)
+            qb = space.configuration(xb, qa)
+            if qb is not None and self._close(space, qa, qb):
+                if world is not None and world.in_collision(qb):
+                    return None
+                points.append((xb, qb))
+                qa, fraction = qb, target
+                step *= 2.0
+                depth = 0
+                continue
+            step *= 0.5
+            depth += 1
+            if depth >= _MAX_DEPTH:
+                return None
+        known = reached.get(key2)
+        if known is not None and float(np.max(np.abs(known - qa))) > 1e-6:
+            return None  # x2 was reached in another configuration (another IK branch)
+        if world is not None:  # record the configurations this motion gives its states
+            if known is None:
+                reached[key2] = qa
+            if first_seen:
+                reached[key1] = q1
+        return points
+
+    def _close(self, space: ConstrainedSpace, qa: np.ndarray, qb: np.ndarray) -> bool:
+        """Whether two tracked configurations are one step apart: no joint moves more than
+        _MAX_JOINT_STEP and no key point of the arm (elbow, wrist, hand, hand's end) more
+        than `resolution`. (The executed trajectory is validated at the end with the
+        validator's own, joint-space bound.)"""
+        if float(np.max(np.abs(qb - qa))) > _MAX_JOINT_STEP:
+            return False
+        return float(np.max(np.abs(space.key_points(qb) - space.key_points(qa)))) <= self.resolution
+
+    # -- post-processing ---------------------------------------------------------------
+    def _dense(
+        self,
+        path: list[np.ndarray],
+        space: ConstrainedSpace | None,
+        radii: np.ndarray,
+        q_start: np.ndarray,
+    ) -> _DensePath:
+        if space is None:
+            qs = [np.asarray(path[0])]
+            for a, b in itertools.pairwise(path):
+                steps = max(1, math.ceil(float(radii @ np.abs(b - a)) / self.resolution))
+                qs.extend(a + (k / steps) * (b - a) for k in range(1, steps + 1))
+            return _DensePath(qs, None)
+        # follow each waypoint-to-waypoint motion as it was validated: from the configuration
+        # the search reached its first waypoint with (the goal tree validated its motions
+        # backwards, so try that direction too)
+        reached = self._reached
+        xs = [np.asarray(path[0])]
+        qs = [q_start]
+        for a, b in itertools.pairwise(path):
+            anchors = {a.tobytes(): qs[-1]}
+            if b.tobytes() in reached:
+                anchors[b.tobytes()] = reached[b.tobytes()]
+            points = self._track(space, None, radii, a, b, anchors)
+            if points is None and b.tobytes() in reached:
+                backwards = self._track(
+                    space,
+                    None,
+                    radii,
+                    b,
+                    a,
+                    {b.tobytes(): reached[b.tobytes()], a.tobytes(): qs[-1]},
+                )
+                if backwards is not None:
+                    points = [(x, q) for x, q in reversed(backwards[:-1])] + [
+                        (b, reached[b.tobytes()])
+                    ]
+            if points is None:
+                raise A2mlError("internal error: a validated motion failed to densify")
+            for x, q in points:
+                xs.append(x)
+                qs.append(q)
+        return _DensePath(qs, xs)
+
+    def _time_parameterise(
+        self, arm: Arm, dense: _DensePath, space: ConstrainedSpace | None, nominal: float
+    ) -> JointTrajectory:
+        qs = np.array(dense.q)
+        steps = np.diff(qs, axis=0)
+        lengths = np.linalg.norm(steps, axis=1)
+        keep = np.concatenate([[True], lengths > 1e-12])
+        qs, xs = (
+            qs[keep],
+            ([x for x, k in zip(dense.x, keep, strict=True) if k] if dense.x else None),
+        )
+        steps = np.diff(qs, axis=0)
+        lengths = np.linalg.norm(steps, axis=1)
+        total = float(np.sum(lengths))
+        if total <= 1e-12:
+            return JointTrajectory.stationary(qs[0])
+        cumulative = np.concatenate([[0.0], np.cumsum(lengths)])
+        ratios = np.max(np.abs(steps) / lengths[:, None], axis=0)  # max |dq_i/ds|
+        limit = arm.velocity_limit * self.velocity_fraction
+        duration = max(nominal, 2.0 * total * float(np.max(ratios / limit)), 4 * self.dt)
+        for _ in range(4):
+            trajectory = self._sample(qs, xs, cumulative, total, duration, space)
+            worst = float(np.max(np.abs(trajectory.qd) / arm.velocity_limit))
+            if worst <= self.velocity_fraction + 1e-9:
+                return trajectory
+            duration *= worst / self.velocity_fraction * 1.02
+        return trajectory
+
+    def _sample(
+        self,
+        qs: np.ndarray,
+        xs: list[np.ndarray] | None,
+        cumulative: np.ndarray,
+        total: float,
+        duration: float,
+        space: ConstrainedSpace | None,
+    ) -> JointTrajectory:
+        count = max(2, math.ceil(duration / self.dt) + 1)
+        times = np.linspace(0.0, duration, count)
+        sigma, _ = progress(times, duration)
+        arc = sigma * total
+        index = np.clip(np.searchsorted(cumulative, arc, side="right") - 1, 0, len(qs) - 2)
+        fraction = (arc - cumulative[index]) / (cumulative[index + 1] - cumulative[index])
+        positions = qs[index] + fraction[:, None] * (qs[index + 1] - qs[index])
+        if space is not None and xs is not None:
+            for j in range(1, count - 1):
+                k = int(index[j])
+                x = space.interpolate(xs[k], xs[k + 1], float(fraction[j]))
+                q = space.configuration(x, qs[k])
+                if q is not None and float(np.max(np.abs(q - positions[j]))) < 0.05:
+                    positions[j] = q  # exactly on the constraint
+        positions[0], positions[-1] = qs[0], qs[-1]
+        # monotone cubic slopes (PCHIP): between two samples the Hermite curve stays between
+        # their values, so no joint overshoots a limit that the samples respect
+        velocities = PchipInterpolator(times, positions, axis=0).derivative()(times)
+        velocities[0] = velocities[-1] = 0.0
+        return JointTrajectory(times, positions, velocities)
+
+    def _residuals(
+        self, arm: Arm, segment: Segment, space: ConstrainedSpace | None, q_final: np.ndarray
+    ) -> dict[str, float]:
+        achieved = _values_at(arm, q_final)
+        out = {}
+        for basic in segment.basics:
+            goal = basic.goal
+            if goal is None:
+                continue
+            value = (
+                goal.array
+                if hasattr(goal, "array")
+                else goal.matrix
+                if hasattr(goal, "matrix")
+                else float(goal)
+            )  # type: ignore[union-attr, arg-type]
+            out[basic.variable.symbol] = _error(basic.variable, achieved[basic.variable], value)
+        return out

@@ -1,0 +1,138 @@
+"""The RRT backend (sec. 5.3.2): constrained sampling keeps the path at every state, joint-space
+search goes around obstacles, failures are results, runs are reproducible."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from a2ml_tamp import load_arm
+from a2ml_tamp.backends.base import SegmentStatus, get_solver
+from a2ml_tamp.backends.ompl_adapter import RealInterval, SamplingProblem, plan, planner_names
+from a2ml_tamp.errors import UnknownNameError
+from a2ml_tamp.language import parse
+from a2ml_tamp.scene import CollisionWorld, scene_from_data, validate_trajectory
+
+
+def _goal_segment(arm, q_goal, T=2.0):
+    g = arm.cpsa(q_goal)
+    text = (
+        f"Pw Ow theta_sw^g(Pw={g.P_w.tolist()}, Ow=(f={g.f.tolist()}, p={g.p.tolist()}), "
+        f"theta_sw={g.theta_sw!r}, T={T})"
+    )
+    return parse(text, start="segment")
+
+
+def test_adapter_plans_around_a_thin_wall_and_reproduces():
+    wall = lambda x: not (abs(x[0]) < 0.01 and x[1] < 0.8)  # noqa: E731  a 2 cm wall up to y = 0.8
+
+    def motion(a, b):
+        n = int(np.ceil(np.linalg.norm(b - a) / 0.005)) + 1
+        return all(wall(a + (b - a) * t) for t in np.linspace(0, 1, n))
+
+    problem = SamplingProblem(
+        [RealInterval([-1, -1], [1, 1])],
+        np.array([-0.5, 0.0]),
+        [np.array([0.5, 0.0])],
+        wall,
+        motion,
+    )
+    for name in ("rrtconnect", "rrt", "rrtstar"):
+        result = plan(problem, planner=name, seed=1, time_budget=0.5)
+        assert result.found, name
+        assert max(x[1] for x in result.path) >= 0.8  # over the wall's end
+        assert all(motion(a, b) for a, b in zip(result.path, result.path[1:], strict=False))
+    first, second = plan(problem, seed=3, time_budget=0.5), plan(problem, seed=3, time_budget=0.5)
+    assert len(first.path) == len(second.path)
+    assert all(np.array_equal(a, b) for a, b in zip(first.path, second.path, strict=True))
+    assert set(planner_names()) >= {"rrtconnect", "rrt", "rrtstar", "informedrrtstar"}
+    with pytest.raises(UnknownNameError, match="rrtconnect"):
+        plan(problem, planner="astar")
+
+
+def test_adapter_reports_exhaustion_within_budget():
+    blocked = SamplingProblem(
+        [RealInterval([-1, -1], [1, 1])],
+        np.array([-0.5, 0.0]),
+        [np.array([0.5, 0.0])],
+        lambda x: abs(x[0]) > 0.01,
+        lambda a, b: a[0] * b[0] > 0,
+    )
+    result = plan(blocked, time_budget=0.3)
+    assert not result.found and result.status in ("approximate", "not_found")
+    assert result.planning_time < 0.5 and result.invalid_motions > 0
+
+
+@pytest.mark.parametrize("name", ["coman_right_arm", "centauro_right_arm", "human_right_arm"])
+def test_constrained_segment_keeps_the_wrist_on_its_line(name):
+    """P_w^p(linear, up 8 cm) with an O_w θ_sw goal: every sample of the trajectory has the
+    wrist centre on the line through its start (sec. 5.3.2: the constraint holds by
+    construction), and the result passes the validator."""
+    arm = load_arm(name)
+    q0 = arm.home
+    c0 = arm.cpsa(q0)
+    segment = parse(
+        f"Pw^p(linear, d=[0,0,1], S=0.08, T=2) +Pa Ow theta_sw^g(Ow=(f={c0.f.tolist()}, "
+        f"p={c0.p.tolist()}), theta_sw={c0.theta_sw + 0.4!r}, T=2)",
+        start="segment",
+    )
+    world = CollisionWorld(arm)
+    result = get_solver("rrt").solve(arm, world, segment, q0, time_budget=10.0, seed=0)
+    assert result.status is SegmentStatus.REACHED, result.message
+    offsets = np.array([arm.cpsa(q).P_w - c0.P_w for q in result.trajectory.q])
+    sideways = np.linalg.norm(offsets[:, :2], axis=1)
+    assert np.max(sideways) < 1e-6
+    assert offsets[-1, 2] == pytest.approx(0.08, abs=1e-6)
+    assert arm.cpsa(result.q_final).theta_sw == pytest.approx(c0.theta_sw + 0.4, abs=1e-6)
+    assert validate_trajectory(arm, world, result.trajectory).ok
+    speed = np.abs(result.trajectory.qd) / arm.velocity_limit
+    assert np.max(speed) <= 0.9 + 1e-9
+
+
+def test_joint_space_search_goes_around_a_bar_and_the_validator_agrees():
+    arm = load_arm("coman_right_arm")
+    q0 = arm.home.copy()
+    q_goal = q0.copy()
+    q_goal[0], q_goal[1] = -1.2, -0.6
+    bar = {
+        "name": "bar",
+        "shape": "cylinder",
+        "radius": 0.005,
+        "length": 1.0,
+        "pose": {"xyz": [0.25, -0.16, 0.1], "rpy": [1.5708, 0, 0]},
+    }
+    world = CollisionWorld(arm, scene_from_data({"obstacles": [bar]}))
+    result = get_solver("rrt").solve(
+        arm, world, _goal_segment(arm, q_goal), q0, time_budget=10.0, seed=2
+    )
+    assert result.status is SegmentStatus.REACHED, result.message
+    np.testing.assert_allclose(result.q_final, q_goal, atol=1e-9)
+    report = validate_trajectory(arm, world, result.trajectory)
+    assert report.ok and report.min_clearance > 0.0
+    assert result.stats["mode"] == "joint space"
+
+
+def test_failures_are_results_with_reasons():
+    arm = load_arm("coman_right_arm")
+    q0 = arm.home
+    # a goal inside a box that fills the space in front of the robot: every goal IK collides
+    q_goal = q0.copy()
+    q_goal[0] = -1.0
+    goal_wrist = arm.pose(q_goal).wrist
+    box = {
+        "name": "block",
+        "shape": "box",
+        "size": [0.2, 0.2, 0.2],
+        "pose": {"xyz": goal_wrist.tolist()},
+    }
+    world = CollisionWorld(arm, scene_from_data({"obstacles": [box]}))
+    result = get_solver("rrt").solve(arm, world, _goal_segment(arm, q_goal), q0, time_budget=2.0)
+    assert result.status is SegmentStatus.NO_VALID_GOAL
+    assert "collide" in result.message
+    # a goal beyond the arm's reach
+    far = parse(
+        "Pw Ow theta_sw^g(Pw=[0.6, 0, 0], Ow=(f=[1,0,0], p=[0,1,0]), theta_sw=0, T=1)",
+        start="segment",
+    )
+    result = get_solver("rrt").solve(arm, CollisionWorld(arm), far, q0, time_budget=2.0)
+    assert result.status is SegmentStatus.NO_VALID_GOAL and "spans" in result.message
