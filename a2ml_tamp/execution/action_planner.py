@@ -1,0 +1,428 @@
+"""One action, end to end: GC(A), PC(A) → segments → a solver per segment → +Tr blending →
+one validated joint trajectory (sec. 5.2–5.3, App. A).
+
+Solver per segment ("auto"): the QP (eq. 7) for a segment with a path-constrained
+primitive — a held ('void') variable counts — and the RRT for an all-goal segment, as
+sec. 5.3 suggests; when the first choice does not reach the segment's end (the QP stalls
+against an obstacle, the RRT finds no path), the other is tried with the time left (sec.
+6.2: each has its strength). "qp" or "rrt" forces one, for the whole action or per segment
+(a sequence of names).
+
+Each segment starts where the previous one ended, at rest; consecutive segments are then
+joined by eq. A.1 over their overlap (`Action.overlap`), and the blended trajectory is
+validated; if a blend would break a limit or collide, that transition falls back to the
+sequential join. Nothing is called solved unless the whole trajectory passes the validator.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from a2ml_tamp.arm import Arm
+from a2ml_tamp.backends.base import SegmentResult, SegmentStatus, get_solver
+from a2ml_tamp.backends.rrt_space import segment_is_all_goal
+from a2ml_tamp.decompose.decomposition import Decomposition, decompose
+from a2ml_tamp.errors import A2mlError, InputError, Location
+from a2ml_tamp.execution.timing import initial_state, segment_duration
+from a2ml_tamp.language import (
+    Action,
+    GoalConstraint,
+    PathConstraint,
+    Segment,
+    blend,
+    parse,
+    to_text,
+)
+from a2ml_tamp.scene import CollisionWorld, ValidationReport, validate_trajectory
+from a2ml_tamp.trajectory import JointTrajectory
+
+BACKENDS = ("auto", "qp", "rrt")
+BLOCKING_DISTANCE = 0.02  # [m] scene bodies this close to a stalled arm count as blocking it
+
+
+@dataclass(frozen=True, eq=False)
+class SegmentRecord:
+    """How one segment was solved: the segment with its T, its notation, the solver that
+    produced the trajectory, every attempt (solver, status), and its times in the action."""
+
+    index: int
+    segment: Segment
+    text: str
+    backend: str
+    result: SegmentResult
+    attempts: tuple[tuple[str, str], ...]
+    t_start: float
+    t_end: float
+
+
+@dataclass(frozen=True, eq=False)
+class ActionResult:
+    """The outcome of one action. `status`: "solved", "geometric_failure" or "timeout";
+    `cause` (failures): "unreachable", "limits", "collision", "blocked", "not_found",
+    "stalled", "unsafe" or "timeout"; `blocking`: scene bodies that stopped the motion."""
+
+    status: str
+    decomposition: Decomposition
+    segments: tuple[SegmentRecord, ...]
+    trajectory: JointTrajectory
+    validation: ValidationReport | None
+    message: str = ""
+    cause: str | None = None
+    blocking: tuple[str, ...] = ()
+    timings: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "solved"
+
+    @property
+    def q_final(self) -> np.ndarray:
+        return self.trajectory.q[-1]
+
+    @property
+    def a2ml(self) -> str:
+        """The executed action in A²ML notation (segments with every parameter)."""
+        if not self.segments:
+            return ""
+        overlaps = [
+            max(0.0, self.segments[i].t_end - self.segments[i + 1].t_start)
+            for i in range(len(self.segments) - 1)
+        ]
+        return to_text(Action(tuple(r.segment for r in self.segments), tuple(overlaps)))
+
+
+_CONSTRAINTS = re.compile(
+    r"^\s*GC(?:\(A\))?\s*[:=]\s*(?P<gc>.*?)\s*(?:[;\n]\s*PC(?:\(A\))?\s*[:=]\s*(?P<pc>.*?))?\s*$",
+    re.DOTALL,
+)
+
+
+def parse_constraints(text: str, source: str = "<action>") -> tuple[GoalConstraint, PathConstraint]:
+    """`GC(A) = {…}; PC(A) = {…}` (either label may be `GC:`/`PC:`; PC may be left out)."""
+    match = _CONSTRAINTS.match(text)
+    if match is None:
+        raise InputError("an action is written 'GC(A) = {…}; PC(A) = {…}'", Location(source, 1, 1))
+    gc_text = match.group("gc")
+    pc_text = match.group("pc")
+    goal = (
+        parse(gc_text, source=source, start="goal_constraint")
+        if gc_text.strip() != "void"
+        else GoalConstraint()
+    )
+    path = PathConstraint()
+    if pc_text is not None and pc_text.strip() != "void":
+        path = parse(pc_text, source=source, start="path_constraint")
+    return goal, path
+
+
+def _default_backend(segment: Segment) -> str:
+    return "rrt" if segment_is_all_goal(segment) else "qp"
+
+
+def _blocking(world: CollisionWorld, q: np.ndarray) -> tuple[str, ...]:
+    """Scene bodies (obstacles, objects) closer than BLOCKING_DISTANCE to the arm or to what
+    it holds, nearest first."""
+    distances = world.distances(q)
+    scene_names = {body.name for body in world.scene.bodies}
+    near = sorted(
+        (float(d), pair.other_body)
+        for d, pair in zip(distances.distance, distances.pairs, strict=True)
+        if pair.kind in ("obstacle", "object", "held") and d < BLOCKING_DISTANCE
+    )
+    names: list[str] = []
+    for _, name in near:
+        if name not in names and name in scene_names:
+            names.append(name)
+    return tuple(names)
+
+
+def plan_action(
+    arm: Arm,
+    world: CollisionWorld,
+    q_start: np.ndarray,
+    action: str | Action | Segment | None = None,
+    *,
+    goal: GoalConstraint | str | None = None,
+    path: PathConstraint | str | None = None,
+    backend: str | Sequence[str] = "auto",
+    time_budget: float = 30.0,
+    seed: int = 0,
+    safety_distance: float = 0.01,
+    solver_options: dict[str, dict[str, Any]] | None = None,
+    decomposition: Decomposition | None = None,
+) -> ActionResult:
+    """Plan one action from `q_start` in `world`.
+
+    Give the action as `goal`/`path` constraints (objects or A²ML text), as one text
+    `"GC(A) = {…}; PC(A) = {…}"`, or as explicit segments (an Action or Segment, or their
+    text, every parameter known but T). Returns an ActionResult; planning failures are
+    results, bad input raises InputError / LanguageRuleError.
+    """
+    started = time.perf_counter()
+    deadline = started + time_budget
+    q_start = np.asarray(q_start, dtype=float)
+    if decomposition is None:
+        decomposition = _decomposition(
+            arm, world, q_start, action, goal, path, seed, safety_distance
+        )
+    timings = {"decomposition_s": time.perf_counter() - started}
+    if not decomposition.feasible or decomposition.action is None:
+        return ActionResult(
+            "geometric_failure",
+            decomposition,
+            (),
+            JointTrajectory.stationary(q_start),
+            None,
+            message=decomposition.reasons.get("cause", "the action cannot be decomposed"),
+            cause=decomposition.reasons.get("kind", "unreachable"),
+            timings=timings,
+        )
+    segments = decomposition.action.segments
+    backends = _backends(backend, len(segments))
+    options = solver_options or {}
+    solvers: dict[str, Any] = {}
+
+    def solver(name: str) -> Any:
+        if name not in solvers:
+            solvers[name] = get_solver(name, **options.get(name, {}))
+        return solvers[name]
+
+    records: list[SegmentRecord] = []
+    pieces: list[JointTrajectory] = []
+    q = q_start
+    clock = 0.0
+    for index, (segment, choice) in enumerate(zip(segments, backends, strict=True)):
+        timed = segment.with_duration(segment_duration(segment, initial_state(arm, q)))
+        order = [choice] if choice != "auto" else [_default_backend(timed)]
+        if choice == "auto":
+            order.append("qp" if order[0] == "rrt" else "rrt")
+        attempts: list[tuple[str, str]] = []
+        result: SegmentResult | None = None
+        used = order[0]
+        for name in order:
+            remaining = deadline - time.perf_counter()
+            if remaining <= 0.05:
+                break
+            result = solver(name).solve(
+                arm, world, timed, q, time_budget=remaining, seed=seed + index
+            )
+            used = name
+            attempts.append((name, result.status.value))
+            if result.reached:
+                break
+        if result is None:
+            return _timeout(decomposition, records, pieces, q_start, timings, started)
+        duration = result.trajectory.duration
+        records.append(
+            SegmentRecord(
+                index, timed, to_text(timed), used, result, tuple(attempts), clock, clock + duration
+            )
+        )
+        pieces.append(result.trajectory)
+        clock += duration
+        if not result.reached:
+            trajectory = _join(pieces)
+            cause = {
+                SegmentStatus.STALLED: "blocked",
+                SegmentStatus.NO_VALID_GOAL: "unreachable",
+                SegmentStatus.NOT_FOUND: "not_found",
+                SegmentStatus.TIMEOUT: "timeout",
+                SegmentStatus.UNSAFE: "unsafe",
+            }[result.status]
+            blocking = _blocking(world, result.q_final) if cause in ("blocked", "not_found") else ()
+            if cause == "not_found" and not blocking:
+                blocking = _blocking_along(world, q, result)
+            timings["total_s"] = time.perf_counter() - started
+            status = "timeout" if cause == "timeout" else "geometric_failure"
+            return ActionResult(
+                status,
+                decomposition,
+                tuple(records),
+                trajectory,
+                None,
+                message=f"segment {index + 1} ({used}): {result.message}",
+                cause=cause,
+                blocking=blocking,
+                timings=timings,
+            )
+        q = result.q_final
+    trajectory, records = _blend_all(arm, world, decomposition.action, pieces, records)
+    report = validate_trajectory(arm, world, trajectory)
+    timings["total_s"] = time.perf_counter() - started
+    if not report.ok:
+        return ActionResult(
+            "geometric_failure",
+            decomposition,
+            tuple(records),
+            trajectory,
+            report,
+            message=f"the joined trajectory fails validation: {report.first_violation}",
+            cause="unsafe",
+            timings=timings,
+        )
+    return ActionResult(
+        "solved",
+        decomposition,
+        tuple(records),
+        trajectory,
+        report,
+        message="; ".join(decomposition.notes),
+        timings=timings,
+    )
+
+
+def _decomposition(
+    arm: Arm,
+    world: CollisionWorld,
+    q_start: np.ndarray,
+    action: str | Action | Segment | None,
+    goal: GoalConstraint | str | None,
+    path: PathConstraint | str | None,
+    seed: int,
+    safety_distance: float,
+) -> Decomposition:
+    from a2ml_tamp.decompose.action_types import ActionType
+
+    if action is not None and (goal is not None or path is not None):
+        raise A2mlError("give either an action (text or segments) or goal/path constraints")
+    if isinstance(action, str):
+        stripped = action.lstrip()
+        if stripped.startswith(("GC", "PC")):
+            goal, path = parse_constraints(action)
+            action = None
+        else:
+            action = parse(action, source="<action>")
+    if isinstance(action, Segment):
+        action = Action((action,))
+    if isinstance(action, Action):
+        return Decomposition(
+            ActionType.I, GoalConstraint(), PathConstraint(), action, notes=("explicit segments",)
+        )
+    if action is not None:
+        raise A2mlError(f"an action is a text, an Action or a Segment, got {type(action).__name__}")
+    goal = (
+        parse(goal, start="goal_constraint")
+        if isinstance(goal, str)
+        else (goal or GoalConstraint())
+    )
+    path = (
+        parse(path, start="path_constraint")
+        if isinstance(path, str)
+        else (path or PathConstraint())
+    )
+
+    def clearance(q: np.ndarray) -> float:
+        return world.clearance(q)
+
+    return decompose(
+        arm, goal, path, q_start, clearance=clearance, safety_distance=safety_distance, seed=seed
+    )
+
+
+def _backends(backend: str | Sequence[str], count: int) -> list[str]:
+    names = [backend] * count if isinstance(backend, str) else list(backend)
+    if len(names) != count:
+        raise A2mlError(f"{count} segments need {count} backends, got {len(names)}")
+    for name in names:
+        if name not in BACKENDS:
+            from a2ml_tamp.errors import UnknownNameError
+
+            raise UnknownNameError("backend", name, BACKENDS)
+    return names
+
+
+def _join(pieces: list[JointTrajectory]) -> JointTrajectory:
+    trajectory = pieces[0]
+    for piece in pieces[1:]:
+        trajectory = trajectory.then(piece)
+    return trajectory
+
+
+def _blend_all(
+    arm: Arm,
+    world: CollisionWorld,
+    action: Action,
+    pieces: list[JointTrajectory],
+    records: list[SegmentRecord],
+) -> tuple[JointTrajectory, list[SegmentRecord]]:
+    """Eq. A.1 between consecutive segments, each transition validated (else sequential)."""
+    trajectory = pieces[0]
+    out = [records[0]]
+    for i in range(1, len(pieces)):
+        end = trajectory.t_end
+        requested = action.overlaps[i - 1]
+        overlap = (
+            requested
+            if requested is not None
+            else 0.2 * min(pieces[i - 1].duration, pieces[i].duration)
+        )
+        overlap = min(overlap, pieces[i - 1].duration, pieces[i].duration)
+        joined = None
+        if overlap > 1e-6:
+            shifted = pieces[i].shifted(end - overlap - pieces[i].t_start)
+            candidate = blend(trajectory, shifted, end - overlap, end)
+            window = candidate.window(
+                max(0.0, end - overlap - 0.05), min(candidate.t_end, end + 0.05)
+            )
+            if validate_trajectory(arm, world, window).ok:
+                joined, start = candidate, end - overlap
+        if joined is None:
+            joined, start = trajectory.then(pieces[i]), end
+        trajectory = joined
+        record = records[i]
+        out.append(
+            SegmentRecord(
+                record.index,
+                record.segment,
+                record.text,
+                record.backend,
+                record.result,
+                record.attempts,
+                start,
+                start + pieces[i].duration,
+            )
+        )
+    return trajectory, out
+
+
+def _blocking_along(world: CollisionWorld, q: np.ndarray, result: SegmentResult) -> tuple[str, ...]:
+    """Scene bodies in the way of a failed search: those colliding along the straight joint
+    motion to the goal configuration the RRT aimed for (if it had one)."""
+    goals = result.stats.get("goal_q")
+    if not goals:
+        return ()
+    names: list[str] = []
+    target = np.asarray(goals[0])
+    for fraction in np.linspace(0.0, 1.0, 41):
+        for name in _blocking(world, q + fraction * (target - q)):
+            if name not in names:
+                names.append(name)
+    return tuple(names)
+
+
+def _timeout(
+    decomposition: Decomposition,
+    records: list[SegmentRecord],
+    pieces: list[JointTrajectory],
+    q_start: np.ndarray,
+    timings: dict[str, float],
+    started: float,
+) -> ActionResult:
+    timings["total_s"] = time.perf_counter() - started
+    trajectory = _join(pieces) if pieces else JointTrajectory.stationary(q_start)
+    return ActionResult(
+        "timeout",
+        decomposition,
+        tuple(records),
+        trajectory,
+        None,
+        message="the time budget ran out",
+        cause="timeout",
+        timings=timings,
+    )
