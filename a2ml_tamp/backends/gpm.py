@@ -17,6 +17,8 @@ point of the comparison. Its trajectory is integrated like the QP's (trapezoid r
 validator's first violation in the message and `stats["limit_excess"]` giving, per joint,
 how far [rad] it went beyond its limits (what figs. 10–12 show). Otherwise the result is
 REACHED when P_w and O_w end within tolerance (θ_sw is reported, not judged), STALLED if not.
+Near a singularity J⁺ explodes; once a joint would exceed 100× its velocity limit the
+integration stops there (`stats["diverged"]`), and what was integrated is reported.
 """
 
 from __future__ import annotations
@@ -49,6 +51,9 @@ _SETTLE_FRACTION = 0.1
 _CLOCK_EVERY = 8
 _STOPPED_SPEED = 1e-3  # [rad/s]
 _STOPPED_STEPS = 10
+_DIVERGED = 100.0
+"""Integration stops once a joint would move faster than this many times its velocity limit
+(J⁺ near a singularity): the motion so far is reported, UNSAFE."""
 
 
 @dataclass(frozen=True)
@@ -160,7 +165,8 @@ class GpmSolver:
         position_tol = self.position_tolerance * _SETTLE_FRACTION
         angle_tol = self.angle_tolerance * _SETTLE_FRACTION
         zero_velocity = [0.0] * 7
-        timed_out, still, steps = False, 0, 0
+        timed_out, diverged, still, steps = False, False, 0, 0
+        divergence = _DIVERGED * np.asarray(arm.velocity_limit)
         q = recorder.q
         for step in range(track + settle):
             if step % _CLOCK_EVERY == 0 and perf_counter() > deadline:
@@ -182,6 +188,9 @@ class GpmSolver:
             inverse = np.linalg.pinv(jacobian)
             gradient = -2.0 * (q - median)  # ∇H(Q), eq. 16
             velocity = inverse @ wrist_rate + k_null * ((identity - inverse @ jacobian) @ gradient)
+            if not np.all(np.abs(velocity) <= divergence):  # also catches NaN
+                diverged = True
+                break
             q = recorder.advance(velocity)
             steps += 1
             if step >= track:
@@ -195,6 +204,7 @@ class GpmSolver:
             del final[_SWIVEL]
         stats: dict[str, Any] = {
             "k": k_null,
+            "diverged": diverged,
             "steps": steps,
             "samples": recorder.count,
             "solve_s": perf_counter() - clock,
@@ -208,7 +218,11 @@ class GpmSolver:
             position_tolerance=self.position_tolerance,
             angle_tolerance=self.angle_tolerance,
             stats=stats,
-            stalled_because="the wrist did not reach its goal",
+            stalled_because=(
+                "the pseudoinverse diverged near a singularity"
+                if diverged
+                else "the wrist did not reach its goal"
+            ),
             timed_out=timed_out,
             ignore=(_SWIVEL,),
         )
