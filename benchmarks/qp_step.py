@@ -143,17 +143,26 @@ def isolated(arm, worlds_: dict, solver: str) -> dict[str, float]:  # type: igno
     kinematics = SpaceKinematics(arm, Space.CPSA)
     weights = [10.0] * 7
     world, influence = worlds_["pairs"]
+    # the QPs of a drifting Jacobian, so that every solve sees new data (as in the loop)
     rng = np.random.default_rng(0)
-    jacobian = rng.normal(size=(7, 7))
-    hessian = jacobian.T @ jacobian + 1e-6 * np.eye(7)
-    linear = rng.normal(size=7)
+    base, drift = rng.normal(size=(7, 7)), rng.normal(size=(7, 7))
+    problems = []
+    for k in range(64):
+        jacobian = base + 0.01 * math.sin(0.1 * k) * drift
+        problems.append((jacobian.T @ jacobian + 1e-6 * np.eye(7), 0.1 * rng.normal(size=7)))
     backend = qp_backend(solver, 7, 0)
     backend.box[0], backend.box[1] = -4.0, 4.0
+    cycle = iter(problems * 10_000)
+
+    def solve() -> None:
+        hessian, linear = next(cycle)
+        backend.solve(hessian, linear)
+
     return {
         "Arm.differential": best(lambda: arm.differential(q, "cpsa")),
         "SpaceKinematics.update": best(lambda: kinematics.update(q, weights)),
         "distance_rows (10 pairs)": best(lambda: world.distance_rows(q, influence)),
-        f"{solver} solve (7 vars, box)": best(lambda: backend.solve(hessian, linear)),
+        f"{solver} solve (7 vars, new data)": best(solve),
     }
 
 
@@ -200,7 +209,7 @@ def main() -> None:
         )
         print("  parts in isolation (hot loop of one call, a lower bound):")
         for name, value in isolated(arm, scenes, solver).items():
-            print(f"    {name:<28} {value:6.1f}")
+            print(f"    {name:<36} {value:6.1f}")
     print("\nall targets met" if all(verdicts) else "\nsome targets missed (see above)")
 
 

@@ -239,14 +239,16 @@ class _Run:
         step_total, step_max, rows_total, rows_max = 0.0, 0.0, 0, 0
         still, timed_out, settled, steps = 0, False, 0, 0
         errors: list[list[float]] = []
+        states, velocities, weights = self.states, self.velocities, self.weights
+        watch_pairs, deadline = self.watch_pairs, self.deadline
         q = recorder.q
         for k in range(track + settle):
             started = perf_counter()
-            if k % _CLOCK_EVERY == 0 and started > self.deadline:
+            if k % _CLOCK_EVERY == 0 and started > deadline:
                 timed_out = True
                 break
             if k < track:
-                reference, v_ref, w = self.states[k], self.velocities[k + 1], self.weights[k + 1]
+                reference, v_ref, w = states[k], velocities[k + 1], weights[k + 1]
             else:
                 reference, v_ref, w = self.end_state, zero_velocity, end_weights
             kinematics.update(q, w)  # system[0:7] = W J
@@ -265,7 +267,7 @@ class _Run:
             np.maximum(gap_lower, negative_speed, out=lower)
             np.minimum(gap_upper, speed, out=upper)
             rows = bound = None
-            if self.watch_pairs:
+            if watch_pairs:
                 distance, rate, _ = world.distance_rows(q, influence)
                 count = distance.shape[0]
                 if count:

@@ -91,9 +91,9 @@ class QpBackend:
     def solve(
         self, P: np.ndarray, c: np.ndarray, C: np.ndarray | None = None, l: np.ndarray | None = None
     ) -> np.ndarray | None:
-        """The minimiser x (n,) of ½ xᵀPx + cᵀx within `box` and C x ≥ l, or None when the
-        solver reports failure. P (n×n) and c (n,) C-contiguous; C (k×n), l (k,) may be None
-        or have k = 0 rows (k ≤ max_rows)."""
+        """The minimiser x (n,) of ½ xᵀPx + cᵀx within `box` and C x ≥ l (an array the next
+        solve may overwrite), or None when the solver reports failure. P (n×n) and c (n,)
+        C-contiguous; C (k×n), l (k,) may be None or have k = 0 rows (k ≤ max_rows)."""
         raise NotImplementedError
 
 
@@ -209,8 +209,9 @@ class _Proxqp(QpBackend):
         else:
             qp.init(P, c, None, None, *rows, self._lower, self._upper)
             self._ready = True
+            self._info, self._x = qp.results.info, qp.results.x  # live views of the results
         qp.solve()
-        if qp.results.info.status != self._solved:
+        if self._info.status != self._solved:
             # a warm start from a very different problem can end in a false verdict of
             # infeasibility: load the problem again and solve it from scratch
             settings = qp.settings
@@ -218,10 +219,10 @@ class _Proxqp(QpBackend):
             qp.update(P, c, None, None, *rows, self._lower, self._upper)
             qp.solve()
             settings.initial_guess = self._proxqp.InitialGuess.WARM_START_WITH_PREVIOUS_RESULT
-            if qp.results.info.status != self._solved:
+            if self._info.status != self._solved:
                 self.failures += 1
                 return None
-        return qp.results.x
+        return self._x
 
 
 class _Osqp(QpBackend):
