@@ -173,6 +173,10 @@ class Scene:
     robot: str | None = None
     initial_q: tuple[float, ...] | None = None
     source: str = field(default="<data>", compare=False)
+    held: tuple[str, ...] = ()
+    frame: str = "base"
+    initial_q_by_robot: tuple[tuple[str, tuple[float, ...]], ...] = ()
+    scale_by_robot: tuple[tuple[str, float], ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "obstacles", tuple(self.obstacles))
@@ -198,6 +202,25 @@ class Scene:
             if q.shape != (7,) or not np.all(np.isfinite(q)):
                 raise InputError(f"initial_q must be 7 finite joint values [rad], got {q!r}")
             object.__setattr__(self, "initial_q", tuple(float(v) for v in q))
+        object.__setattr__(self, "held", tuple(self.held))
+        objects = {o.name for o in self.objects}
+        for name in self.held:
+            if name not in objects:
+                raise UnknownNameError("held object", name, sorted(objects))
+        if self.frame not in FRAMES:
+            raise InputError(f"scene frame must be one of {', '.join(FRAMES)}, got {self.frame!r}")
+        object.__setattr__(
+            self,
+            "initial_q_by_robot",
+            tuple((str(r), tuple(float(v) for v in q)) for r, q in self.initial_q_by_robot),
+        )
+        scales = tuple((str(r), float(k)) for r, k in self.scale_by_robot)
+        for robot_name, factor in scales:
+            if not (math.isfinite(factor) and factor > 0.0):
+                raise InputError(f"the scale for {robot_name} must be positive, got {factor!r}")
+        if scales and self.frame != "shoulder":
+            raise InputError("a per-robot scale needs frame: shoulder (it scales about S)")
+        object.__setattr__(self, "scale_by_robot", scales)
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -231,6 +254,67 @@ class Scene:
                 return item
         raise UnknownNameError("named pose", name, [p.name for p in self.named_poses])
 
+    def start_configuration(self, robot: str) -> tuple[float, ...] | None:
+        """The start configuration given for `robot` (a per-robot one first), or None."""
+        for name, q in self.initial_q_by_robot:
+            if name == robot:
+                return q
+        return self.initial_q
+
+    def scale_for(self, robot: str | None) -> float:
+        for name, factor in self.scale_by_robot:
+            if name == robot:
+                return factor
+        return 1.0
+
+    def in_base_frame(self, shoulder_centre: np.ndarray, robot: str | None = None) -> Scene:
+        """The scene with positions in the arm's base frame. A scene written with
+        `frame: shoulder` has its positions relative to the arm's shoulder centre S (axes
+        of the base frame), so one file places a table in front of any arm's shoulder;
+        its `scale` for `robot` (default 1) scales the whole layout about S — positions,
+        shapes and named poses — to fit a bigger or smaller arm. (A held object's pose is
+        its placement in the hand frame: scaled, not moved.)"""
+        if self.frame == "base":
+            return self
+        offset = np.asarray(shoulder_centre, dtype=float)
+        k = self.scale_for(robot)
+
+        def moved(pose: Pose) -> Pose:
+            return Pose(tuple((k * np.asarray(pose.position) + offset).tolist()), pose.quat_xyzw)
+
+        def scaled(pose: Pose) -> Pose:
+            return Pose(tuple((k * np.asarray(pose.position)).tolist()), pose.quat_xyzw)
+
+        def shape(item: Any) -> Any:
+            return item if k == 1.0 else replace(item, shape=item.shape.scaled(k))
+
+        return replace(
+            self,
+            obstacles=tuple(replace(shape(o), pose=moved(o.pose)) for o in self.obstacles),
+            objects=tuple(
+                replace(shape(o), pose=scaled(o.pose) if o.name in self.held else moved(o.pose))
+                for o in self.objects
+            ),
+            named_poses=tuple(
+                replace(p, position=tuple((k * np.asarray(p.position) + offset).tolist()))
+                for p in self.named_poses
+            ),
+            frame="base",
+            scale_by_robot=(),
+        )
+
+    def without_object(self, name: str) -> Scene:
+        """A new Scene without object `name` (e.g. dropped into a bin)."""
+        self.object(name)
+        return replace(
+            self,
+            objects=tuple(o for o in self.objects if o.name != name),
+            held=tuple(h for h in self.held if h != name),
+        )
+
+    def with_held(self, held: tuple[str, ...]) -> Scene:
+        return replace(self, held=tuple(held))
+
     def with_object_pose(self, name: str, pose: Pose) -> Scene:
         """A new Scene in which object `name` is at `pose` (obstacles cannot move)."""
         if not isinstance(pose, Pose):
@@ -248,14 +332,25 @@ class Scene:
             data["robot"] = self.robot
         if self.initial_q is not None:
             data["initial_q"] = list(self.initial_q)
+        if self.initial_q_by_robot:
+            data["initial_q"] = {r: list(q) for r, q in self.initial_q_by_robot}
+        if self.frame != "base":
+            data["frame"] = self.frame
+        if self.scale_by_robot:
+            data["scale"] = dict(self.scale_by_robot)
         data["obstacles"] = [o.to_data() for o in self.obstacles]
         data["objects"] = [o.to_data() for o in self.objects]
+        if self.held:
+            data["held"] = list(self.held)
         data["named_poses"] = {p.name: p.to_data() for p in self.named_poses}
         return data
 
 
 # ---------------------------------------------------------------------- reading
-_SCENE_FIELDS = frozenset({"robot", "initial_q", "obstacles", "objects", "named_poses"})
+_SCENE_FIELDS = frozenset(
+    {"robot", "initial_q", "obstacles", "objects", "named_poses", "held", "frame", "scale"}
+)
+FRAMES = ("base", "shoulder")
 _BODY_FIELDS = frozenset({"name", "shape", "pose"})
 _POSE_FIELDS = frozenset({"xyz", "rpy", "quat_xyzw"})
 _NAMED_POSE_FIELDS = frozenset({"position", "f", "p", "rpy", "quat_xyzw"})
@@ -281,7 +376,26 @@ def scene_from_document(document: ConfigDocument) -> Scene:
     fields = FieldReader(document)
     fields.reject_unknown(_SCENE_FIELDS)
     robot = fields.string("robot") if fields.has("robot") else None
-    initial_q = tuple(fields.vector("initial_q", 7).tolist()) if fields.has("initial_q") else None
+    initial_q = None
+    by_robot: list[tuple[str, tuple[float, ...]]] = []
+    if isinstance(fields.get("initial_q"), dict):
+        per_robot = fields.child("initial_q")
+        for name in list(per_robot.keys()):
+            by_robot.append((name, tuple(per_robot.vector(name, 7).tolist())))
+    elif fields.has("initial_q"):
+        initial_q = tuple(fields.vector("initial_q", 7).tolist())
+    frame = fields.string("frame", "base")
+    if frame not in FRAMES:
+        raise fields.error("frame", f"must be one of {', '.join(FRAMES)}, got {frame!r}")
+    scales: list[tuple[str, float]] = []
+    if fields.has("scale"):
+        if frame != "shoulder":
+            raise fields.error(
+                "scale", "a per-robot scale needs frame: shoulder (it scales about S)"
+            )
+        per_robot = fields.child("scale")
+        for name in list(per_robot.keys()):
+            scales.append((name, per_robot.number(name, exclusive_minimum=0.0)))
     seen: dict[str, FieldPath] = {}
     obstacles = tuple(
         Obstacle(name, shape, pose)
@@ -292,7 +406,29 @@ def scene_from_document(document: ConfigDocument) -> Scene:
         for name, shape, pose in _read_bodies(document, fields, "objects", seen)
     )
     named_poses = _read_named_poses(document, fields, seen)
-    return Scene(obstacles, objects, named_poses, robot, initial_q, document.source)
+    held: tuple[str, ...] = ()
+    if fields.has("held"):
+        held = tuple(fields.string_list("held"))
+        names = {o.name for o in objects}
+        for index, name in enumerate(held):
+            if name not in names:
+                raise document.error(
+                    ("held", index),
+                    f"{name!r} is not an object of the scene; objects: "
+                    f"{', '.join(sorted(names)) or '(none)'}",
+                )
+    return Scene(
+        obstacles,
+        objects,
+        named_poses,
+        robot,
+        initial_q,
+        document.source,
+        held,
+        frame,
+        tuple(by_robot),
+        tuple(scales),
+    )
 
 
 def _claim_name(

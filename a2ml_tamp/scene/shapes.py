@@ -8,6 +8,7 @@ along the local z (coal's convention); a capsule's `length` is that of its cylin
 from __future__ import annotations
 
 import math
+from abc import ABC, abstractmethod
 from dataclasses import dataclass, fields
 from typing import Any, ClassVar
 
@@ -23,7 +24,7 @@ def _positive(value: Any, what: str) -> float:
     return number
 
 
-class Shape:
+class Shape(ABC):
     """Base of the shapes: `kind` names it in files; `dimensions()` gives its fields."""
 
     kind: ClassVar[str]
@@ -36,9 +37,19 @@ class Shape:
         }
 
     @property
+    @abstractmethod
     def bounding_radius(self) -> float:
         """Radius [m] of the smallest sphere about the shape's origin that contains it."""
-        raise NotImplementedError
+
+    def scaled(self, factor: float) -> Shape:
+        """The same shape with every length multiplied by `factor`."""
+        values = {
+            f.name: tuple(factor * v for v in value)
+            if isinstance(value := getattr(self, f.name), tuple)
+            else factor * value
+            for f in fields(self)  # type: ignore[arg-type]
+        }
+        return type(self)(**values)
 
 
 @dataclass(frozen=True)

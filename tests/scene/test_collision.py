@@ -136,16 +136,20 @@ def test_the_coman_self_pairs_by_name():
         ("RElb", "DWYTorso"),
         ("RWrMot3", "DWYTorso"),
         ("RWrMot3", "RShy"),
-        ("RWrMot3", "RElb"),
     }
-    assert world.excluded_self_pairs == (("RShy", "RElb", "adjacent"),)
+    # forearm and hand meet at the wrist's spherical joint: the descriptor excludes them
+    assert world.excluded_self_pairs == (
+        ("RShy", "RElb", "adjacent"),
+        ("RElb", "RWrMot3", "excluded"),
+    )
 
 
-def test_centauro_excludes_the_pair_that_touches_at_home():
+def test_centauro_excludes_the_wrist_pairs():
     from a2ml_tamp import load_arm
 
     world = CollisionWorld(load_arm("centauro_right_arm"))
-    assert ("arm2_4", "arm2_6", "touching at home") in world.excluded_self_pairs
+    assert ("arm2_4", "arm2_6", "excluded") in world.excluded_self_pairs
+    assert ("arm2_4", "arm2_7", "excluded") in world.excluded_self_pairs
 
 
 def test_pairs_can_be_excluded_by_name(arm):

@@ -247,3 +247,48 @@ def test_bounding_radii_are_those_of_the_shapes():
     assert Sphere(0.2).bounding_radius == 0.2
     assert Cylinder(0.03, 1.2).dimensions() == {"radius": 0.03, "length": 1.2}
     assert math.isclose(Box((1, 2, 3)).dimensions()["size"][2], 3.0)
+
+
+def test_held_objects_shoulder_frame_and_per_robot_start():
+    import numpy as np
+
+    from a2ml_tamp.scene import scene_from_text
+
+    scene = scene_from_text(
+        """
+frame: shoulder
+initial_q: {coman_right_arm: [0, -0.2, 0, -1.4, 0, 0, 0]}
+scale: {centauro_right_arm: 2.0}
+objects:
+  - {name: cup, shape: sphere, radius: 0.03, pose: {xyz: [0.2, 0, -0.1]}}
+  - {name: box, shape: box, size: [0.1, 0.2, 0.3], pose: {xyz: [0.5, 0, 0]}}
+held: [cup]
+named_poses:
+  over: {position: [0.1, 0.0, 0.0], f: [1, 0, 0], p: [0, 1, 0]}
+""",
+        "s.yaml",
+    )
+    assert scene.held == ("cup",) and scene.frame == "shoulder"
+    assert scene.start_configuration("coman_right_arm")[1] == -0.2
+    assert scene.start_configuration("human_right_arm") is None
+    based = scene.in_base_frame(np.array([1.0, 2.0, 3.0]))
+    assert based.object("box").pose.position == (1.5, 2.0, 3.0)
+    assert based.object("cup").pose.position == (0.2, 0.0, -0.1)  # held: a hand-frame placement
+    assert based.named_pose("over").position == (1.1, 2.0, 3.0)
+    assert based.frame == "base"
+    big = scene.in_base_frame(np.array([1.0, 2.0, 3.0]), "centauro_right_arm")
+    assert big.object("box").pose.position == (2.0, 2.0, 3.0)  # 2 × 0.5 m from S
+    assert big.object("box").shape.size == (0.2, 0.4, 0.6)
+    assert big.named_pose("over").position == (1.2, 2.0, 3.0)
+    assert scene_from_text(__import__("yaml").safe_dump(scene.to_data()), "t") == scene
+
+
+def test_held_object_must_exist():
+    import pytest
+
+    from a2ml_tamp.errors import InputError
+    from a2ml_tamp.scene import scene_from_text
+
+    with pytest.raises(InputError) as info:
+        scene_from_text("objects: []\nheld: [ghost]\n", "s.yaml")
+    assert info.value.location.line == 2 and "ghost" in str(info.value)
