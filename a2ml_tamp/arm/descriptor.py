@@ -10,6 +10,9 @@ Format (YAML or JSON; documented in the README, "Robot descriptors"):
       frame: RSoftHand                # a frame moved by joint 7
       finger_axis: [0, 0, -1]         # f in the hand frame
       palm_axis: [0, 1, 0]            # p in the hand frame (outward palm normal), ⟂ f
+      length: 0.07                    # optional [m]: wrist centre to the palm's centre along f
+                                      #   (default: to the hand frame's origin)
+      depth: 0.03                     # optional [m]: palm centre to the palm's surface along p
     home: [0, 0, 0, -1.5, 0, 0, 0]    # optional start configuration [rad]
     description: free text            # optional
     axis_tolerance: 1.0e-5            # optional [m]: how far shoulder / wrist axes may miss
@@ -59,6 +62,8 @@ class ArmDescriptor:
     hand_frame: str
     finger_axis: np.ndarray
     palm_axis: np.ndarray
+    hand_length: float | None
+    hand_depth: float
     home: np.ndarray | None
     description: str
     axis_tolerance: float
@@ -92,7 +97,9 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
     if len(set(joints)) != 7:
         raise fields.error("joints", "joint names repeat")
     hand = fields.child("hand")
-    hand.reject_unknown(frozenset({"frame", "finger_axis", "palm_axis"}))
+    hand.reject_unknown(frozenset({"frame", "finger_axis", "palm_axis", "length", "depth"}))
+    hand_length = hand.number("length", minimum=0.0) if hand.has("length") else None
+    hand_depth = hand.number("depth", 0.03, minimum=0.0)
     finger = hand.vector("finger_axis", 3)
     palm = hand.vector("palm_axis", 3)
     for key, axis in (("finger_axis", finger), ("palm_axis", palm)):
@@ -132,6 +139,8 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
         hand_frame=hand.string("frame"),
         finger_axis=finger,
         palm_axis=palm,
+        hand_length=hand_length,
+        hand_depth=hand_depth,
         home=home,
         description=str(fields.get("description", "")),
         axis_tolerance=tolerance,

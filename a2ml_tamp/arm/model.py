@@ -184,6 +184,15 @@ class Arm:
         self._wrist_in_4 = np.append(g.wrist_in_link4, 1.0)
         self._elbow_offset = float(g.elbow_angle_offset)
         self._ik = AnalyticIk(g, self.lower, self.upper)
+        pose = self.pose(np.zeros(7))  # the hand frame is rigid on the last link
+        reach = float(np.linalg.norm(pose.hand_position - pose.wrist))
+        self.hand_length: float = (
+            descriptor.hand_length if descriptor.hand_length is not None else reach
+        )
+        """[m] wrist centre to the palm's centre along f."""
+        self.hand_depth: float = descriptor.hand_depth
+        """[m] palm centre to the palm's surface along p."""
+
         home = descriptor.home
         if home is not None:
             self._check_in_limits(home, "home")

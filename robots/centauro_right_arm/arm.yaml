@@ -8,6 +8,8 @@ hand:
   frame: ball2
   finger_axis: [0, 0, -1]
   palm_axis: [0, 1, 0]
+  length: 0.174            # wrist centre to the palm centre along f [m]
+  depth: 0.045             # palm centre to the palm surface along p [m]
 home: [-0.3, -0.25, 0.0, -1.4, 0.0, -0.3, 0.0]
 collision:
   # forearm, wrist and hand meet at the wrist's spherical joint; their capsules overlap there

@@ -9,6 +9,8 @@ hand:
   frame: palm
   finger_axis: [0, 0, -1]
   palm_axis: [0, 1, 0]
+  length: 0.09            # wrist centre to the palm centre along f [m]
+  depth: 0.035             # palm centre to the palm surface along p [m] (the hand capsule)
 home: [-0.3, -0.25, 0.0, -1.4, 0.0, 0.0, 0.0]
 collision:
   # forearm and hand meet at the wrist's spherical joint; their capsules overlap there
