@@ -225,7 +225,11 @@ class RrtSolver:
                 "reason": "the goal is reachable only outside the joint limits",
             }
         goals = [c.q for c in candidates if not world.in_collision(c.q)]
-        info: dict[str, Any] = {"goal_configurations": len(goals), "goal_branches": len(candidates)}
+        info: dict[str, Any] = {
+            "goal_configurations": len(goals),
+            "goal_branches": len(candidates),
+            "goal_q": [g.tolist() for g in goals] or [candidates[0].q.tolist()],
+        }
         if not goals:
             info["reason"] = f"all {len(candidates)} goal configurations collide"
             return None, info
@@ -262,6 +266,7 @@ class RrtSolver:
         goal_x, goal_q = goal
         if world.in_collision(goal_q):
             info["reason"] = "the goal configuration collides"
+            info["goal_q"] = [goal_q.tolist()]
             return None, info
         info["goal_configurations"] = 1
         info["goal_q"] = [goal_q.tolist()]

@@ -20,6 +20,12 @@ a lone O_w goal or path takes the CPSA space unless the other constraint fixes t
 durations T are left unknown here and set by the executor from each segment's actual start
 (eq. 9's distance D and a nominal peak speed), unless the user wrote them.
 
+The "keep the rest constant" parts the rules add (MP⁻^p(void) of I, II, III's MS1, VII's MS2)
+are *soft holds*: sec. 5.2 wants them unchanged, but where that cannot be done while the
+segment's goal is reached, the goal wins (the executor weights them low in the QP and
+accepts their drift). The variables a user's path constraint holds — and G1's variables held
+in III's MS2 and VII's MS3, the higher-priority goal already reached — are not soft.
+
 Every optimiser result is kept, with its residuals, and the decomposition says when the
 lower-priority goal (III, VI, VII: G2; IV, VI: G1 under the hard path) could only be
 approached. An optimiser that finds no feasible configuration (reach, joint limits,
@@ -78,6 +84,12 @@ class Decomposition:
     approached_only: bool = False
     predicted_q: np.ndarray | None = None
     reasons: Mapping[str, str] = field(default_factory=dict)
+    soft_holds: tuple[frozenset[StateVariable], ...] = ()
+    soft_path: bool = False  # V, VII: MS1's path may stop short; later segments reach G1
+
+    def soft_hold(self, index: int) -> frozenset[StateVariable]:
+        """The variables segment `index` holds only as far as its goal allows."""
+        return self.soft_holds[index] if index < len(self.soft_holds) else frozenset()
 
     @property
     def segments(self) -> tuple[Segment, ...]:
@@ -120,6 +132,13 @@ def _rest(space: Space, taken: tuple[StateVariable, ...]) -> list[StateVariable]
 
 def _segment(mp: Primitive, rest: Primitive | None) -> Segment:
     return Segment(mp, rest if rest is not None and rest.basics else None)
+
+
+def _rest_of(segment: Segment) -> frozenset[StateVariable]:
+    """The variables a _hold_rest segment holds (its complement)."""
+    return (
+        frozenset(segment.complement.variables) if segment.complement is not None else frozenset()
+    )
 
 
 def _hold_rest(mp: Primitive, space: Space) -> Segment:
@@ -179,8 +198,10 @@ def decompose(
     if kind is ActionType.I:
         assert path.primitive is not None
         space = primitive_space(path.primitive)
-        action = Action((_hold_rest(path.primitive, space),))
-        return Decomposition(kind, goal, path, action, notes=tuple(notes))
+        ms1 = _hold_rest(path.primitive, space)
+        return Decomposition(
+            kind, goal, path, Action((ms1,)), notes=tuple(notes), soft_holds=(_rest_of(ms1),)
+        )
 
     g1 = goal.primary
     assert g1 is not None
@@ -192,14 +213,17 @@ def decompose(
             )
         space = primitive_space(g1, None) if g1.space else primitive_space(path.primitive)
         taken = g1.variables + path.primitive.variables
-        rest_basics = path.primitive.basics + tuple(
-            BasicPrimitive.held(v) for v in _rest(space, taken)
-        )
+        rest = _rest(space, taken)
+        rest_basics = path.primitive.basics + tuple(BasicPrimitive.held(v) for v in rest)
         action = Action((_segment(g1, Primitive(rest_basics)),))
-        return Decomposition(kind, goal, path, action, notes=tuple(notes))
+        return Decomposition(
+            kind, goal, path, action, notes=tuple(notes), soft_holds=(frozenset(rest),)
+        )
     if kind is ActionType.II:
-        action = Action((_hold_rest(g1, primitive_space(g1)),))
-        return Decomposition(kind, goal, path, action, notes=tuple(notes))
+        ms1 = _hold_rest(g1, primitive_space(g1))
+        return Decomposition(
+            kind, goal, path, Action((ms1,)), notes=tuple(notes), soft_holds=(_rest_of(ms1),)
+        )
 
     g2 = goal.secondary
     g1_space = primitive_space(g1, g2 if g2 is not None else path.primitive)
@@ -235,6 +259,7 @@ def decompose(
                 tuple(notes),
                 approached_only=approached,
                 predicted_q=first.q,
+                soft_holds=(_rest_of(ms1), frozenset()),
             )
         target = {**g1_values, **completion}
     else:
@@ -264,7 +289,8 @@ def decompose(
             "no end of the path lies within the limits and clear of obstacles",
             searches[-1].infeasibility_kind,
         )
-    ms1 = _segment(_sized(path.primitive, second.size), _goal_primitive(dict(second.values)))
+    free = dict(second.values)  # empty when the path covers its whole space
+    ms1 = _segment(_sized(path.primitive, second.size), _goal_primitive(free) if free else None)
     hard = kind in (ActionType.IV, ActionType.VI)
     if second.approached_only(tolerance):
         which = "G1" if kind in (ActionType.IV, ActionType.V) else "G1 ∪ G4"
@@ -312,6 +338,7 @@ def decompose(
             tuple(notes),
             approached_only=approached,
             predicted_q=g4.q,
+            soft_path=True,
         )
     # VII (eq. 12)
     ms2 = _hold_rest(g1, g1_space)
@@ -325,6 +352,8 @@ def decompose(
         tuple(notes),
         approached_only=approached,
         predicted_q=results[0].q,
+        soft_holds=(frozenset(), _rest_of(ms2), frozenset()),
+        soft_path=True,
     )
 
 

@@ -19,7 +19,7 @@ from __future__ import annotations
 import re
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
@@ -44,6 +44,7 @@ from a2ml_tamp.trajectory import JointTrajectory
 
 BACKENDS = ("auto", "qp", "rrt")
 BLOCKING_DISTANCE = 0.02  # [m] scene bodies this close to a stalled arm count as blocking it
+SOFT_HOLD_WEIGHT = 0.05  # QP weight of a soft hold: below a goal's weight even at its dip
 
 
 @dataclass(frozen=True, eq=False)
@@ -121,6 +122,61 @@ def parse_constraints(text: str, source: str = "<action>") -> tuple[GoalConstrai
     return goal, path
 
 
+def _accept_soft_holds(
+    result: SegmentResult, segment: Segment, soft: frozenset[Any]
+) -> SegmentResult:
+    """A stalled QP segment whose goals and user paths are all met is accomplished: only
+    its soft holds (the decomposition's "keep the rest") gave way (see Decomposition)."""
+    if result.status is not SegmentStatus.STALLED or not soft or result.backend != "qp":
+        return result
+    tolerances = result.stats.get("tolerances", {"position": 1e-3, "angle": 1e-2})
+    for basic in segment.basics:
+        if basic.variable in soft:
+            continue
+        limit = tolerances["position"] if basic.variable.symbol == "Pw" else tolerances["angle"]
+        if result.residuals.get(basic.variable.symbol, 0.0) > limit:
+            return result
+    drift = ", ".join(
+        f"{v.symbol} {result.residuals.get(v.symbol, 0.0):.3g}"
+        for v in sorted(soft, key=lambda v: v.symbol)
+    )
+    return replace(
+        result,
+        status=SegmentStatus.REACHED,
+        message=f"reached; the soft holds gave way ({drift})",
+    )
+
+
+def _relax_soft_holds(
+    arm: Arm,
+    world: CollisionWorld,
+    segment: Segment,
+    soft: frozenset[Any],
+    q: np.ndarray,
+    safety_distance: float,
+) -> Segment | None:
+    """The segment for a sampling planner with its soft holds given way: they become goals
+    at the completion of the segment's goals nearest (in joint space) the start — what the
+    QP's low weights do. None when there is no such completion (or nothing to relax)."""
+    from a2ml_tamp.decompose.decomposition import _goal_primitive
+    from a2ml_tamp.decompose.optimizers import ConfigurationSearch, goal_values, nearest_completion
+    from a2ml_tamp.language import Kind, Primitive
+
+    goals = [b for b in segment.basics if b.kind is Kind.GOAL]
+    held = [b for b in segment.basics if b.variable in soft]
+    others = [b for b in segment.basics if b not in goals and b not in held]
+    if not goals or not held or others:
+        return None
+    search = ConfigurationSearch(arm, world.clearance, safety_distance, q)
+    completion = nearest_completion(
+        arm, goal_values(Primitive(tuple(goals))), segment.space, q, search
+    )
+    if not completion.feasible:
+        return None
+    rest = _goal_primitive(dict(completion.values)).with_duration(segment.duration)
+    return Segment(Primitive(tuple(goals)), rest)
+
+
 def _default_backend(segment: Segment) -> str:
     return "rrt" if segment_is_all_goal(segment) else "qp"
 
@@ -156,13 +212,15 @@ def plan_action(
     safety_distance: float = 0.01,
     solver_options: dict[str, dict[str, Any]] | None = None,
     decomposition: Decomposition | None = None,
+    segment_budget: float = 8.0,
 ) -> ActionResult:
     """Plan one action from `q_start` in `world`.
 
     Give the action as `goal`/`path` constraints (objects or A²ML text), as one text
     `"GC(A) = {…}; PC(A) = {…}"`, or as explicit segments (an Action or Segment, or their
     text, every parameter known but T). Returns an ActionResult; planning failures are
-    results, bad input raises InputError / LanguageRuleError.
+    results, bad input raises InputError / LanguageRuleError. Each solver attempt on a
+    segment gets at most `segment_budget` seconds of the overall `time_budget`.
     """
     started = time.perf_counter()
     deadline = started + time_budget
@@ -188,10 +246,18 @@ def plan_action(
     options = solver_options or {}
     solvers: dict[str, Any] = {}
 
-    def solver(name: str) -> Any:
-        if name not in solvers:
-            solvers[name] = get_solver(name, **options.get(name, {}))
-        return solvers[name]
+    def solver(name: str, soft: frozenset[Any]) -> Any:
+        key = (name, soft)
+        if key not in solvers:
+            settings = dict(options.get(name, {}))
+            if name == "qp" and soft:
+                weights = dict(settings.get("weights", {}))
+                variables = dict(weights.get("variables", {}))
+                variables.update({v.symbol: SOFT_HOLD_WEIGHT for v in soft})
+                weights["variables"] = variables
+                settings["weights"] = weights
+            solvers[key] = get_solver(name, **settings)
+        return solvers[key]
 
     records: list[SegmentRecord] = []
     pieces: list[JointTrajectory] = []
@@ -205,14 +271,28 @@ def plan_action(
         attempts: list[tuple[str, str]] = []
         result: SegmentResult | None = None
         used = order[0]
+        soft = decomposition.soft_hold(index)
+        soft_path = decomposition.soft_path and index == 0
         for name in order:
-            remaining = deadline - time.perf_counter()
+            remaining = min(deadline - time.perf_counter(), segment_budget)
             if remaining <= 0.05:
                 break
-            result = solver(name).solve(
-                arm, world, timed, q, time_budget=remaining, seed=seed + index
+            target = timed
+            if name == "rrt" and soft:
+                target = _relax_soft_holds(arm, world, timed, soft, q, safety_distance) or timed
+            result = solver(name, soft).solve(
+                arm, world, target, q, time_budget=remaining, seed=seed + index
             )
             used = name
+            result = _accept_soft_holds(result, timed, soft)
+            if soft_path and name == "qp" and result.status is SegmentStatus.STALLED:
+                # a soft path (types V, VII) is followed as far as it goes (sec. 5.2); the
+                # next segment takes the arm to G1 from where it stopped
+                result = replace(
+                    result,
+                    status=SegmentStatus.REACHED,
+                    message=f"soft path followed as far as it goes ({result.message})",
+                )
             attempts.append((name, result.status.value))
             if result.reached:
                 break
@@ -236,7 +316,7 @@ def plan_action(
                 SegmentStatus.UNSAFE: "unsafe",
             }[result.status]
             blocking = _blocking(world, result.q_final) if cause in ("blocked", "not_found") else ()
-            if cause == "not_found" and not blocking:
+            if cause in ("not_found", "unreachable") and not blocking:
                 blocking = _blocking_along(world, q, result)
             timings["total_s"] = time.perf_counter() - started
             status = "timeout" if cause == "timeout" else "geometric_failure"
