@@ -12,7 +12,7 @@ import json
 import math
 import sys
 from collections.abc import Callable, Sequence
-from typing import TextIO
+from typing import Any, TextIO
 
 from a2ml_tamp.errors import A2mlError
 
@@ -111,6 +111,69 @@ def _command_parse(args: argparse.Namespace, out: TextIO) -> int:
     return run_parse_command(args.text, out, sys.stderr)
 
 
+def _print_summary(result: Any, out: TextIO) -> None:
+    out.write(f"status: {result.status}")
+    if result.message:
+        out.write(f" — {result.message}")
+    out.write("\n")
+    for replan in result.replans:
+        facts = ", ".join(replan.facts_added) or "none"
+        out.write(
+            f"replan {replan.iteration}: {replan.failed_action} failed ({replan.reason[:120]}); "
+            f"added {facts}; replanned from the {replan.replanned_from}\n"
+        )
+    for step in result.steps:
+        kind = step.result.decomposition.type.value if step.result is not None else "symbolic"
+        backends = ",".join(r.backend for r in step.result.segments) if step.result else ""
+        out.write(
+            f"  {step.index + 1:>2}. {step.action!s:<34} type {kind:<4} "
+            f"{step.t_start:7.2f}–{step.t_end:7.2f} s  {backends}\n"
+        )
+    v = result.verification
+    clearance = v.get("min_clearance")
+    clearance_text = f"{clearance * 1000:.1f} mm" if isinstance(clearance, float) else "n/a"
+    out.write(
+        f"verification: {'ok' if v.get('ok') else 'NOT ok'}; max limit violation "
+        f"{v.get('max_limit_violation', 0.0):.2e} rad; min clearance {clearance_text}\n"
+    )
+    t = result.timings
+    out.write(
+        f"timings: symbolic {t.get('symbolic_s', 0):.2f} s, geometric "
+        f"{t.get('geometric_s', 0):.2f} s, total {t.get('total_s', 0):.2f} s; "
+        f"trajectory {result.trajectory.duration:.2f} s\n"
+    )
+
+
+def _command_solve(args: argparse.Namespace, out: TextIO) -> int:
+    from a2ml_tamp.facade import solve
+    from a2ml_tamp.outputs.result import dumps, result_to_json
+
+    result = solve(
+        args.domain,
+        args.problem,
+        scene=args.scene,
+        robot=args.robot,
+        planner=args.planner,
+        backend=args.backend,
+        timeout=args.timeout,
+        seed=args.seed,
+    )
+    if not args.quiet:
+        _print_summary(result, out)
+    if args.out:
+        from pathlib import Path
+
+        Path(args.out).write_text(dumps(result_to_json(result)), encoding="utf-8")
+        if not args.quiet:
+            out.write(f"wrote {args.out}\n")
+    return {
+        "solved": EXIT_OK,
+        "unsolvable": EXIT_NO_PLAN,
+        "geometric_failure": EXIT_NO_PLAN,
+        "timeout": EXIT_TIMEOUT,
+    }[result.status]
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="a2ml-tamp",
@@ -128,6 +191,19 @@ def build_parser() -> argparse.ArgumentParser:
     inspect.add_argument("--deg", action="store_true", help="--q is in degrees")
     inspect.add_argument("--json", action="store_true", help="machine-readable output")
     inspect.set_defaults(handler=_command_inspect)
+
+    solve = sub.add_parser("solve", help="plan a PDDL task into a validated joint trajectory")
+    solve.add_argument("domain", help="a shipped domain's name or a domain.pddl file")
+    solve.add_argument("problem", help="a shipped problem (domain/name) or a problem.pddl file")
+    solve.add_argument("--scene", help="scene file (default: <problem>.scene.yaml beside it)")
+    solve.add_argument("--robot", help="a shipped robot's name or a descriptor path")
+    solve.add_argument("--planner", default="pyperplan", help="pyperplan | fast-downward")
+    solve.add_argument("--backend", default="auto", help="auto | qp | rrt")
+    solve.add_argument("--timeout", type=float, default=120.0, help="time budget [s]")
+    solve.add_argument("--seed", type=int, default=0)
+    solve.add_argument("--out", help="write the plan result JSON here")
+    solve.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    solve.set_defaults(handler=_command_solve)
 
     parse = sub.add_parser("parse", help="check an A²ML text or file; print its normal form")
     parse.add_argument("text", metavar="TEXT|FILE")

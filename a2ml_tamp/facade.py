@@ -1,0 +1,184 @@
+"""The Python facade of the product's main jobs (DESIGN.md): one task, one action.
+
+    from a2ml_tamp import solve, plan_action
+    result = solve("push_box", "push_box/paper_task", robot="coman_right_arm")
+    result.status, result.steps, result.trajectory
+    to_json(result)                       # the plan result JSON of DESIGN.md
+
+`solve` takes a domain and a problem as a shipped name, a file path or PDDL text; the
+scene as a path, data, a Scene, or nothing (then `<problem>.scene.yaml` beside the problem
+file); the robot as a shipped name, a descriptor path, an Arm, or nothing (the scene's
+robot, else COMAN).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from a2ml_tamp.arm import Arm, load_arm
+from a2ml_tamp.errors import InputError, Location, UnknownNameError
+from a2ml_tamp.scene import CollisionWorld, Scene, load_scene, scene_from_data
+
+DEFAULT_ROBOT = "coman_right_arm"
+
+
+def _domain(domain: str | Path) -> tuple[Any, Path | None]:
+    from a2ml_tamp.pddl import load_domain, shipped_domain_file, shipped_domains
+
+    text = str(domain)
+    if isinstance(domain, str) and "(" not in text and text in shipped_domains():
+        path = shipped_domain_file(text)
+        return load_domain(path), path
+    if "(" in text and not isinstance(domain, Path):
+        return load_domain(text, source="<domain>"), None
+    path = Path(text)
+    if not path.is_file():
+        if "/" not in text and not path.suffix:  # meant as a shipped domain's name
+            raise UnknownNameError("domain", text, shipped_domains())
+        raise InputError("file not found", Location(text))
+    return load_domain(path), path
+
+
+def _problem(domain_obj: Any, problem: str | Path, domain_name: str) -> tuple[Any, Path | None]:
+    from a2ml_tamp.pddl import load_problem, shipped_problem_file, shipped_problems
+
+    text = str(problem)
+    if isinstance(problem, str) and "(" not in text and not Path(text).is_file():
+        owner, _, name = text.rpartition("/")
+        owner = owner or domain_name
+        if owner in _shipped_domain_names() and name in shipped_problems(owner):
+            path = shipped_problem_file(owner, name)
+            return load_problem(domain_obj, path), path
+        raise UnknownNameError(
+            "problem",
+            text,
+            [f"{owner}/{p}" for p in shipped_problems(owner)]
+            if owner in _shipped_domain_names()
+            else [],
+        )
+    if "(" in text and not isinstance(problem, Path):
+        return load_problem(domain_obj, text, source="<problem>"), None
+    return load_problem(domain_obj, Path(text)), Path(text)
+
+
+def _shipped_domain_names() -> list[str]:
+    from a2ml_tamp.pddl import shipped_domains
+
+    return list(shipped_domains())
+
+
+def resolve_robot(robot: str | Path | Arm | None, scene: Scene | None = None) -> Arm:
+    if isinstance(robot, Arm):
+        return robot
+    if robot is None:
+        robot = scene.robot if scene is not None and scene.robot else DEFAULT_ROBOT
+    return load_arm(robot)
+
+
+def resolve_scene(
+    scene: str | Path | Scene | Mapping[str, Any] | None, problem_path: Path | None
+) -> Scene:
+    if isinstance(scene, Scene):
+        return scene
+    if isinstance(scene, Mapping):
+        return scene_from_data(dict(scene), "<scene>")
+    if scene is not None:
+        return load_scene(scene)
+    if problem_path is None:
+        return Scene()
+    beside = problem_path.with_suffix(".scene.yaml")
+    if beside.is_file():
+        return load_scene(beside)
+    fallback = problem_path.parent / "scene.yaml"
+    return load_scene(fallback) if fallback.is_file() else Scene()
+
+
+def solve(
+    domain: str | Path,
+    problem: str | Path,
+    *,
+    scene: str | Path | Scene | Mapping[str, Any] | None = None,
+    robot: str | Path | Arm | None = None,
+    planner: str = "pyperplan",
+    backend: str = "auto",
+    timeout: float = 60.0,
+    seed: int = 0,
+    max_replans: int = 5,
+    q_start: Any = None,
+    progress: Any = None,
+) -> Any:
+    """Plan a task end to end (see the module docstring); returns a TaskResult."""
+    from a2ml_tamp.execution.action_planner import BACKENDS
+    from a2ml_tamp.pddl import PLANNERS, default_worker
+    from a2ml_tamp.tamp import solve_task
+
+    if planner not in PLANNERS:
+        raise UnknownNameError("planner", planner, PLANNERS)
+    if backend not in BACKENDS:
+        raise UnknownNameError("backend", backend, BACKENDS)
+    if not (isinstance(timeout, int | float) and 0 < timeout < float("inf")):
+        raise InputError(f"the time budget must be a positive number of seconds, got {timeout!r}")
+    default_worker().start()  # the planner's imports overlap with the rest of the loading
+    domain_obj, _ = _domain(domain)
+    problem_obj, problem_path = _problem(domain_obj, problem, domain_obj.name)
+    scene_obj = resolve_scene(scene, problem_path)
+    arm = resolve_robot(robot, scene_obj)
+    based = scene_obj.in_base_frame(arm.shoulder_centre, arm.name)
+    if q_start is None:
+        q_start = based.start_configuration(arm.name) or arm.home
+    q = np.asarray(q_start, dtype=float)
+    violations = arm.limit_violations(q)
+    if violations:
+        name, value, lo, hi = violations[0]
+        raise InputError(
+            f"the start configuration puts {name} at {value:.4f}, outside [{lo:.4f}, {hi:.4f}]",
+            Location(scene_obj.source, field="initial_q"),
+        )
+    world = CollisionWorld(arm, based)
+    if world.in_collision(q):
+        distances = world.distances(q)
+        worst = int(np.argmin(distances.distance))
+        raise InputError(
+            f"the arm collides at its start configuration ({distances.pairs[worst]}, "
+            f"{distances.distance[worst] * 1000:.1f} mm)",
+            Location(scene_obj.source, field="initial_q"),
+        )
+    return solve_task(
+        arm,
+        domain_obj,
+        problem_obj,
+        based,
+        q,
+        planner=planner,
+        backend=backend,
+        time_budget=float(timeout),
+        seed=int(seed),
+        max_replans=int(max_replans),
+        progress=progress,
+    )
+
+
+def plan_action(
+    arm: str | Arm,
+    scene: Scene | CollisionWorld | Mapping[str, Any] | str | Path | None,
+    q_start: Any,
+    action: Any,
+    **options: Any,
+) -> Any:
+    """Plan one A²ML action (`"GC(A) = {…}; PC(A) = {…}"`, segments, or goal=/path=)
+    from q_start; returns an ActionResult (see `a2ml_tamp.execution.plan_action`)."""
+    from a2ml_tamp.execution import plan_action as _plan_action
+
+    arm_obj = arm if isinstance(arm, Arm) else load_arm(arm)
+    if isinstance(scene, CollisionWorld):
+        world = scene
+    else:
+        scene_obj = resolve_scene(scene, None) if scene is not None else Scene()
+        world = CollisionWorld(
+            arm_obj, scene_obj.in_base_frame(arm_obj.shoulder_centre, arm_obj.name)
+        )
+    return _plan_action(arm_obj, world, np.asarray(q_start, dtype=float), action, **options)

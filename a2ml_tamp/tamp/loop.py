@@ -1,0 +1,317 @@
+"""Task-and-motion planning with geometric feedback (sec. 5.1; Cambon et al. 2009).
+
+1. The symbolic planner plans the PDDL problem (unified-planning; `a2ml_tamp.pddl`).
+2. Each plan step with GC/PC annotations is grounded in the current world state and refined
+   into a validated joint trajectory (`a2ml_tamp.execution.plan_action`); the world state
+   follows (objects carried, grasped, released, removed). A step without annotations is
+   symbolic only.
+3. When a step cannot be refined, the failure becomes symbolic: the facts the domain
+   declares for its cause (`@on-failure`, e.g. the object that blocked the motion), and —
+   when no declared fact explains it — a fact that forbids that grounded action from that
+   state. The planner is called again:
+   - from the initial state, when every learned fact is about objects the executed prefix
+     did not move (the fact held from the start; the planner can plan around it);
+   - else from the failure state, keeping the executed prefix.
+   Bounded by `max_replans` and the time budget; every iteration is reported.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from a2ml_tamp.arm import Arm
+from a2ml_tamp.errors import A2mlError
+from a2ml_tamp.execution import ActionResult, plan_action
+from a2ml_tamp.language import to_text
+from a2ml_tamp.pddl import (
+    ActionAnnotation,
+    AnnotatedDomain,
+    Atom,
+    GroundAction,
+    SymbolicProblem,
+    plan,
+)
+from a2ml_tamp.scene import Pose, Scene
+from a2ml_tamp.tamp.grounding import ground_constraints
+from a2ml_tamp.tamp.world import WorldState
+from a2ml_tamp.trajectory import JointTrajectory
+
+SAFETY_DISTANCE = 0.005  # [m] clearance the optimisers keep (hands approach boxes to 1 cm)
+
+
+@dataclass(frozen=True, eq=False)
+class StepRecord:
+    """One executed plan step: its action, how it was refined (None: symbolic only), its
+    time span in the task, what moved with the hand, and where the objects ended."""
+
+    index: int
+    action: GroundAction
+    annotation: ActionAnnotation | None
+    result: ActionResult | None
+    t_start: float
+    t_end: float
+    carried: Mapping[str, Pose]
+    objects_after: Mapping[str, Pose]
+    held_after: tuple[str, ...]
+    gc_text: str = "void"
+    pc_text: str = "void"
+
+
+@dataclass(frozen=True)
+class Replan:
+    """One iteration of the feedback loop."""
+
+    iteration: int
+    failed_action: str
+    reason: str
+    facts_added: tuple[str, ...]
+    replanned_from: str  # "initial state" | "failure state"
+
+
+@dataclass(frozen=True, eq=False)
+class TaskResult:
+    """The outcome of a task. status: "solved", "unsolvable", "geometric_failure", "timeout"."""
+
+    status: str
+    arm: Arm
+    scene: Scene
+    q_start: np.ndarray
+    steps: tuple[StepRecord, ...]
+    trajectory: JointTrajectory
+    replans: tuple[Replan, ...]
+    verification: dict[str, object]
+    timings: dict[str, float]
+    message: str = ""
+    planner: str = "pyperplan"
+    backend: str = "auto"
+    domain: str = ""
+    problem: str = ""
+    symbolic_only: bool = False
+    plans: tuple[tuple[str, ...], ...] = field(default=())
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+
+def _cause_key(result: ActionResult) -> str:
+    """The @on-failure cause a geometric failure stands for: `collision` when scene bodies
+    blocked the motion, `limits` when only the joint limits stood in the way, else
+    `unreachable` (no IK, search exhausted, stalled without a blocker)."""
+    if result.blocking or result.cause == "collision":
+        return "collision"
+    if result.cause == "limits":
+        return "limits"
+    return "unreachable"
+
+
+def _verification(steps: list[StepRecord]) -> dict[str, object]:
+    reports = [s.result.validation for s in steps if s.result is not None and s.result.validation]
+    if not reports:
+        return {"max_limit_violation": 0.0, "min_clearance": None, "ok": True}
+    clearances = [r.min_clearance for r in reports if np.isfinite(r.min_clearance)]
+    return {
+        "max_limit_violation": max(r.max_limit_violation for r in reports),
+        "max_velocity_ratio": max(r.max_velocity_ratio for r in reports),
+        "min_clearance": min(clearances) if clearances else None,
+        "ok": all(r.ok for r in reports),
+        "checks": sum(r.checks for r in reports),
+    }
+
+
+def solve_task(
+    arm: Arm,
+    domain: AnnotatedDomain,
+    problem: SymbolicProblem,
+    scene: Scene,
+    q_start: np.ndarray,
+    *,
+    planner: str = "pyperplan",
+    backend: str = "auto",
+    time_budget: float = 60.0,
+    seed: int = 0,
+    max_replans: int = 5,
+    progress: object | None = None,
+) -> TaskResult:
+    """Plan the task; see the module docstring. `scene` is in the arm's base frame."""
+    started = time.perf_counter()
+    deadline = started + time_budget
+    timings = {"symbolic_s": 0.0, "geometric_s": 0.0}
+    q_start = np.asarray(q_start, dtype=float)
+    initial_world = WorldState.initial(arm, scene, q_start)
+    symbolic_only = domain.is_symbolic
+    base_problem = problem
+    current = problem
+    learned: list[Atom] = []
+    replans: list[Replan] = []
+    plans: list[tuple[str, ...]] = []
+    kept: list[StepRecord] = []  # the executed prefix kept across a failure-state replan
+    world = initial_world
+    trajectory = JointTrajectory.stationary(q_start)
+    clock = 0.0
+
+    def finish(status: str, steps: list[StepRecord], message: str) -> TaskResult:
+        timings["total_s"] = time.perf_counter() - started
+        return TaskResult(
+            status,
+            arm,
+            scene,
+            q_start,
+            tuple(steps),
+            trajectory,
+            tuple(replans),
+            _verification(steps),
+            dict(timings),
+            message,
+            planner,
+            backend,
+            domain.name,
+            problem.name,
+            symbolic_only,
+            tuple(plans),
+        )
+
+    iteration = 0
+    while True:
+        remaining = deadline - time.perf_counter()
+        if remaining <= 0.1:
+            return finish("timeout", kept, "the time budget ran out before a plan was found")
+        symbolic = plan(current, planner=planner, time_budget=remaining)
+        timings["symbolic_s"] += symbolic.planning_time_s + symbolic.startup_time_s
+        if not symbolic.solved:
+            status = {"timeout": "timeout", "unsolvable": "unsolvable"}.get(
+                symbolic.status.value, "unsolvable"
+            )
+            if status == "unsolvable" and replans:
+                status = "geometric_failure"
+            return finish(status, kept, f"{planner}: {symbolic.message or symbolic.status.value}")
+        plans.append(tuple(str(a) for a in symbolic.plan))
+        steps = list(kept)
+        moved: set[str] = set()
+        for step in kept:
+            moved.update(step.carried)
+        executed: list[GroundAction] = []
+        failure: tuple[GroundAction, ActionAnnotation, ActionResult] | None = None
+        for action in symbolic.plan:
+            annotation = domain.annotation(action.name)
+            if annotation is None:  # purely symbolic
+                steps.append(
+                    StepRecord(
+                        len(steps),
+                        action,
+                        None,
+                        None,
+                        clock,
+                        clock,
+                        {},
+                        world.object_poses(),
+                        tuple(world.held),
+                    )
+                )
+                executed.append(action)
+                continue
+            geometric_started = time.perf_counter()
+            remaining = deadline - time.perf_counter()
+            if remaining <= 0.1:
+                timings["geometric_s"] += time.perf_counter() - geometric_started
+                return finish("timeout", steps, f"the time budget ran out before {action}")
+            goal, path = ground_constraints(
+                annotation.gc, annotation.pc, arm, world.scene, annotation.bind(action.args)
+            )
+            carrying = annotation.objects("carries", action.args)
+            carried = world.carried_placements(arm, carrying)
+            collision_world = world.collision_world(arm, carrying)
+            result = plan_action(
+                arm,
+                collision_world,
+                world.q,
+                goal=goal,
+                path=path,
+                backend=annotation.backend or backend,
+                time_budget=remaining,
+                seed=seed + len(steps),
+                safety_distance=SAFETY_DISTANCE,
+            )
+            timings["geometric_s"] += time.perf_counter() - geometric_started
+            if progress is not None:
+                progress(action, result)  # type: ignore[operator]
+            if not result.ok:
+                failure = (action, annotation, result)
+                break
+            world = world.after(
+                arm,
+                result.q_final,
+                carried=carried,
+                grasps=annotation.objects("grasps", action.args),
+                releases=annotation.objects("releases", action.args),
+                removes=annotation.objects("removes", action.args),
+            )
+            moved.update(carried)
+            moved.update(annotation.objects("removes", action.args))
+            trajectory = trajectory.then(result.trajectory)
+            steps.append(
+                StepRecord(
+                    len(steps),
+                    action,
+                    annotation,
+                    result,
+                    clock,
+                    clock + result.trajectory.duration,
+                    carried,
+                    world.object_poses(),
+                    tuple(world.held),
+                    _text(goal),
+                    _text(path),
+                )
+            )
+            clock += result.trajectory.duration
+            executed.append(action)
+        if failure is None:
+            return finish("solved", steps, "")
+        action, annotation, result = failure
+        iteration += 1
+        cause = _cause_key(result)
+        blocker = next((b for b in result.blocking if b in current.objects), None)
+        facts = [
+            f for f in annotation.failure_facts(cause, action.args, blocker) if current.accepts(f)
+        ]
+        reason = f"{result.cause}: {result.message}"
+        if iteration > max_replans:
+            replans.append(Replan(iteration, str(action), reason, (), "none: replan limit reached"))
+            return finish(
+                "geometric_failure",
+                steps,
+                f"{action} failed and the replan limit ({max_replans}) is reached",
+            )
+        fact_objects = {arg for fact in facts for arg in fact.args}
+        if facts and not (fact_objects & moved):
+            learned.extend(f for f in facts if f not in learned)
+            current = base_problem.with_facts(learned)
+            kept = []
+            world = initial_world
+            trajectory = JointTrajectory.stationary(q_start)
+            clock = 0.0
+            replans.append(
+                Replan(
+                    iteration, str(action), reason, tuple(str(f) for f in facts), "initial state"
+                )
+            )
+            continue
+        state = current.state_after(executed)
+        refuted = current.forbid(action.name, action.args, state)
+        forbid_fact = refuted.modifications[-1].facts[0]
+        current = refuted.with_facts(facts) if facts else refuted
+        added = (*(str(f) for f in facts), str(forbid_fact))
+        replans.append(Replan(iteration, str(action), reason, added, "failure state"))
+        kept = steps
+
+
+def _text(constraint: object) -> str:
+    try:
+        return to_text(constraint)  # type: ignore[arg-type]
+    except A2mlError:
+        return str(constraint)
