@@ -145,33 +145,81 @@ def _print_summary(result: Any, out: TextIO) -> None:
 
 
 def _command_solve(args: argparse.Namespace, out: TextIO) -> int:
-    from a2ml_tamp.facade import solve
-    from a2ml_tamp.outputs.result import dumps, result_to_json
+    from pathlib import Path
 
-    result = solve(
-        args.domain,
-        args.problem,
-        scene=args.scene,
-        robot=args.robot,
-        planner=args.planner,
-        backend=args.backend,
-        timeout=args.timeout,
-        seed=args.seed,
-    )
+    from a2ml_tamp.facade import solve
+    from a2ml_tamp.outputs.exports import write_export
+    from a2ml_tamp.outputs.progress import progress_reporter
+    from a2ml_tamp.outputs.result import result_to_json
+
+    quiet = args.quiet or not sys.stdout.isatty()
+    with progress_reporter(enabled=not quiet) as progress:
+        result = solve(
+            args.domain,
+            args.problem,
+            scene=args.scene,
+            robot=args.robot,
+            planner=args.planner,
+            backend=args.backend,
+            timeout=args.timeout,
+            seed=args.seed,
+            progress=progress,
+        )
     if not args.quiet:
         _print_summary(result, out)
+    data = result_to_json(result)
     if args.out:
-        from pathlib import Path
-
-        Path(args.out).write_text(dumps(result_to_json(result)), encoding="utf-8")
+        write_export(data, Path(args.out), args.format)
         if not args.quiet:
-            out.write(f"wrote {args.out}\n")
+            out.write(f"wrote {args.out} ({args.format})\n")
+    if args.plot:
+        from a2ml_tamp.outputs.plots import write_plots
+
+        written = write_plots(data, Path(args.plot))
+        if not args.quiet:
+            out.write(f"wrote {len(written)} plots to {args.plot}\n")
     return {
         "solved": EXIT_OK,
         "unsolvable": EXIT_NO_PLAN,
         "geometric_failure": EXIT_NO_PLAN,
         "timeout": EXIT_TIMEOUT,
     }[result.status]
+
+
+def _load_result(path: str) -> dict[str, Any]:
+    from pathlib import Path
+
+    from a2ml_tamp.outputs.result import load_result
+
+    return load_result(Path(path))
+
+
+def _command_plot(args: argparse.Namespace, out: TextIO) -> int:
+    from pathlib import Path
+
+    from a2ml_tamp.outputs.plots import write_plots
+
+    written = write_plots(_load_result(args.result), Path(args.directory))
+    for path in written:
+        out.write(f"{path}\n")
+    return EXIT_OK
+
+
+def _command_view(args: argparse.Namespace, out: TextIO) -> int:
+    from pathlib import Path
+
+    from a2ml_tamp.outputs.viewer import write_viewer
+
+    target = Path(args.out) if args.out else Path(args.result).with_suffix(".html")
+    write_viewer(_load_result(args.result), target)
+    out.write(f"{target}\n")
+    return EXIT_OK
+
+
+def _command_serve(args: argparse.Namespace, out: TextIO) -> int:
+    from a2ml_tamp.api.server import run
+
+    return run(host=args.host, port=args.port, workers=args.workers)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -201,9 +249,33 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--backend", default="auto", help="auto | qp | rrt")
     solve.add_argument("--timeout", type=float, default=120.0, help="time budget [s]")
     solve.add_argument("--seed", type=int, default=0)
-    solve.add_argument("--out", help="write the plan result JSON here")
+    solve.add_argument("--out", help="write the plan result here")
+    solve.add_argument(
+        "--format",
+        default="json",
+        choices=("json", "csv", "ros"),
+        help="--out as the plan result JSON, CSV (t, q1..q7, qd1..qd7) or a ROS-style "
+        "joint trajectory JSON",
+    )
+    solve.add_argument("--plot", metavar="DIR", help="write PNG plots of the result here")
     solve.add_argument("--quiet", action="store_true", help="print nothing but errors")
     solve.set_defaults(handler=_command_solve)
+
+    plot = sub.add_parser("plot", help="write PNG plots of a plan result JSON")
+    plot.add_argument("result", metavar="PLAN.json")
+    plot.add_argument("directory", metavar="DIR")
+    plot.set_defaults(handler=_command_plot)
+
+    view = sub.add_parser("view", help="write a self-contained HTML viewer of a plan result")
+    view.add_argument("result", metavar="PLAN.json")
+    view.add_argument("--out", metavar="FILE.html", help="default: PLAN.html beside the result")
+    view.set_defaults(handler=_command_view)
+
+    serve = sub.add_parser("serve", help="run the HTTP service (POST /plan)")
+    serve.add_argument("--host", default="127.0.0.1")
+    serve.add_argument("--port", type=int, default=8000)
+    serve.add_argument("--workers", type=int, default=2, help="planning worker processes")
+    serve.set_defaults(handler=_command_serve)
 
     parse = sub.add_parser("parse", help="check an A²ML text or file; print its normal form")
     parse.add_argument("text", metavar="TEXT|FILE")

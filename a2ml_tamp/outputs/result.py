@@ -168,5 +168,34 @@ def _default(value: object) -> object:
     raise TypeError(f"not JSON serialisable: {type(value).__name__}")
 
 
+def load_result(path: Path) -> dict[str, Any]:
+    """A plan result JSON file, checked against the schema; errors are located InputErrors."""
+    from a2ml_tamp.errors import InputError, Location
+
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError("file not found", Location(str(path))) from None
+    except json.JSONDecodeError as exc:
+        where = Location(str(path), exc.lineno, exc.colno)
+        raise InputError(f"not JSON: {exc.msg}", where) from None
+    validate(data, str(path))
+    return data
+
+
+def validate(data: Any, source: str = "<result>") -> None:
+    """Raise InputError naming the field if `data` is not a valid plan result."""
+    import jsonschema
+
+    from a2ml_tamp.errors import InputError, Location
+
+    validator = jsonschema.Draft202012Validator(schema())
+    errors = sorted(validator.iter_errors(data), key=lambda e: list(e.path))
+    if errors:
+        error = errors[0]
+        where = ".".join(str(p) for p in error.absolute_path) or None
+        raise InputError(f"not a plan result: {error.message}", Location(source, field=where))
+
+
 def schema() -> dict[str, Any]:
     return json.loads(SCHEMA_PATH.read_text(encoding="utf-8"))
