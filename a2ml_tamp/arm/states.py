@@ -90,6 +90,14 @@ class CpsaState:
         object.__setattr__(self, "theta_sw", float(self.theta_sw))
 
     @classmethod
+    def trusted(cls, P_w: np.ndarray, O_w: np.ndarray, theta_sw: float) -> CpsaState:
+        """A state from values already known to be valid (computed, not read): no checks.
+        For the optimisers' and planners' inner loops; everything else uses the constructor."""
+        state = object.__new__(cls)
+        state.__dict__.update(P_w=P_w, O_w=O_w, theta_sw=float(theta_sw))
+        return state
+
+    @classmethod
     def from_axes(cls, P_w: np.ndarray, f: np.ndarray, p: np.ndarray, theta_sw: float) -> CpsaState:
         """From the finger and palm directions (each a unit vector, f ⟂ p)."""
         f = np.asarray(f, dtype=float)
@@ -141,6 +149,15 @@ class HatState:
         for name, value in (("r", r), ("l", l_axis), ("f", f), ("p", p)):
             object.__setattr__(self, name, _readonly(value))
         object.__setattr__(self, "alpha", float(self.alpha))
+
+    @classmethod
+    def trusted_frames(cls, O_s: np.ndarray, theta_e: float, O_w: np.ndarray) -> HatState:
+        """As `from_frames`, for values already known to be valid: no checks (inner loops)."""
+        state = object.__new__(cls)
+        state.__dict__.update(
+            r=O_s[:, 0], l=O_s[:, 1], alpha=float(theta_e), f=O_w[:, 0], p=O_w[:, 1]
+        )
+        return state
 
     @classmethod
     def from_frames(cls, O_s: np.ndarray, theta_e: float, O_w: np.ndarray) -> HatState:

@@ -44,7 +44,9 @@ from a2ml_tamp.language import (
     StateVariable,
     complete_variables,
 )
-from a2ml_tamp.language.profiles import BasicReference
+from a2ml_tamp.language.features import Axis, Linear
+from a2ml_tamp.language.features import Rotation as RotationFeature
+from a2ml_tamp.language.values import direction
 
 POSITION_SCALE = 0.1  # [m] that count like 1 rad in the error
 LIMIT_MARGIN = 0.005  # [rad] a computed goal keeps this far inside every joint limit
@@ -105,14 +107,15 @@ def residuals(target: Values, achieved: Values) -> dict[str, float]:
 
 
 def state_of(space: Space, values: Values) -> CpsaState | HatState:
-    """The CPSA or HAT state of a complete set of one space's values."""
+    """The CPSA or HAT state of a complete set of one space's values (computed values:
+    orthonormal rotations by construction, so no re-validation in the search loop)."""
     if space is Space.CPSA:
-        return CpsaState(
+        return CpsaState.trusted(
             np.asarray(values[StateVariable.P_W]),
             np.asarray(values[StateVariable.O_W]),
             float(values[StateVariable.THETA_SW]),  # type: ignore[arg-type]
         )
-    return HatState.from_frames(
+    return HatState.trusted_frames(
         np.asarray(values[StateVariable.O_S]),
         float(values[StateVariable.THETA_E]),  # type: ignore[arg-type]
         np.asarray(values[StateVariable.O_W]),
@@ -284,7 +287,7 @@ def _search(
             objective,
             starts[index],
             method="Nelder-Mead",
-            options={"maxfev": max_evaluations, "xatol": 1e-5, "fatol": 1e-9},
+            options={"maxfev": max_evaluations, "xatol": 1e-4, "fatol": 1e-8},
         )
         if result.fun < best_f:
             best_x, best_f = np.asarray(result.x), float(result.fun)
@@ -339,21 +342,47 @@ def opt1(
     )
 
 
+class PathEnd:
+    """The values of a path primitive's variables after moving along their features by S
+    from `initial` (what eq. 9's reference reaches at T), for many S: the axes and
+    directions are resolved once (r, l of the initial O_s)."""
+
+    def __init__(self, path: Primitive, initial: Values) -> None:
+        self.parts: list[tuple[StateVariable, object, np.ndarray | None, bool]] = []
+        shoulder = np.asarray(initial[StateVariable.O_S])
+        for basic in path.basics:
+            variable, feature = basic.variable, basic.feature
+            start = initial[variable]
+            if _is_void(basic):
+                self.parts.append((variable, start, None, False))
+                continue
+            if isinstance(feature, Linear):
+                unit = direction(feature.direction)  # type: ignore[arg-type]
+            elif isinstance(feature, RotationFeature):
+                axis = feature.axis
+                unit = direction(axis.vector(shoulder) if isinstance(axis, Axis) else axis)  # type: ignore[arg-type]
+            else:
+                unit = None  # monotonic: an angle
+            self.parts.append((variable, start, unit, True))
+
+    def values(self, size: float) -> Values:
+        out: Values = {}
+        for variable, start, unit, moves in self.parts:
+            if not moves:
+                out[variable] = start
+            elif variable is StateVariable.P_W:
+                out[variable] = np.asarray(start) + size * unit  # type: ignore[operator]
+            elif variable in (StateVariable.O_W, StateVariable.O_S):
+                out[variable] = Rotation.from_rotvec(size * unit).as_matrix() @ np.asarray(start)
+            else:
+                out[variable] = float(start) + size  # type: ignore[arg-type]
+        return out
+
+
 def path_end_values(path: Primitive, size: float, initial: Values) -> Values:
     """The values of the path's variables after moving along their features by `size` (the
-    same S for every non-void part; a void part stays), from `initial` (eq. 9's reference at T)."""
-    out: Values = {}
-    for basic in path.basics:
-        sized = BasicPrimitive.path_constrained(
-            basic.variable, basic.feature, 0.0 if _is_void(basic) else size, 1.0
-        )
-        reference = BasicReference(sized, initial[basic.variable], initial.get(StateVariable.O_S))
-        out[basic.variable] = (
-            np.asarray(reference.value(1.0))
-            if basic.variable in (StateVariable.P_W, StateVariable.O_W, StateVariable.O_S)
-            else float(reference.value(1.0))
-        )  # type: ignore[arg-type]
-    return out
+    same S for every non-void part; a void part stays), from `initial`."""
+    return PathEnd(path, initial).values(size)
 
 
 def _is_void(basic: BasicPrimitive) -> bool:
@@ -412,9 +441,11 @@ def opt2(
     parametrisation = _Parametrisation(free, initial)
     low, high = size_bounds(arm, path, initial)
 
+    ends = PathEnd(path, initial)
+
     def unpack(x: np.ndarray) -> tuple[float, Values]:
         size = float(np.clip(x[0], low, high)) if high > low else 0.0
-        values = {**path_end_values(path, size, initial), **parametrisation.unpack(x[1:])}
+        values = {**ends.values(size), **parametrisation.unpack(x[1:])}
         return size, values
 
     def evaluate(x: np.ndarray) -> tuple[float, np.ndarray | None, float, Values]:
@@ -441,7 +472,7 @@ def opt2(
     free_starts = _starts(parametrisation, [initial, hints_values], rng, max(4, starts // 4))
     sizes = np.linspace(low, high, 9) if high > low else np.array([0.0])
     candidates = [np.concatenate([[s], f]) for s in sizes for f in free_starts]
-    x, _ = _search(lambda x: evaluate(x)[0], candidates, 3, 600)
+    x, _ = _search(lambda x: evaluate(x)[0], candidates, 2, 400)
     error, q, size, values = evaluate(x)
     feasible = q is not None
     achieved = state_values(arm, q) if q is not None else {}
