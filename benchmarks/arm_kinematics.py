@@ -35,6 +35,17 @@ def _states_and_jacobians(arm):
     return run
 
 
+def _evaluators(arm):
+    cpsa, hat = arm.evaluator("cpsa"), arm.evaluator("hat")
+
+    def run(q):
+        cpsa.update(q)
+        hat.update(q)
+        return cpsa.state, cpsa.jacobian, hat.state, hat.jacobian
+
+    return run
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--calls", type=int, default=2000)
@@ -53,6 +64,9 @@ def main() -> None:
             ("FK + both states", arm.states, [(q,) for q in qs]),
             ("both Jacobians (+ pose)", arm.differential, [(q,) for q in qs]),
             ("states + Jacobians, one pass", _states_and_jacobians(arm), [(q,) for q in qs]),
+            ("evaluators: both spaces", _evaluators(arm), [(q,) for q in qs]),
+            ("evaluator: CPSA state + J_cs", arm.evaluator("cpsa").update, [(q,) for q in qs]),
+            ("evaluator: HAT state + J_tr", arm.evaluator("hat").update, [(q,) for q in qs]),
             ("IK from CPSA", arm.ik_cpsa, cpsa),
             ("IK from HAT", arm.ik_hat, hat),
             ("IK from CPSA, all branches", arm.ik_cpsa_all, cpsa),

@@ -33,9 +33,8 @@ import pinocchio as pin
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.backends.qp import QpSolver
-from a2ml_tamp.backends.qp_kinematics import SpaceKinematics
 from a2ml_tamp.backends.qp_solvers import qp_backend
-from a2ml_tamp.language import Space, parse, progress
+from a2ml_tamp.language import parse, progress
 from a2ml_tamp.scene import CollisionWorld, scene_from_data
 
 SEGMENT = "Pw^p(linear, d=[0, 0, 1], S=0.1, T=2) +Pa Pw^-p(void, T=2)"
@@ -140,7 +139,7 @@ def isolated(arm, worlds_: dict, solver: str) -> dict[str, float]:  # type: igno
         return 1e6 * min(results)
 
     q = np.array(arm.home)
-    kinematics = SpaceKinematics(arm, Space.CPSA)
+    kinematics = arm.evaluator("cpsa")
     weights = [10.0] * 7
     world, influence = worlds_["pairs"]
     # the QPs of a drifting Jacobian, so that every solve sees new data (as in the loop)
@@ -160,7 +159,7 @@ def isolated(arm, worlds_: dict, solver: str) -> dict[str, float]:  # type: igno
 
     return {
         "Arm.differential": best(lambda: arm.differential(q, "cpsa")),
-        "SpaceKinematics.update": best(lambda: kinematics.update(q, weights)),
+        "Arm.evaluator(cpsa).update": best(lambda: kinematics.update(q, weights)),
         "distance_rows (10 pairs)": best(lambda: world.distance_rows(q, influence)),
         f"{solver} solve (7 vars, new data)": best(solve),
     }

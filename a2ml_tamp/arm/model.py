@@ -16,6 +16,7 @@ import pinocchio as pin
 
 from a2ml_tamp.arm.chain import ArmGeometry, analyse_chain
 from a2ml_tamp.arm.descriptor import ArmDescriptor
+from a2ml_tamp.arm.evaluator import SpaceEvaluator
 from a2ml_tamp.arm.ik import AnalyticIk, IkCandidate, hand_rotation_of
 from a2ml_tamp.arm.mapping import cpsa_to_hat, hat_to_cpsa, triangle_of_cpsa
 from a2ml_tamp.arm.states import CpsaState, HatState
@@ -316,6 +317,11 @@ class Arm:
         J_cs[3:6] = J_tr[4:7]
         J_cs[6] = swivel_jacobian_row(pose.wrist - pose.shoulder, pose.l, J_cs[0:3], J_tr[0:3])
         return ArmDifferential(pose, J_cs, J_tr)
+
+    def evaluator(self, space: str, jacobian: np.ndarray | None = None) -> SpaceEvaluator:
+        """A fast evaluator of one space ("cpsa" or "hat") for control loops: flat state,
+        state error and Jacobian into a preallocated buffer (`a2ml_tamp.arm.evaluator`)."""
+        return SpaceEvaluator(self, space, jacobian)
 
     def jacobian_cpsa(self, q: np.ndarray | list[float]) -> np.ndarray:
         """J_cs (7×7, eq. 8): [P_w'; O_w'; θ_sw'] = J_cs Q'."""

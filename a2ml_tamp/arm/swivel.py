@@ -59,17 +59,7 @@ def swivel_reference(P_w: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarra
 
 def swivel_angle(P_w: np.ndarray, l: np.ndarray) -> float:
     """θ_sw [rad] in (−π, π] of the arm-plane normal l (eq. 10, full circle)."""
-    x, y, z = P_w.tolist()
-    lx, ly, lz = l.tolist()
-    rho = math.hypot(x, y)
-    if rho > VERTICAL_TOLERANCE:
-        nx, ny = -y / rho, x / rho
-    else:
-        nx, ny = 0.0, 1.0
-    d = math.sqrt(x * x + y * y + z * z)
-    # m = n × x̂ with n = (nx, ny, 0)
-    mx, my, mz = ny * z / d, -nx * z / d, (nx * y - ny * x) / d
-    return math.atan2(lx * mx + ly * my + lz * mz, lx * nx + ly * ny)
+    return swivel_terms(*P_w.tolist(), *l.tolist())[0]
 
 
 def arm_plane_normal(P_w: np.ndarray, theta_sw: float) -> np.ndarray:
@@ -78,17 +68,12 @@ def arm_plane_normal(P_w: np.ndarray, theta_sw: float) -> np.ndarray:
     return math.cos(theta_sw) * n + math.sin(theta_sw) * m
 
 
-def swivel_jacobian_row(
-    P_w: np.ndarray, l: np.ndarray, J_w: np.ndarray, J_s: np.ndarray
-) -> np.ndarray:
-    """J_sw (7,): θ_sw' = J_sw Q' (smooth full-circle form of eq. B.4).
-
-    J_w (3×7) maps Q' to the wrist-centre velocity, J_s (3×k, k ≤ 7) to the angular
-    velocity of the upper arm (the shoulder columns; missing or zero columns for the
-    elbow and wrist joints). Scalar arithmetic: it runs at every QP step.
-    """
-    x, y, z = P_w.tolist()
-    lx, ly, lz = l.tolist()
+def swivel_terms(
+    x: float, y: float, z: float, lx: float, ly: float, lz: float
+) -> tuple[float, tuple[float, float, float], tuple[float, float, float]]:
+    """θ_sw and the two vectors of its rate, θ_sw' = a_w · v_w − x̂ · ω_s (the smooth
+    full-circle form of eq. B.4; see the module docstring), for P_w = (x, y, z) and the
+    arm-plane normal l: (θ_sw, x̂, a_w). Scalar arithmetic: it runs in every control step."""
     rho = math.hypot(x, y)
     if rho > VERTICAL_TOLERANCE:
         nx, ny = -y / rho, x / rho
@@ -100,8 +85,7 @@ def swivel_jacobian_row(
     cos_t = lx * nx + ly * ny
     sin_t = lx * mx + ly * my + lz * mz
     zx, zy = -ny, nx  # z_b × n (z component 0)
-    # x̂ × l and l × n
-    cx, cy = uy * lz - uz * ly, uz * lx - ux * lz
+    cx, cy = uy * lz - uz * ly, uz * lx - ux * lz  # x̂ × l
     c1 = cos_t * (zx * cx + zy * cy) - sin_t * (zx * lx + zy * ly)
     tx, ty, tz = -lz * ny, lz * nx, lx * ny - ly * nx  # l × n (n_z = 0)
     along = ux * tx + uy * ty + uz * tz
@@ -111,6 +95,19 @@ def swivel_jacobian_row(
         ny * k_n + (ty - uy * along) * k_t,
         (tz - uz * along) * k_t,
     )
+    return math.atan2(sin_t, cos_t), (ux, uy, uz), a_w
+
+
+def swivel_jacobian_row(
+    P_w: np.ndarray, l: np.ndarray, J_w: np.ndarray, J_s: np.ndarray
+) -> np.ndarray:
+    """J_sw (7,): θ_sw' = J_sw Q' (smooth full-circle form of eq. B.4).
+
+    J_w (3×7) maps Q' to the wrist-centre velocity, J_s (3×k, k ≤ 7) to the angular
+    velocity of the upper arm (the shoulder columns; missing or zero columns for the
+    elbow and wrist joints).
+    """
+    _, (ux, uy, uz), a_w = swivel_terms(*P_w.tolist(), *l.tolist())
     if J_s.shape[1] == J_w.shape[1]:
         # one product: [a_w, −x̂] · [J_w; J_s]
         return np.array([*a_w, -ux, -uy, -uz]) @ np.concatenate((J_w, J_s))

@@ -34,7 +34,7 @@ from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult
 from a2ml_tamp.backends.gpm_path import WristPath
 from a2ml_tamp.backends.qp_integration import TrapezoidRecorder
-from a2ml_tamp.backends.qp_kinematics import SpaceKinematics, reference_on_grid, residuals
+from a2ml_tamp.backends.qp_kinematics import reference_on_grid, residuals, space_kinematics
 from a2ml_tamp.backends.qp_result import (
     check_budget,
     check_number,
@@ -155,7 +155,7 @@ class GpmSolver:
         world = CollisionWorld(arm) if world is None else world
         track = states.shape[0] - 1
         settle = math.ceil(self.settle_time / self.dt - 1e-9)
-        kinematics = SpaceKinematics(arm, Space.CPSA)
+        kinematics = space_kinematics(arm, Space.CPSA)
         recorder = TrapezoidRecorder(q_start, self.dt, track + settle + 1)
         reference_states, reference_velocities = states.tolist(), velocities.tolist()
         end_state = end.tolist()

@@ -56,9 +56,9 @@ from a2ml_tamp.backends.base import SegmentResult
 from a2ml_tamp.backends.qp_integration import TrapezoidRecorder
 from a2ml_tamp.backends.qp_kinematics import (
     RESIDUAL_BLOCKS,
-    SpaceKinematics,
     reference_on_grid,
     residuals,
+    space_kinematics,
 )
 from a2ml_tamp.backends.qp_result import (
     check_budget,
@@ -208,7 +208,7 @@ class _Run:
         # rows 7–13 √λ I, so that H = systemᵀ system = JᵀWᵀWJ + λI (footnote 5, damped)
         self.system = np.zeros((14, 7))
         self.system[7:14] = math.sqrt(options.damping) * np.eye(7)
-        self.kinematics = SpaceKinematics(arm, self.space, self.system[0:7])
+        self.kinematics = space_kinematics(arm, self.space, self.system[0:7])
         self.backend = qp_backend(options.solver, 7, len(world.pairs))
         self.recorder = TrapezoidRecorder(q_start, dt, self.track_steps + self.settle_steps + 1)
         self.watch_pairs = len(world.pairs) > 0

@@ -1,6 +1,7 @@
-"""The hot loop's kinematics (`qp_kinematics`) against the arm layer, on every shipped arm.
+"""The arm's fast evaluator (`a2ml_tamp.arm.evaluator`) against the arm's own maps, on
+every shipped arm.
 
-`SpaceKinematics` recomputes the CPSA and HAT states and J_cs, J_tr (eq. 8) from raw
+`SpaceEvaluator` recomputes the CPSA and HAT states and J_cs, J_tr (eq. 8) from raw
 pinocchio data to save time; every number must equal `Arm.states` / `Arm.differential`
 (themselves tested against finite differences in tests/arm).
 """
@@ -13,12 +14,8 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from a2ml_tamp.backends.qp_kinematics import (
-    SpaceKinematics,
-    residuals,
-    rotation_error,
-    wrap_angle,
-)
+from a2ml_tamp.arm.evaluator import rotation_error, wrap_angle
+from a2ml_tamp.backends.qp_kinematics import residuals
 from a2ml_tamp.errors import A2mlError
 from a2ml_tamp.language import Space
 from tests.conftest import random_configurations
@@ -33,7 +30,7 @@ def _flat_hat(state):
 
 
 def test_states_and_jacobians_equal_the_arm_layer(arm):
-    cpsa, hat = SpaceKinematics(arm, Space.CPSA), SpaceKinematics(arm, Space.HAT)
+    cpsa, hat = arm.evaluator("cpsa"), arm.evaluator("hat")
     rng = np.random.default_rng(7)
     for q in random_configurations(arm, 60, seed=3, margin=0.0):
         differential = arm.differential(q)
@@ -53,17 +50,17 @@ def test_states_and_jacobians_equal_the_arm_layer(arm):
 
 def test_the_jacobian_can_live_in_a_caller_buffer(arm):
     buffer = np.zeros((14, 7))
-    kinematics = SpaceKinematics(arm, Space.CPSA, buffer[0:7])
+    kinematics = arm.evaluator("cpsa", buffer[0:7])
     kinematics.update(np.array(arm.home), [2.0] * 7)
     np.testing.assert_allclose(buffer[0:7], 2.0 * arm.differential(arm.home).J_cs, atol=1e-12)
     assert not buffer[7:].any()
     with pytest.raises(A2mlError):
-        SpaceKinematics(arm, Space.CPSA, np.zeros((6, 7)))
+        arm.evaluator("cpsa", np.zeros((6, 7)))
 
 
 def test_error_is_the_reference_minus_the_state_in_the_velocity_layout(arm):
     q = np.array(arm.home)
-    kinematics = SpaceKinematics(arm, Space.CPSA)
+    kinematics = arm.evaluator("cpsa")
     kinematics.update(q)
     reference = list(kinematics.state)
     assert kinematics.error(reference) == pytest.approx([0.0] * 7, abs=1e-12)
@@ -78,7 +75,7 @@ def test_error_is_the_reference_minus_the_state_in_the_velocity_layout(arm):
     assert residuals(Space.CPSA, error) == pytest.approx(
         {"Pw": 0.01, "Ow": 0.2, "theta_sw": 3.0}, abs=1e-12
     )
-    hat = SpaceKinematics(arm, Space.HAT)
+    hat = arm.evaluator("hat")
     hat.update(q)
     shifted = list(hat.state)
     shifted[9] -= 0.1  # θ_e
