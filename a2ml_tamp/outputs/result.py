@@ -3,6 +3,13 @@ it without the inputs — the robot (with its URDF text), the scene (obstacles a
 with the objects' poses after every action and what the hand carried), the plan, the joint
 trajectory, the replanning iterations, the verification and the timings.
 
+Beyond DESIGN.md's fields: the hand axes and locked joints of the robot (so the arm can be
+rebuilt from the result alone, `a2ml_tamp.outputs.result_arm`), each segment's eq. 9
+reference (`reference`) and the human-likeness report (`likeness`): per segment (the
+segment's own trajectory as its solver produced it, from rest to rest, before the +Tr
+blending), per action and for the whole task (the executed trajectory), with the
+definitions of the measures at the top level (`a2ml_tamp.outputs.likeness`).
+
 The JSON Schema every result validates against is `plan_result.schema.json` beside this file.
 """
 
@@ -15,10 +22,14 @@ from typing import Any
 
 import numpy as np
 
+from a2ml_tamp.arm import Arm
+from a2ml_tamp.outputs.kinematics import KinematicSeries, kinematic_series
+from a2ml_tamp.outputs.likeness import DEFINITIONS, likeness_of_series, motion_likeness
+from a2ml_tamp.outputs.reference import segment_reference_data
 from a2ml_tamp.tamp import TaskResult
 
 SCHEMA_PATH = Path(__file__).with_name("plan_result.schema.json")
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 
 
 def _finite(value: float | None) -> float | None:
@@ -41,6 +52,12 @@ def _robot(result: TaskResult) -> dict[str, Any]:
         "shoulder_centre": arm.shoulder_centre.tolist(),
         "l_u": arm.l_u,
         "l_f": arm.l_f,
+        "finger_axis": np.asarray(arm.descriptor.finger_axis, dtype=float).tolist(),
+        "palm_axis": np.asarray(arm.descriptor.palm_axis, dtype=float).tolist(),
+        "hand_length": arm.hand_length,
+        "hand_depth": arm.hand_depth,
+        "locked_joints": dict(arm.descriptor.locked_joints),
+        "collision_exclude": [list(pair) for pair in arm.descriptor.collision_exclude],
     }
 
 
@@ -63,7 +80,32 @@ def _scene(result: TaskResult) -> dict[str, Any]:
     return data
 
 
-def _action(step: Any) -> dict[str, Any]:
+def _window(series: KinematicSeries, t_start: float, t_end: float) -> KinematicSeries | None:
+    """The samples of `series` with t_start <= t <= t_end (None if fewer than one)."""
+    mask = (series.t >= t_start - 1e-9) & (series.t <= t_end + 1e-9)
+    if not np.any(mask):
+        return None
+    return KinematicSeries(
+        **{name: getattr(series, name)[mask] for name in KinematicSeries.__dataclass_fields__}
+    )
+
+
+def _segment(arm: Arm, step: Any, record: Any) -> dict[str, Any]:
+    own = record.result.trajectory  # the solver's trajectory, from rest to rest
+    return {
+        "a2ml": record.text,
+        "backend": record.backend,
+        "attempts": [{"backend": b, "status": s} for b, s in record.attempts],
+        "t_start": step.t_start + record.t_start,
+        "t_end": step.t_start + record.t_end,
+        "status": record.result.status.value,
+        "residuals": dict(record.result.residuals),
+        "reference": segment_reference_data(arm, record.segment, own.q[0]),
+        "likeness": motion_likeness(arm, own).to_data(),
+    }
+
+
+def _action(arm: Arm, step: Any, series: KinematicSeries) -> dict[str, Any]:
     entry: dict[str, Any] = {
         "action": str(step.action),
         "index": step.index,
@@ -75,9 +117,18 @@ def _action(step: Any) -> dict[str, Any]:
         ],
     }
     if step.result is None:
-        entry.update(type=None, gc="void", pc="void", a2ml="", segments=[], symbolic_only=True)
+        entry.update(
+            type=None,
+            gc="void",
+            pc="void",
+            a2ml="",
+            segments=[],
+            symbolic_only=True,
+            likeness=None,
+        )
         return entry
     result = step.result
+    window = _window(series, step.t_start, step.t_end)
     decomposition = result.decomposition
     entry.update(
         type=decomposition.type.value,
@@ -95,19 +146,9 @@ def _action(step: Any) -> dict[str, Any]:
             }
             for o in decomposition.optimisations
         ],
-        segments=[
-            {
-                "a2ml": record.text,
-                "backend": record.backend,
-                "attempts": [{"backend": b, "status": s} for b, s in record.attempts],
-                "t_start": step.t_start + record.t_start,
-                "t_end": step.t_start + record.t_end,
-                "status": record.result.status.value,
-                "residuals": dict(record.result.residuals),
-            }
-            for record in result.segments
-        ],
+        segments=[_segment(arm, step, record) for record in result.segments],
         validation=result.validation.to_data() if result.validation is not None else None,
+        likeness=likeness_of_series(arm, window).to_data() if window is not None else None,
     )
     return entry
 
@@ -117,6 +158,7 @@ def result_to_json(result: TaskResult) -> dict[str, Any]:
     trajectory = result.trajectory
     verification = dict(result.verification)
     verification["min_clearance"] = _finite(verification.get("min_clearance"))  # type: ignore[arg-type]
+    series = kinematic_series(result.arm, trajectory)
     return {
         "format_version": FORMAT_VERSION,
         "status": result.status,
@@ -128,7 +170,7 @@ def result_to_json(result: TaskResult) -> dict[str, Any]:
         "symbolic_only": result.symbolic_only,
         "robot": _robot(result),
         "scene": _scene(result),
-        "plan": [_action(step) for step in result.steps],
+        "plan": [_action(result.arm, step, series) for step in result.steps],
         "trajectory": {
             "joint_names": list(result.arm.joint_names),
             "t": trajectory.t.tolist(),
@@ -151,6 +193,10 @@ def result_to_json(result: TaskResult) -> dict[str, Any]:
             "symbolic_s": result.timings.get("symbolic_s", 0.0),
             "geometric_s": result.timings.get("geometric_s", 0.0),
             "total_s": result.timings.get("total_s", 0.0),
+        },
+        "likeness": {
+            "definitions": dict(DEFINITIONS),
+            "task": likeness_of_series(result.arm, series).to_data(),
         },
     }
 

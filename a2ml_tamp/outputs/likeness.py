@@ -1,0 +1,217 @@
+"""How human-like a joint motion is: the measures of the plan result's likeness report.
+
+Rule 5 of the paper (sec. 4.1, after Flash & Hogan and Morasso): a human reaching motion
+has a unimodal, bell-shaped speed profile; A²ML gives every primitive the cosine profile of
+eq. 9. For a motion (a segment or an action) the report gives, for the wrist centre W
+(x = P_w [m]) and for the joint vector (x = Q [rad]):
+
+- **unimodal**: the speed |x'(t)| has exactly one peak whose prominence is at least
+  `PEAK_PROMINENCE` (5 %) of the highest speed (zero speed is assumed before and after the
+  samples, so a profile that starts or ends at its maximum counts that maximum as a peak);
+- **peak speed** [m/s or rad/s] and when it occurs [s, from the motion's start];
+- **normalised jerk** (dimensionless; Hogan & Sternad 2009, "Sensitivity of smoothness
+  measures to movement duration, amplitude and arrests"):
+
+      NJ = sqrt( ½ ∫ |x'''(t)|² dt · T⁵ / L² ),
+
+  T the duration of the motion (from the last sample at rest before it moves to the first
+  sample at rest after it; "at rest": speed below `REST_FRACTION` of its peak), L = ∫|x'| dt
+  its path length. The jerk x''' is the second time derivative of the sampled velocity
+  (central differences, `numpy.gradient`). Independent of amplitude and duration: eq. 9's
+  cosine profile along a line scores 2π² ≈ 19.74 (`BELL_NORMALISED_JERK`), the minimum-jerk
+  profile √360 ≈ 18.97; jerkier motions score higher.
+
+Besides: the swivel angle θ_sw and elbow angle α ranges [rad], and the largest excess [rad]
+of a joint beyond its position limits (zero for any validated plan; the GPM baseline's
+figs. 10–12 failure shows here).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from scipy.signal import find_peaks
+
+from a2ml_tamp.arm import Arm
+from a2ml_tamp.errors import A2mlError
+from a2ml_tamp.outputs.kinematics import KinematicSeries, kinematic_series
+from a2ml_tamp.trajectory import JointTrajectory
+
+PEAK_PROMINENCE = 0.05
+"""A local maximum of a speed profile counts as a peak when it stands out by at least this
+fraction of the profile's highest speed."""
+REST_FRACTION = 1e-6
+"""A sample whose speed is below this fraction of the peak speed is at rest."""
+BELL_NORMALISED_JERK = 2.0 * math.pi**2
+"""NJ of eq. 9's cosine profile along a straight line: sqrt(½ · 8π⁴) = 2π²."""
+MINIMUM_JERK_NORMALISED_JERK = math.sqrt(360.0)
+"""NJ of the minimum-jerk profile (Flash & Hogan 1985), the smoothest point-to-point motion."""
+
+DEFINITIONS = {
+    "unimodal": (
+        f"the speed has exactly one peak of prominence >= {PEAK_PROMINENCE:g} x its maximum "
+        "(zero speed assumed before and after the samples)"
+    ),
+    "normalised_jerk": (
+        "sqrt(0.5 * integral(|x'''|^2 dt) * T^5 / L^2), dimensionless; x = P_w [m] (wrist) or "
+        "Q [rad] (joints); T the moving duration (samples with speed above "
+        f"{REST_FRACTION:g} x peak, widened by one sample each side), L the path length; "
+        f"eq. 9's cosine profile on a line gives 2*pi^2 = {BELL_NORMALISED_JERK:.2f}, "
+        f"minimum jerk {MINIMUM_JERK_NORMALISED_JERK:.2f}"
+    ),
+    "wrist": "the wrist centre W: speed |P_w'| [m/s], path length [m]",
+    "joints": "the joint vector Q: speed |Q'| (Euclidean norm) [rad/s], path length [rad]",
+    "swivel_range": "[min, max] of the swivel angle theta_sw over the motion [rad], unwrapped",
+    "elbow_range": "[min, max] of the elbow angle alpha = theta_e over the motion [rad]",
+    "max_limit_excess": "largest distance of a joint beyond its position limits [rad]",
+}
+
+
+@dataclass(frozen=True)
+class SpeedProfile:
+    """The speed profile of one quantity over a motion (module docstring)."""
+
+    peak_speed: float
+    """[m/s] or [rad/s]."""
+    peak_time: float
+    """[s] from the start of the motion's samples."""
+    peaks: int
+    """Number of peaks (prominence >= PEAK_PROMINENCE x peak_speed)."""
+    path_length: float
+    """[m] or [rad]: ∫ speed dt."""
+    normalised_jerk: float | None
+    """Dimensionless; None when the quantity does not move (or too few samples)."""
+
+    @property
+    def unimodal(self) -> bool:
+        return self.peaks == 1
+
+    def to_data(self) -> dict[str, Any]:
+        return {
+            "unimodal": self.unimodal,
+            "peaks": self.peaks,
+            "peak_speed": self.peak_speed,
+            "peak_time": self.peak_time,
+            "path_length": self.path_length,
+            "normalised_jerk": self.normalised_jerk,
+        }
+
+
+@dataclass(frozen=True)
+class MotionLikeness:
+    """The human-likeness measures of one motion (module docstring)."""
+
+    duration_s: float
+    wrist: SpeedProfile
+    joints: SpeedProfile
+    swivel_range: tuple[float, float]
+    """[rad] (min, max) of θ_sw, unwrapped."""
+    elbow_range: tuple[float, float]
+    """[rad] (min, max) of α."""
+    max_limit_excess: float
+    """[rad] largest excess of a joint beyond its position limits (0 within them)."""
+
+    def to_data(self) -> dict[str, Any]:
+        return {
+            "duration_s": self.duration_s,
+            "wrist": self.wrist.to_data(),
+            "joints": self.joints.to_data(),
+            "swivel_range": list(self.swivel_range),
+            "elbow_range": list(self.elbow_range),
+            "max_limit_excess": self.max_limit_excess,
+        }
+
+
+def speed_profile(t: np.ndarray, velocity: np.ndarray) -> SpeedProfile:
+    """The profile of a sampled velocity (n,) or (n, k) at strictly increasing times t [s]."""
+    t = np.asarray(t, dtype=float)
+    v = np.asarray(velocity, dtype=float)
+    v = v[:, None] if v.ndim == 1 else v
+    if v.shape[0] != t.shape[0]:
+        raise A2mlError(f"{t.shape[0]} times but {v.shape[0]} velocity samples")
+    speed = np.linalg.norm(v, axis=1)
+    if t.shape[0] < 2 or not np.any(speed > 0.0):
+        return SpeedProfile(0.0, 0.0, 0, 0.0, None)
+    top = int(np.argmax(speed))
+    peak = float(speed[top])
+    padded = np.concatenate([[0.0], speed, [0.0]])
+    peaks, _ = find_peaks(padded, prominence=PEAK_PROMINENCE * peak)
+    length = float(np.trapezoid(speed, t))
+    return SpeedProfile(
+        peak, float(t[top] - t[0]), len(peaks), length, _normalised_jerk(t, v, speed, peak)
+    )
+
+
+def _normalised_jerk(t: np.ndarray, v: np.ndarray, speed: np.ndarray, peak: float) -> float | None:
+    moving = np.nonzero(speed > REST_FRACTION * peak)[0]
+    first, last = max(int(moving[0]) - 1, 0), min(int(moving[-1]) + 1, len(t) - 1)
+    if last - first < 3:
+        return None
+    times, window = t[first : last + 1], v[first : last + 1]
+    duration = float(times[-1] - times[0])
+    length = float(np.trapezoid(speed[first : last + 1], times))
+    if not (duration > 0.0 and length > 0.0):
+        return None
+    jerk = np.gradient(np.gradient(window, times, axis=0), times, axis=0)
+    integral = float(np.trapezoid(np.sum(jerk * jerk, axis=1), times))
+    return math.sqrt(0.5 * integral * duration**5 / length**2)
+
+
+def likeness_of_series(arm: Arm, series: KinematicSeries) -> MotionLikeness:
+    """The measures of a motion from its task-space series (see `kinematic_series`)."""
+    excess = np.maximum(series.q - arm.upper, arm.lower - series.q)
+    return MotionLikeness(
+        duration_s=float(series.t[-1] - series.t[0]),
+        wrist=speed_profile(series.t, series.P_w_rate),
+        joints=speed_profile(series.t, series.qd),
+        swivel_range=(float(np.min(series.theta_sw)), float(np.max(series.theta_sw))),
+        elbow_range=(float(np.min(series.alpha)), float(np.max(series.alpha))),
+        max_limit_excess=float(max(0.0, np.max(excess))),
+    )
+
+
+def motion_likeness(arm: Arm, trajectory: JointTrajectory) -> MotionLikeness:
+    """The human-likeness measures of a joint trajectory on `arm` (module docstring)."""
+    return likeness_of_series(arm, kinematic_series(arm, trajectory))
+
+
+def _jerk(value: float | None) -> str:
+    return "–" if value is None else f"{value:.1f}"
+
+
+def _yes(profile: SpeedProfile) -> str:
+    return f"yes ({profile.peaks})" if profile.unimodal else f"no ({profile.peaks})"
+
+
+def likeness_table(rows: Sequence[tuple[str, MotionLikeness]]) -> str:
+    """A Markdown table comparing motions, one row per (label, likeness), e.g. the A²ML
+    result and the GPM baseline on the figs. 10–12 case. Angles in degrees; the number of
+    speed peaks in parentheses; NJ is the normalised jerk (module docstring)."""
+    header = (
+        "| motion | T [s] | wrist unimodal | wrist NJ | wrist peak [m/s] | joints unimodal "
+        "| joints NJ | joints peak [rad/s] | swivel range [°] | elbow range [°] "
+        "| beyond limits [°] |"
+    )
+    lines = [header, "|" + "---|" * 11]
+    for label, m in rows:
+        swivel = f"{math.degrees(m.swivel_range[0]):.1f} … {math.degrees(m.swivel_range[1]):.1f}"
+        elbow = f"{math.degrees(m.elbow_range[0]):.1f} … {math.degrees(m.elbow_range[1]):.1f}"
+        cells = [
+            label.replace("|", "\\|"),
+            f"{m.duration_s:.2f}",
+            _yes(m.wrist),
+            _jerk(m.wrist.normalised_jerk),
+            f"{m.wrist.peak_speed:.3f}",
+            _yes(m.joints),
+            _jerk(m.joints.normalised_jerk),
+            f"{m.joints.peak_speed:.3f}",
+            swivel,
+            elbow,
+            f"{math.degrees(m.max_limit_excess):.1f}",
+        ]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
