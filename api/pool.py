@@ -1,0 +1,295 @@
+"""The planning pool: worker processes (worker.py) that the server stops at a job's deadline.
+
+`PlanningPool.run(message_for, budget_s)` waits for a free worker (the wait counts against
+the budget), sends it the job with the budget left, and waits for the answer until the budget
+plus `kill_grace_s`. The facade honours its budget by itself and answers `timeout`; when it
+does not in time (a planner or a solver stuck in native code), the worker and every process
+under it are killed (process_tree.py) and a fresh one is started in its place, so nothing a
+request does can hold the server or a worker past its deadline.
+
+At most `max_in_flight` jobs run or wait at once; one more raises `PoolBusy` (a 503 with
+Retry-After). Expected endings are outcomes (`Answer`, `Expired`); misuse and a crashed
+worker raise.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import itertools
+import json
+import logging
+import math
+import os
+import sys
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from a2ml_tamp.api.process_tree import kill_tree
+
+log = logging.getLogger("a2ml_tamp.api")
+
+_LINE_LIMIT = 256 * 1024 * 1024  # an answer is one line: a plan result with its trajectory
+_STOP_WAIT_S = 3.0
+
+
+class PoolBusy(Exception):
+    """Every slot is taken; try again after `retry_after_s` seconds."""
+
+    def __init__(self, retry_after_s: int, in_flight: int) -> None:
+        self.retry_after_s = retry_after_s
+        self.in_flight = in_flight
+        super().__init__(f"{in_flight} plans are running or waiting; retry in {retry_after_s} s")
+
+
+class WorkerCrashed(Exception):
+    """A worker ended while it planned (a crash of native code, memory); it was replaced."""
+
+
+@dataclass(frozen=True)
+class Answer:
+    """What the worker answered (worker.py's answer) and the seconds the job took."""
+
+    data: dict[str, Any]
+    elapsed_s: float
+
+
+@dataclass(frozen=True)
+class Expired:
+    """The budget ran out: while the job waited for a worker (`stopped` False), or while it
+    ran, so that its worker was stopped (`stopped` True)."""
+
+    stopped: bool
+    elapsed_s: float
+
+
+class _Worker:
+    """One worker process and its pipes."""
+
+    def __init__(self, process: asyncio.subprocess.Process, number: int) -> None:
+        self.process = process
+        self.number = number
+
+    @property
+    def pid(self) -> int:
+        return self.process.pid
+
+    async def read(self, timeout_s: float) -> dict[str, Any]:
+        """The next answer; TimeoutError after `timeout_s`; WorkerCrashed if it ended."""
+        assert self.process.stdout is not None
+        line = await asyncio.wait_for(self.process.stdout.readline(), timeout_s)
+        if not line.endswith(b"\n"):
+            code = await self.process.wait()
+            raise WorkerCrashed(f"the planning process ended (exit code {code})")
+        return await asyncio.to_thread(json.loads, line)
+
+    async def ask(self, message: dict[str, Any], timeout_s: float) -> dict[str, Any]:
+        assert self.process.stdin is not None
+        try:
+            self.process.stdin.write((json.dumps(message) + "\n").encode("utf-8"))
+            await self.process.stdin.drain()
+        except (BrokenPipeError, ConnectionResetError):
+            code = await self.process.wait()
+            raise WorkerCrashed(f"the planning process ended (exit code {code})") from None
+        return await self.read(timeout_s)
+
+    async def kill(self) -> None:
+        await asyncio.to_thread(kill_tree, self.pid)
+        with contextlib.suppress(ProcessLookupError):
+            await self.process.wait()
+
+    async def stop(self) -> None:
+        """End the worker: at the end of its input, or killed if it does not end soon."""
+        if self.process.returncode is None and self.process.stdin is not None:
+            self.process.stdin.close()
+            try:
+                await asyncio.wait_for(self.process.wait(), _STOP_WAIT_S)
+                return
+            except TimeoutError:
+                pass
+        await self.kill()
+
+
+class PlanningPool:
+    """`size` worker processes shared by the requests; see the module docstring."""
+
+    def __init__(
+        self,
+        size: int,
+        max_in_flight: int,
+        kill_grace_s: float = 1.0,
+        start_timeout_s: float = 120.0,
+        command: tuple[str, ...] | None = None,
+    ) -> None:
+        if size < 1 or max_in_flight < 1:
+            raise ValueError("a pool needs at least one worker and one slot")
+        self.size = size
+        self.max_in_flight = max_in_flight
+        self.kill_grace_s = kill_grace_s
+        self.start_timeout_s = start_timeout_s
+        self.command = command or (sys.executable, "-m", "a2ml_tamp.api.worker")
+        self.restarts = 0
+        self._idle: list[_Worker] = []
+        self._waiters: deque[asyncio.Future[_Worker]] = deque()
+        self._busy: dict[int, float] = {}  # worker number -> the job's hard deadline
+        self._starting = 0
+        self._in_flight = 0
+        self._numbers = itertools.count(1)
+        self._tasks: set[asyncio.Task[None]] = set()
+        self._workers: set[_Worker] = set()
+        self._closed = False
+
+    # -- life
+
+    def start(self) -> None:
+        """Start the workers in the background (each imports the stack: seconds)."""
+        for _ in range(self.size):
+            self._spawn_soon()
+
+    async def close(self) -> None:
+        """Stop every worker (those planning are killed)."""
+        self._closed = True
+        for task in list(self._tasks):
+            task.cancel()
+        for waiter in self._waiters:
+            if not waiter.done():
+                waiter.cancel()
+        await asyncio.gather(*(w.stop() for w in list(self._workers)), return_exceptions=True)
+        self._workers.clear()
+        self._idle.clear()
+
+    def status(self) -> dict[str, int]:
+        return {
+            "size": self.size,
+            "ready": len(self._idle),
+            "busy": len(self._busy),
+            "starting": self._starting,
+            "in_flight": self._in_flight,
+            "max_in_flight": self.max_in_flight,
+            "restarts": self.restarts,
+        }
+
+    def _spawn_soon(self, delay_s: float = 0.0) -> None:
+        if self._closed:
+            return
+        task = asyncio.get_running_loop().create_task(self._spawn(delay_s))
+        self._tasks.add(task)
+        task.add_done_callback(self._tasks.discard)
+
+    async def _spawn(self, delay_s: float) -> None:
+        self._starting += 1
+        try:
+            await asyncio.sleep(delay_s)
+            process = await asyncio.create_subprocess_exec(
+                *self.command,
+                stdin=asyncio.subprocess.PIPE,
+                stdout=asyncio.subprocess.PIPE,
+                start_new_session=True,  # its own group: a terminal's ^C is the server's
+                limit=_LINE_LIMIT,
+                env={**os.environ, "PYTHONUNBUFFERED": "1"},
+            )
+            worker = _Worker(process, next(self._numbers))
+            self._workers.add(worker)
+            try:
+                ready = await worker.read(self.start_timeout_s)
+                if not ready.get("ready"):
+                    raise WorkerCrashed(f"unexpected first line {ready!r}")
+            except (TimeoutError, WorkerCrashed, ValueError) as error:
+                log.error("planning worker %d did not start: %s", worker.number, error)
+                self._workers.discard(worker)
+                await worker.kill()
+                self._spawn_soon(delay_s=min(2 * delay_s + 1.0, 30.0))
+                return
+            log.info("planning worker %d ready (pid %d)", worker.number, worker.pid)
+            self._release(worker)
+        finally:
+            self._starting -= 1
+
+    # -- lending workers to jobs
+
+    def _release(self, worker: _Worker) -> None:
+        while self._waiters:
+            waiter = self._waiters.popleft()
+            if not waiter.done():
+                waiter.set_result(worker)
+                return
+        self._idle.append(worker)
+
+    async def _acquire(self, timeout_s: float) -> _Worker | None:
+        if self._idle:
+            return self._idle.pop()
+        waiter: asyncio.Future[_Worker] = asyncio.get_running_loop().create_future()
+        self._waiters.append(waiter)
+        try:
+            return await asyncio.wait_for(asyncio.shield(waiter), timeout_s)
+        except (TimeoutError, asyncio.CancelledError) as ended:
+            if waiter.done() and not waiter.cancelled():
+                self._release(waiter.result())  # it arrived as the wait ended: give it back
+            else:
+                waiter.cancel()
+            if isinstance(ended, TimeoutError):
+                return None
+            raise
+
+    def retry_after_s(self) -> int:
+        """Seconds until the first running job ends at the latest (1 when unknown)."""
+        now = time.monotonic()
+        soonest = min(self._busy.values(), default=now + 1.0)
+        return max(1, min(60, math.ceil(soonest - now)))
+
+    async def run(
+        self, message_for: Callable[[float], dict[str, Any]], budget_s: float
+    ) -> Answer | Expired:
+        """Run the job `message_for(budget left)` within `budget_s` seconds (see above)."""
+        if self._closed:
+            raise RuntimeError("the planning pool is closed")
+        if self._in_flight >= self.max_in_flight:
+            raise PoolBusy(self.retry_after_s(), self._in_flight)
+        started = time.monotonic()
+        deadline = started + budget_s
+        self._in_flight += 1
+        try:
+            worker = await self._acquire(budget_s)
+            left = deadline - time.monotonic()
+            if worker is None or left <= 0.05:
+                if worker is not None:
+                    self._release(worker)
+                return Expired(False, time.monotonic() - started)
+            self._busy[worker.number] = deadline + self.kill_grace_s
+            try:
+                data = await worker.ask(message_for(left), left + self.kill_grace_s)
+            except TimeoutError:
+                log.warning(
+                    "planning worker %d passed its deadline (%.1f s): stopped",
+                    worker.number,
+                    budget_s,
+                )
+                await self._replace(worker)
+                return Expired(True, time.monotonic() - started)
+            except (WorkerCrashed, ValueError) as error:
+                log.error("planning worker %d failed: %s", worker.number, error)
+                await self._replace(worker)
+                raise WorkerCrashed(str(error)) from None
+            except asyncio.CancelledError:  # the request went away: its worker is still busy
+                self._replace_soon(worker)
+                raise
+            finally:
+                self._busy.pop(worker.number, None)
+            self._release(worker)
+            return Answer(data, time.monotonic() - started)
+        finally:
+            self._in_flight -= 1
+
+    def _replace_soon(self, worker: _Worker) -> None:
+        task = asyncio.get_running_loop().create_task(self._replace(worker))
+        self._tasks.add(task)
+        task.add_done_callback(self._tasks.discard)
+
+    async def _replace(self, worker: _Worker) -> None:
+        self._workers.discard(worker)
+        await worker.kill()
+        self.restarts += 1
+        self._spawn_soon()
