@@ -156,7 +156,8 @@ def _normalised_jerk(t: np.ndarray, v: np.ndarray, speed: np.ndarray, peak: floa
     length = float(np.trapezoid(speed[first : last + 1], times))
     if not (duration > 0.0 and length > 0.0):
         return None
-    jerk = np.gradient(np.gradient(window, times, axis=0), times, axis=0)
+    acceleration = np.gradient(window, times, axis=0, edge_order=2)
+    jerk = np.gradient(acceleration, times, axis=0, edge_order=2)
     integral = float(np.trapezoid(np.sum(jerk * jerk, axis=1), times))
     return math.sqrt(0.5 * integral * duration**5 / length**2)
 

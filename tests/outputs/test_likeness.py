@@ -1,0 +1,135 @@
+"""The human-likeness measures: exact on analytic profiles (eq. 9's bell scores 2π², the
+minimum-jerk profile √360, independent of amplitude and duration; two bumps are not
+unimodal), and the QP against the GPM baseline on one wrist line, in one table."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from a2ml_tamp import load_arm
+from a2ml_tamp.backends.base import SegmentStatus, get_solver
+from a2ml_tamp.language import parse
+from a2ml_tamp.outputs.likeness import (
+    BELL_NORMALISED_JERK,
+    MINIMUM_JERK_NORMALISED_JERK,
+    likeness_table,
+    motion_likeness,
+    speed_profile,
+)
+from a2ml_tamp.scene import CollisionWorld
+from a2ml_tamp.trajectory import JointTrajectory
+
+LINE = "Pw^p(linear, d=[0, 0, 1], S=0.1, T=2) +Pa Pw^-p(void, T=2)"
+
+
+def _bell(t, distance, duration):
+    return (distance / duration) * (1.0 - np.cos(2.0 * np.pi * t / duration))
+
+
+@pytest.mark.parametrize(("distance", "duration"), [(0.1, 2.0), (0.5, 0.7), (2.0, 5.0)])
+def test_eq9_bell_scores_two_pi_squared_whatever_its_size(distance, duration):
+    t = np.linspace(0.0, duration, 2001)
+    direction = np.array([0.6, 0.0, 0.8])
+    profile = speed_profile(t, _bell(t, distance, duration)[:, None] * direction)
+    assert profile.unimodal and profile.peaks == 1
+    assert profile.peak_speed == pytest.approx(2 * distance / duration, rel=1e-6)
+    assert profile.peak_time == pytest.approx(duration / 2, abs=duration / 1000)
+    assert profile.path_length == pytest.approx(distance, rel=1e-6)
+    assert profile.normalised_jerk == pytest.approx(BELL_NORMALISED_JERK, rel=2e-3)
+
+
+def test_minimum_jerk_scores_root_360_and_rests_do_not_count():
+    t = np.linspace(0.0, 1.0, 2001)
+    speed = 30 * t**2 - 60 * t**3 + 30 * t**4  # d/dt of 10t³ − 15t⁴ + 6t⁵
+    padded_t = np.concatenate([t, 1.0 + np.linspace(0.01, 0.5, 50)])  # then at rest
+    padded = np.concatenate([speed, np.zeros(50)])
+    profile = speed_profile(padded_t, padded)
+    assert profile.normalised_jerk == pytest.approx(MINIMUM_JERK_NORMALISED_JERK, rel=2e-3)
+
+
+def test_two_bumps_are_not_unimodal_but_small_ripples_are_ignored():
+    t = np.linspace(0.0, 2.0, 801)
+    two = np.where(t < 1.0, _bell(t, 0.1, 1.0), _bell(t - 1.0, 0.1, 1.0))
+    assert speed_profile(t, two).peaks == 2 and not speed_profile(t, two).unimodal
+    rippled = _bell(t, 0.1, 2.0) * (1.0 + 0.01 * np.sin(40 * t))
+    assert speed_profile(t, rippled).unimodal
+    still = speed_profile(t, np.zeros_like(t))
+    assert still.peaks == 0 and still.normalised_jerk is None
+
+
+@pytest.fixture(scope="module")
+def qp_and_gpm():
+    """The QP (eq. 7) and the GPM baseline (eqs. 15–16) on one free wrist line, COMAN."""
+    arm = load_arm("coman_right_arm")
+    q0 = np.array(arm.home) + 0.5 * (0.5 * (arm.lower + arm.upper) - np.array(arm.home))
+    world = CollisionWorld(arm)
+    results = {}
+    for name in ("qp", "gpm"):
+        result = get_solver(name).solve(arm, world, parse(LINE), q0, time_budget=30)
+        assert result.status is SegmentStatus.REACHED, result.message
+        results[name] = motion_likeness(arm, result.trajectory)
+    return arm, results
+
+
+def test_qp_and_gpm_on_one_wrist_line(qp_and_gpm):
+    _, m = qp_and_gpm
+    for name in ("qp", "gpm"):
+        assert m[name].wrist.path_length == pytest.approx(0.1, abs=2e-3)
+        assert m[name].wrist.peak_speed == pytest.approx(0.1, rel=0.02)  # 2D/T
+        assert m[name].max_limit_excess == 0.0
+    # the QP's wrist is eq. 9's bell; the GPM's null-space term k (I − J⁺J) ∇H jolts the
+    # joints at the start (~4 rad/s at once), which shows as a first bump of the wrist
+    assert m["qp"].wrist.unimodal and m["qp"].joints.unimodal
+    assert not m["gpm"].wrist.unimodal and not m["gpm"].joints.unimodal
+    assert m["qp"].wrist.normalised_jerk == pytest.approx(BELL_NORMALISED_JERK, rel=0.1)
+    assert m["gpm"].joints.normalised_jerk > 2 * m["qp"].joints.normalised_jerk
+    low, high = m["qp"].swivel_range
+    assert high - low < math.radians(1.0)  # the QP holds θ_sw (void path)
+
+
+def test_likeness_table_has_one_row_per_motion(qp_and_gpm):
+    _, m = qp_and_gpm
+    table = likeness_table([("A²ML (QP, eq. 7)", m["qp"]), ("GPM | baseline", m["gpm"])])
+    lines = table.strip().splitlines()
+    assert len(lines) == 4 and lines[1].startswith("|---")
+    columns = [len(line.split(" | ")) for line in lines if not line.startswith("|---")]
+    assert len(set(columns)) == 1  # the escaped | does not add a column
+    assert lines[2].startswith("| A²ML (QP, eq. 7) | 2.0")
+    assert "GPM \\| baseline" in lines[3]
+    assert f"{m['gpm'].joints.normalised_jerk:.1f}" in lines[3]
+    assert "yes (1)" in lines[2]
+
+
+def test_a_joint_beyond_its_limit_is_measured():
+    arm = load_arm("coman_right_arm")
+    q = np.tile(arm.home, (3, 1))
+    q[1, 3] = arm.upper[3] + 0.2
+    trajectory = JointTrajectory(np.array([0.0, 0.5, 1.0]), q, np.zeros_like(q))
+    assert motion_likeness(arm, trajectory).max_limit_excess == pytest.approx(0.2)
+
+
+def test_the_result_reports_likeness_per_segment_action_and_task(tiny_data):
+    lift, push, note = tiny_data["plan"]
+    for action in (lift, push):
+        for segment in action["segments"]:
+            report = segment["likeness"]
+            assert report["wrist"]["unimodal"] and report["joints"]["unimodal"]
+            assert report["wrist"]["normalised_jerk"] == pytest.approx(
+                BELL_NORMALISED_JERK, rel=0.1
+            )
+        low, high = action["likeness"]["swivel_range"]
+        assert low <= high
+    assert note["likeness"] is None
+    reference = push["segments"][0]["reference"]["primitives"]
+    wrist = next(p for p in reference if p["variable"] == "Pw")
+    assert wrist["kind"] == "path" and wrist["distance"] == pytest.approx(0.08)
+    np.testing.assert_allclose(np.subtract(wrist["end"], wrist["start"]), [0, 0.08, 0], atol=1e-12)
+    assert push["segments"][0]["likeness"]["wrist"]["peak_speed"] == pytest.approx(
+        wrist["peak_speed"], rel=0.02
+    )
+    task = tiny_data["likeness"]["task"]
+    assert task["wrist"]["peaks"] == 2  # two actions, one bell each
+    assert "normalised_jerk" in tiny_data["likeness"]["definitions"]
