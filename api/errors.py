@@ -4,7 +4,7 @@ locates the problem, and a 500 without a traceback for what no input explains.
     InputError (bad PDDL, annotation, scene field, path-like name)  -> 422, file/line/column/field
     UnknownNameError (robot, domain, problem)                        -> 404, the valid names
     another A2mlError (an input the library refuses)                 -> 422
-    a body that is not JSON or breaks the request schema             -> 422, every field
+    a body that is not JSON (or not UTF-8) or breaks the schema      -> 422, every field
     PoolBusy                                                         -> 503 + Retry-After
     HTTPException (404 route, 405, 413, 501 ...)                     -> its status
     anything else                                                    -> 500, logged
@@ -27,7 +27,6 @@ from a2ml_tamp.errors import A2mlError, InputError, UnknownNameError
 log = logging.getLogger("a2ml_tamp.api")
 
 _HTTP_ERRORS = {
-    400: "bad_request",
     404: "not_found",
     405: "method_not_allowed",
     413: "request_too_large",
@@ -109,6 +108,11 @@ async def _busy(request: Request, exc: Exception) -> JSONResponse:
 
 async def _http_error(request: Request, exc: Exception) -> JSONResponse:
     assert isinstance(exc, StarletteHTTPException)
+    if exc.status_code == 400:  # FastAPI's "error parsing the body": not UTF-8 JSON text
+        message = "the body is not valid JSON: it cannot be read as UTF-8 text"
+        location = {"source": "<request>", "field": "body"}
+        errors = [{"field": "body", "message": message}]
+        return error_response(422, "invalid_request", message, location=location, errors=errors)
     error = _HTTP_ERRORS.get(exc.status_code, "error" if exc.status_code < 500 else "internal")
     return error_response(exc.status_code, error, str(exc.detail), headers=exc.headers)
 

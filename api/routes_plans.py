@@ -31,6 +31,11 @@ _ERRORS: dict[int | str, dict[str, Any]] = {
 }
 
 
+# the viewer answers HTML, its errors JSON: said explicitly, since FastAPI would document a
+# model-based error in the route's own media type (text/html)
+_JSON_ERROR = {"application/json": {"schema": {"$ref": "#/components/schemas/ErrorResponse"}}}
+
+
 def _not_kept(plan_id: str, capacity: int) -> HTTPException:
     return HTTPException(
         404, f"no plan {plan_id[:64]!r} here: this server keeps its last {capacity} results"
@@ -80,9 +85,12 @@ async def get_plan(plan_id: str, plans: PlanStoreDep) -> JSONResponse:
     response_class=HTMLResponse,
     summary="The viewer page of a plan result this server computed",
     responses={
-        200: {"content": {"text/html": {}}, "description": "A self-contained HTML page"},
-        404: {"model": ErrorResponse, "description": "Not (or no longer) kept"},
-        501: {"model": ErrorResponse, "description": "This version has no viewer"},
+        200: {
+            "content": {"text/html": {"schema": {"type": "string"}}},
+            "description": "A self-contained HTML page",
+        },
+        404: {"content": _JSON_ERROR, "description": "Not (or no longer) kept"},
+        501: {"content": _JSON_ERROR, "description": "This version has no viewer"},
     },
 )
 def view_plan(plan_id: str, plans: PlanStoreDep) -> HTMLResponse:
