@@ -7,6 +7,7 @@
 
 from __future__ import annotations
 
+import asyncio
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
@@ -18,6 +19,7 @@ from a2ml_tamp.api.body_limit import BodySizeLimit
 from a2ml_tamp.api.deps import app_settings
 from a2ml_tamp.api.errors import install_error_handlers
 from a2ml_tamp.api.plan_store import PlanStore
+from a2ml_tamp.api.planning import preload
 from a2ml_tamp.api.pool import PlanningPool
 from a2ml_tamp.api.settings import Settings, get_settings
 
@@ -43,10 +45,12 @@ async def lifespan(app: FastAPI) -> AsyncIterator[None]:
     app.state.pool = pool
     app.state.plans = PlanStore(settings.kept_plans)
     pool.start()
+    preloading = asyncio.create_task(asyncio.to_thread(preload))
     try:
         yield
     finally:
         await pool.close()
+        await preloading
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:

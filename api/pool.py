@@ -150,14 +150,17 @@ class PlanningPool:
             self._spawn_soon()
 
     async def close(self) -> None:
-        """Stop every worker (those planning are killed)."""
+        """Stop every worker (those planning or starting are killed)."""
         self._closed = True
         for task in list(self._tasks):
             task.cancel()
         for waiter in self._waiters:
             if not waiter.done():
                 waiter.cancel()
-        await asyncio.gather(*(w.stop() for w in list(self._workers)), return_exceptions=True)
+        # a free worker ends at the end of its input; one planning or warming up is killed
+        idle = set(self._idle)
+        endings = [w.stop() if w in idle else w.kill() for w in list(self._workers)]
+        await asyncio.gather(*endings, return_exceptions=True)
         self._workers.clear()
         self._idle.clear()
 
