@@ -186,14 +186,19 @@ class PlanningPool:
         self._starting += 1
         try:
             await asyncio.sleep(delay_s)
-            process = await asyncio.create_subprocess_exec(
-                *self.command,
-                stdin=asyncio.subprocess.PIPE,
-                stdout=asyncio.subprocess.PIPE,
-                start_new_session=True,  # its own group: a terminal's ^C is the server's
-                limit=_LINE_LIMIT,
-                env={**os.environ, "PYTHONUNBUFFERED": "1"},
-            )
+            try:
+                process = await asyncio.create_subprocess_exec(
+                    *self.command,
+                    stdin=asyncio.subprocess.PIPE,
+                    stdout=asyncio.subprocess.PIPE,
+                    start_new_session=True,  # its own group: a terminal's ^C is the server's
+                    limit=_LINE_LIMIT,
+                    env={**os.environ, "PYTHONUNBUFFERED": "1"},
+                )
+            except OSError as error:  # out of processes or memory: try again later
+                log.error("cannot start a planning worker: %s", error)
+                self._spawn_soon(delay_s=min(2 * delay_s + 1.0, 30.0))
+                return
             worker = _Worker(process, next(self._numbers))
             self._workers.add(worker)
             try:
@@ -222,8 +227,12 @@ class PlanningPool:
         self._idle.append(worker)
 
     async def _acquire(self, timeout_s: float) -> _Worker | None:
-        if self._idle:
-            return self._idle.pop()
+        while self._idle:
+            worker = self._idle.pop()
+            if worker.process.returncode is None:
+                return worker
+            log.error("planning worker %d ended while idle: replaced", worker.number)
+            self._replace_soon(worker)
         waiter: asyncio.Future[_Worker] = asyncio.get_running_loop().create_future()
         self._waiters.append(waiter)
         try:

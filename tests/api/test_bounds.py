@@ -6,6 +6,7 @@ plan beyond the cap is a 503 with Retry-After."""
 from __future__ import annotations
 
 import os
+import signal
 import threading
 import time
 from pathlib import Path
@@ -116,3 +117,28 @@ def test_the_process_tree_helper_sees_the_servers_workers(bounded_service: Servi
     below = descendants(bounded_service.process.pid)
     assert len(below) >= 2  # the planning worker and its planner worker
     assert os.getpid() not in below
+
+
+@pytest.mark.skipif(not Path("/proc").is_dir(), reason="finds the worker through /proc")
+def test_a_worker_that_died_idle_is_replaced_and_the_plan_still_served(
+    bounded_service: Service,
+) -> None:
+    from a2ml_tamp.api.process_tree import descendants
+
+    bounded_service.wait_ready()
+    workers = [
+        pid
+        for pid in descendants(bounded_service.process.pid)
+        if b"a2ml_tamp.api.worker" in Path(f"/proc/{pid}/cmdline").read_bytes()
+    ]
+    assert len(workers) == 1
+    os.kill(workers[0], signal.SIGKILL)
+    time.sleep(0.2)
+    with bounded_service.client() as client:
+        restarts = client.get("/health").json()["workers"]["restarts"]
+        response = client.post(
+            "/plan", json=plan_body(CORRIDOR_DOMAIN, corridor_problem(3), timeout_s=60)
+        )
+        assert response.status_code == 200, response.text
+        assert response.json()["status"] == "solved"
+        assert client.get("/health").json()["workers"]["restarts"] == restarts + 1
