@@ -13,12 +13,18 @@ T = 2 s along eq. 9's cosine profile, with the hand's orientation held, at dt = 
   solver's own per-step clock (`stats["mean_step_us"]`), which leaves out the per-segment
   set-up and the final validation (both printed apart).
 
+The 1 s segment: the same wrist line in T = 1 s; ours is the wall time of one
+`QpSolver.solve` (set-up, steps, settle phase and validation), pink's the wall time of its
+`Configuration` and tasks plus its loop over the same 1 s (100 steps).
+
 Two scenes: no collision rows (a world that watches no pair), and 10 link–obstacle pairs
 (four spheres around the arm, two pairs excluded, self pairs excluded, an influence
 distance of 1 m so that all 10 are rows of every QP). Pink runs without collisions in
 both. Same solver on both sides; the ratio is ours / pink's mean step time.
 
     python benchmarks/qp_step.py [--robot coman_right_arm] [--repeats 7] [--solvers daqp proxqp]
+
+or as the `qp` suite of `python benchmarks/run.py` (proxqp and daqp, ours and pink interleaved).
 """
 
 from __future__ import annotations
@@ -28,6 +34,7 @@ import math
 import statistics
 import time
 
+import harness  # benchmarks/ is on sys.path: run as a script, or by run.py
 import numpy as np
 import pinocchio as pin
 
@@ -37,16 +44,20 @@ from a2ml_tamp.backends.qp_solvers import qp_backend
 from a2ml_tamp.language import parse, progress
 from a2ml_tamp.scene import CollisionWorld, scene_from_data
 
-SEGMENT = "Pw^p(linear, d=[0, 0, 1], S=0.1, T=2) +Pa Pw^-p(void, T=2)"
+SEGMENT = "Pw^p(linear, d=[0, 0, 1], S=0.1, T={T:g}) +Pa Pw^-p(void, T={T:g})"
 DT, DURATION, DISTANCE = 0.01, 2.0, 0.1
+SEGMENT_DURATION = 1.0  # [s] the whole-segment comparison
 TARGETS = {"none": 0.3, "pairs": 0.5}
+SUITE_SOLVERS = ("proxqp", "daqp")
 
 
-def pink_step_times(arm, solver: str) -> list[float]:  # type: ignore[no-untyped-def]
-    """Per-step times [s] of pink on the wrist line."""
-    import pink
-    from pink.tasks import FrameTask, PostureTask
+def segment_text(duration: float = DURATION) -> str:
+    """Our segment: the wrist centre 0.1 m up in `duration` s, the rest held."""
+    return SEGMENT.format(T=duration)
 
+
+def pink_model(arm):  # type: ignore[no-untyped-def]
+    """The arm's model with a frame at the wrist centre carrying the hand's orientation."""
     model = arm.model.copy()
     data = model.createData()
     q0 = np.array(arm.home)
@@ -56,15 +67,25 @@ def pink_step_times(arm, solver: str) -> list[float]:  # type: ignore[no-untyped
     model.addFrame(
         pin.Frame("bench_wrist", 7, data.oMi[7].inverse() * wrist_with_hand, pin.FrameType.OP_FRAME)
     )
-    data = model.createData()
-    configuration = pink.Configuration(model, data, q0)
+    return model
+
+
+def pink_run(arm, model, solver: str, duration: float = DURATION) -> tuple[list[float], float]:  # type: ignore[no-untyped-def]
+    """Pink on the wrist line over `duration` s: (per-step times [s], total wall time [s]
+    including its Configuration and tasks)."""
+    import pink
+    from pink.tasks import FrameTask, PostureTask
+
+    began_total = time.perf_counter()
+    q0 = np.array(arm.home)
+    configuration = pink.Configuration(model, model.createData(), q0)
     frame_task = FrameTask("bench_wrist", position_cost=1.0, orientation_cost=1.0)
     posture_task = PostureTask(cost=1e-3)
     posture_task.set_target(q0)
     start = configuration.get_transform_frame_to_world("bench_wrist").copy()
     tasks = [frame_task, posture_task]
-    steps = round(DURATION / DT)
-    sigma = progress(DT * np.arange(1, steps + 1), DURATION)[0]
+    steps = round(duration / DT)
+    sigma = progress(DT * np.arange(1, steps + 1), duration)[0]
     times = []
     for k in range(steps):
         began = time.perf_counter()
@@ -74,11 +95,17 @@ def pink_step_times(arm, solver: str) -> list[float]:  # type: ignore[no-untyped
         velocity = pink.solve_ik(configuration, tasks, DT, solver=solver)
         configuration.integrate_inplace(velocity, DT)
         times.append(time.perf_counter() - began)
+    total = time.perf_counter() - began_total
     final = configuration.get_transform_frame_to_world("bench_wrist").translation
     error = np.linalg.norm(final - start.translation - np.array([0.0, 0.0, DISTANCE]))
     if error > 5e-3:
         raise SystemExit(f"pink did not track the line (end error {error:.4f} m)")
-    return times
+    return times, total
+
+
+def pink_step_times(arm, solver: str) -> list[float]:  # type: ignore[no-untyped-def]
+    """Per-step times [s] of pink on the 2 s wrist line."""
+    return pink_run(arm, pink_model(arm), solver)[0]
 
 
 def worlds(arm) -> dict[str, tuple[CollisionWorld, float]]:  # type: ignore[no-untyped-def]
@@ -108,15 +135,22 @@ def worlds(arm) -> dict[str, tuple[CollisionWorld, float]]:  # type: ignore[no-u
     return {"none": (no_rows, 0.05), "pairs": (ten, 1.0)}
 
 
-def ours(arm, world, influence: float, solver: str) -> dict[str, float]:  # type: ignore[no-untyped-def]
+def ours(arm, world, influence: float, solver: str, duration: float = DURATION) -> dict[str, float]:  # type: ignore[no-untyped-def]
+    """Our solver on the wrist line: mean step [µs], collision rows, set-up and validation
+    [ms], and the wall time of the whole `solve` [s]."""
+    segment = parse(segment_text(duration))
+    began = time.perf_counter()
     result = QpSolver(solver=solver, influence_distance=influence).solve(
-        arm, world, parse(SEGMENT), arm.home, time_budget=60.0
+        arm, world, segment, arm.home, time_budget=60.0
     )
+    wall = time.perf_counter() - began
     if not result.reached:
         raise SystemExit(f"our solver did not reach the line's end: {result.message}")
     stats = result.stats
     steps = stats["steps"]
     return {
+        "wall_s": wall,
+        "steps": steps,
         "step": stats["mean_step_us"],
         "rows": stats["mean_collision_rows"],
         "setup_ms": 1e3 * (stats["solve_s"] - 1e-6 * stats["mean_step_us"] * steps),
@@ -124,10 +158,10 @@ def ours(arm, world, influence: float, solver: str) -> dict[str, float]:  # type
     }
 
 
-def isolated(arm, worlds_: dict, solver: str) -> dict[str, float]:  # type: ignore[no-untyped-def]
+def isolated(arm, worlds_: dict, solver: str, count: int = 2000) -> dict[str, float]:  # type: ignore[no-untyped-def]
     """Best-of timings [µs] of the step's parts in isolation (hot caches: a lower bound)."""
 
-    def best(function, count: int = 2000) -> float:  # type: ignore[no-untyped-def]
+    def best(function, count: int = count) -> float:  # type: ignore[no-untyped-def]
         for _ in range(100):
             function()
         results = []
@@ -163,6 +197,87 @@ def isolated(arm, worlds_: dict, solver: str) -> dict[str, float]:  # type: igno
         "distance_rows (10 pairs)": best(lambda: world.distance_rows(q, influence)),
         f"{solver} solve (7 vars, new data)": best(solve),
     }
+
+
+def run(quick: bool) -> harness.SuiteResult:
+    """Proxqp and daqp: the step and the 1 s segment, ours and pink interleaved."""
+    repeats = 2 if quick else 7
+    arm = load_arm("coman_right_arm")
+    scenes = worlds(arm)
+    model = pink_model(arm)
+    suite = harness.SuiteResult("qp", "QP (eq. 7) beside pin-pink: one step and a 1 s segment")
+    steps = harness.Table(
+        f"{arm.name}, wrist 0.1 m up, dt = {DT:g} s; median (min–max) over {repeats} repeats",
+        ("solver", "figure", "ours", "pink", "ratio", "ours: detail"),
+    )
+    parts = harness.Table(
+        "Parts of our step in isolation (hot loop of one call, best of 5: a lower bound)",
+        ("solver", "part", "µs per call"),
+    )
+    segment_s = SEGMENT_DURATION
+    for solver in SUITE_SOLVERS:
+        last: dict[str, dict[str, float]] = {}
+
+        def mine(
+            key: str, scene: str, duration: float, solver: str = solver, last: dict = last
+        ) -> float:
+            world, influence = scenes[scene]
+            last[key] = ours(arm, world, influence, solver, duration)
+            return last[key]["wall_s"] if key.startswith("segment") else 1e-6 * last[key]["step"]
+
+        def theirs(duration: float, whole: bool, solver: str = solver) -> float:
+            times, total = pink_run(arm, model, solver, duration)
+            return total if whole else statistics.fmean(times[5:])
+
+        timings = harness.interleaved(
+            {
+                "pink step": lambda _, f=theirs: f(DURATION, False),
+                "step none": lambda _, f=mine: f("step none", "none", DURATION),
+                "step pairs": lambda _, f=mine: f("step pairs", "pairs", DURATION),
+                "pink segment": lambda _, f=theirs: f(segment_s, True),
+                "segment none": lambda _, f=mine: f("segment none", "none", segment_s),
+                "segment pairs": lambda _, f=mine: f("segment pairs", "pairs", segment_s),
+            },
+            repeats,
+        )
+        figures = (
+            ("step", "step none", "pink step", "one step, no collision rows"),
+            ("step", "step pairs", "pink step", "one step, 10 link–obstacle pairs"),
+            ("segment", "segment none", "pink segment", f"{segment_s:g} s segment, no pairs"),
+            ("segment", "segment pairs", "pink segment", f"{segment_s:g} s segment, 10 pairs"),
+        )
+        for kind, key, peer_key, label in figures:
+            row = harness.Row(f"QP {label} ({solver})", timings[key], timings[peer_key])
+            suite.rows.append(row)
+            info = last[key]
+            detail = (
+                f"{info['rows']:.0f} rows per QP"
+                if kind == "step"
+                else f"{info['steps']:.0f} steps (incl. settle), set-up {info['setup_ms']:.1f} ms, "
+                f"validation {info['validation_ms']:.1f} ms"
+            )
+            steps.add(
+                solver,
+                label,
+                timings[key],
+                timings[peer_key],
+                harness.format_ratio(row.ratio),
+                detail,
+            )
+        for name, value in isolated(arm, scenes, solver, 300 if quick else 2000).items():
+            parts.add(solver, name, f"{value:.1f}")
+    suite.tables += [steps, parts]
+    suite.notes.append(
+        "Pink: a `FrameTask` at the wrist centre with the hand's orientation (costs 1) plus a "
+        "`PostureTask` (1e-3), default limits, no collisions. Ours: `QpSolver` on "
+        f"`{segment_text(segment_s)}`. The step figure is the mean step of the {DURATION:g} s "
+        "line (ours: the solver's own step clock, set-up and validation apart; pink: the loop "
+        f"body). The segment figure is the wall time of the whole {segment_s:g} s motion: ours "
+        "one `QpSolver.solve` (set-up, steps, settle phase, validation of the trajectory), "
+        f"pink its `Configuration` and tasks plus {round(segment_s / DT)} steps. Same QP solver "
+        "on both sides."
+    )
+    return suite
 
 
 def summary(values: list[float]) -> str:
