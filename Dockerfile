@@ -25,10 +25,10 @@ USER planner
 WORKDIR /home/planner
 
 EXPOSE 8000
-# Healthy once the server answers /health (the planning workers warm up meanwhile: the
-# start period covers their imports).
+# Healthy while /health says "ok": the server answers and a planning worker is up (they warm
+# up in the start period; a worker being replaced after a stopped plan is a passing blip).
 HEALTHCHECK --interval=30s --timeout=5s --start-period=60s --retries=3 \
-    CMD ["python", "-c", "import sys, urllib.request; sys.exit(0 if urllib.request.urlopen('http://127.0.0.1:8000/health', timeout=4).status == 200 else 1)"]
+    CMD ["python", "-c", "import json, sys, urllib.request; sys.exit(json.load(urllib.request.urlopen('http://127.0.0.1:8000/health', timeout=4))['status'] != 'ok')"]
 
 # --workers: planning processes (one uvicorn event loop above them); 0.0.0.0 inside the
 # container only, published as the compose file or `docker run -p` says.

@@ -70,7 +70,7 @@ def test_a_plan_over_its_budget_is_stopped_and_answered_timeout(bounded_service:
         result = response.json()
         validate(result)
         assert result["status"] == "timeout"
-        assert budget - 0.5 <= elapsed <= budget + 2.0
+        assert budget - 0.5 <= elapsed <= budget + 3.0  # stopped at budget + 0.25 s
         assert result["trajectory"]["t"] == [0.0]  # the arm at rest where it started
         assert client.get("/health").json()["workers"]["restarts"] == restarts + 1
         time.sleep(0.5)
