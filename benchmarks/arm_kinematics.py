@@ -114,7 +114,9 @@ def run(quick: bool) -> harness.SuiteResult:
             reference = harness.NO_VALUE if peer is None else f"{peer} ({peer_name})"
             table.add(robot, label, ours, reference, harness.format_ratio(row.ratio))
             if robot == MAIN_ROBOT and label in MAIN_ROWS:
-                suite.rows.append(harness.Row(f"kinematics: {label}, {robot}", ours, peer))
+                suite.rows.append(
+                    harness.Row(f"kinematics: {label}, {robot}", ours, peer, f"({peer_name})")
+                )
     suite.tables.append(table)
     suite.notes.append(
         "The pinocchio reference is a floor, not a competitor: our states and 7×7 Jacobians are "

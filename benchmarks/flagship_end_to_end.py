@@ -31,6 +31,7 @@ import yaml
 
 TASKS_DIR = Path(__file__).resolve().parent / "tasks"
 TIMEOUT_S = 120.0
+FLAGSHIP_REPEATS = 3  # a flagship run takes tens of seconds: fewer repeats
 SERVER_START_TIMEOUT_S = 120.0
 
 
@@ -179,7 +180,8 @@ def run(
     chosen = [TASKS[name] for name in (tasks or (["lift_and_lower"] if quick else list(TASKS)))]
     suite = harness.SuiteResult("flagship", "End to end: the CLI (start-up included) and HTTP")
     table = harness.Table(
-        f"Wall time, median (min–max) over {repeats} repeats, CLI and HTTP interleaved",
+        f"Wall time, median (min–max) over {repeats} repeats ({FLAGSHIP_REPEATS} for the "
+        "flagship), CLI and HTTP interleaved",
         ("task", "via", "time", "outcomes"),
     )
     with tempfile.TemporaryDirectory(prefix="a2ml-bench-") as scratch:
@@ -213,11 +215,12 @@ def run(
                     outcomes["HTTP"].append(status)
                     return seconds
 
-                harness.echo(f"  {task.label}: {repeats} × (CLI, HTTP)")
-                timings = harness.interleaved({"CLI": by_cli, "HTTP": by_http}, repeats)
+                count = min(repeats, FLAGSHIP_REPEATS) if task.flagship else repeats
+                harness.echo(f"  {task.label}: {count} × (CLI, HTTP)")
+                timings = harness.interleaved({"CLI": by_cli, "HTTP": by_http}, count)
                 solved = (
-                    outcomes["CLI"].count("exit 0") == repeats
-                    and outcomes["HTTP"].count("solved") == repeats
+                    outcomes["CLI"].count("exit 0") == count
+                    and outcomes["HTTP"].count("solved") == count
                 )
                 for via, figure in (("CLI", "via CLI, incl. start-up"), ("HTTP", "via HTTP")):
                     table.add(task.label, via, timings[via], _outcomes(outcomes[via]))

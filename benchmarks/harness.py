@@ -150,7 +150,7 @@ def interleaved_per_call(
 def interleaved(runs: dict[str, Callable[[int], float]], repeats: int) -> dict[str, Timing]:
     """Timings of several measurements side by side: `runs[name](repeat)` returns one sample
     [s]; each repeat runs every measurement once, the order rotating between repeats."""
-    samples: dict[str, list[float]] = {name: [] for name in runs}
+    samples: dict[Any, list[float]] = {name: [] for name in runs}
     names = list(runs)
     for repeat in range(repeats):
         shift = repeat % len(names)

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import time
+from collections.abc import Callable
 
 import matplotlib
 import numpy as np
@@ -25,6 +26,7 @@ import harness  # benchmarks/ is on sys.path: run as a script, or by run.py
 import matplotlib.pyplot as plt
 import qp_step
 import rrt_vs_ompl
+from rrt_vs_ompl import TIME_BUDGET
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.arm import Arm
@@ -92,32 +94,44 @@ def measure(repeats: int, counts: tuple[int, ...] = COUNTS) -> dict:  # type: ig
     free = qp_solver.solve(arm, None, qp_segment, q_start, time_budget=30.0)
     straight = np.linspace(q_start, q_goal, 40)
     spheres = spheres_away_from(arm, [free.trajectory.q[::5], straight], max(counts))
-    results: dict = {"counts": list(counts), "qp": [], "rrt": [], "pairs": [], "outcomes": []}
-    for count in counts:
-        world = CollisionWorld(arm, scene_from_data({"obstacles": spheres[:count]}))
-        outcomes: set[str] = set()
+    worlds = {
+        count: CollisionWorld(arm, scene_from_data({"obstacles": spheres[:count]}))
+        for count in counts
+    }
+    outcomes: dict[int, set[str]] = {count: set() for count in counts}
 
-        def qp(_: int, world: CollisionWorld = world, outcomes: set = outcomes) -> float:  # type: ignore[type-arg]
+    def qp(count: int) -> Callable[[int], float]:
+        def sample(_: int) -> float:
             began = time.perf_counter()
-            result = qp_solver.solve(arm, world, qp_segment, q_start, time_budget=30.0)
-            outcomes.add(f"qp {result.status.value}")
+            result = qp_solver.solve(arm, worlds[count], qp_segment, q_start, time_budget=30.0)
+            outcomes[count].add(f"qp {result.status.value}")
             return time.perf_counter() - began
 
-        def rrt(seed: int, world: CollisionWorld = world, outcomes: set = outcomes) -> float:  # type: ignore[type-arg]
+        return sample
+
+    def rrt(count: int) -> Callable[[int], float]:
+        def sample(seed: int) -> float:
             began = time.perf_counter()
             result = rrt_solver.solve(
-                arm, world, rrt_segment, q_start, time_budget=rrt_vs_ompl.TIME_BUDGET, seed=seed
+                arm, worlds[count], rrt_segment, q_start, time_budget=TIME_BUDGET, seed=seed
             )
-            outcomes.add(f"rrt {result.status.value}")
+            outcomes[count].add(f"rrt {result.status.value}")
             return time.perf_counter() - began
 
-        timings = harness.interleaved({"qp": qp, "rrt": rrt}, repeats)
-        results["qp"].append(timings["qp"])
-        results["rrt"].append(timings["rrt"])
-        results["pairs"].append(len(world.pairs))
-        results["outcomes"].append(", ".join(sorted(outcomes)))
-        harness.echo(f"  obstacles {count}: qp {timings['qp']}, rrt {timings['rrt']}")
-    return results
+        return sample
+
+    # every count and both solvers in each repeat: a slow phase of the machine hits them alike
+    runs = {
+        (kind, count): make(count) for count in counts for kind, make in (("qp", qp), ("rrt", rrt))
+    }
+    timings = harness.interleaved(runs, repeats)
+    return {
+        "counts": list(counts),
+        "qp": [timings[("qp", count)] for count in counts],
+        "rrt": [timings[("rrt", count)] for count in counts],
+        "pairs": [len(worlds[count].pairs) for count in counts],
+        "outcomes": [", ".join(sorted(outcomes[count])) for count in counts],
+    }
 
 
 def plot(results: dict, path) -> None:  # type: ignore[no-untyped-def, type-arg]
@@ -150,11 +164,16 @@ def plot(results: dict, path) -> None:  # type: ignore[no-untyped-def, type-arg]
 
 
 def verdict(r2: float) -> str:
-    return "grows linearly" if r2 >= 0.95 else "is not well described by a line"
+    """What R² says of a line fitted to the medians."""
+    if r2 >= 0.95:
+        return "grows linearly"
+    if r2 >= 0.8:
+        return "grows roughly linearly (the fixed cost and the machine's noise blur the line)"
+    return "is not well described by a line"
 
 
 def run(quick: bool, repeats: int | None = None) -> harness.SuiteResult:
-    repeats = repeats or (2 if quick else 7)
+    repeats = repeats or (2 if quick else 25)
     counts = (0, 4, 16, 64) if quick else COUNTS
     results = measure(repeats, counts)
     suite = harness.SuiteResult("obstacles", "Scaling with the number of obstacles (0–64)")
@@ -182,6 +201,7 @@ def run(quick: bool, repeats: int | None = None) -> harness.SuiteResult:
                 f"{label} with {counts[-1]} obstacles (peer column: the same with none)",
                 timings[-1],
                 timings[0],
+                "(0 obstacles)",
                 note=f"slope {harness.format_seconds(slope)} per obstacle, R² {r2:.3f}",
             )
         )
@@ -194,7 +214,7 @@ def run(quick: bool, repeats: int | None = None) -> harness.SuiteResult:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--repeats", type=int, default=25)
     suite = run(False, parser.parse_args().repeats)
     for table in suite.tables:
         print(harness.markdown_table(table.columns, table.rows))

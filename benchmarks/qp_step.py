@@ -247,7 +247,7 @@ def run(quick: bool) -> harness.SuiteResult:
             ("segment", "segment pairs", "pink segment", f"{segment_s:g} s segment, 10 pairs"),
         )
         for kind, key, peer_key, label in figures:
-            row = harness.Row(f"QP {label} ({solver})", timings[key], timings[peer_key])
+            row = harness.Row(f"QP {label} ({solver})", timings[key], timings[peer_key], "(pink)")
             suite.rows.append(row)
             info = last[key]
             detail = (

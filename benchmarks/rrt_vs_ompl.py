@@ -213,18 +213,20 @@ def run(quick: bool, seeds: int | None = None) -> harness.SuiteResult:
             f"RRT segment around a ball, {seeds} seeds (ours: full solve; peer: plain OMPL)",
             ours_t,
             peer_t,
+            "(OMPL)",
         )
     )
     search = harness.Row(
         "RRT search alone (RRTConnect)",
         harness.Timing.of(record["ours search"]),
         harness.Timing.of(record["peer search"]),
+        "(OMPL)",
     )
     suite.rows.append(search)
     ours_ok = record["ours status"].count("reached")
     peer_free = record["peer status"].count("free")
     table = harness.Table(
-        f"{ROBOT}, {record['goals']} goal configurations, median (min–max) over {seeds} seeds",
+        f"{ROBOT}, {record['goals']} goal configuration(s), median (min–max) over {seeds} seeds",
         ("figure", "ours", "plain OMPL", "ratio"),
     )
     table.add("whole solve", ours_t, peer_t, harness.format_ratio(suite.rows[0].ratio))
