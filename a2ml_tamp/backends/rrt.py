@@ -41,6 +41,7 @@ _MAX_DEPTH = 24
 _MIN_STEP = 1e-4  # smallest fraction of a motion one tracking step may cover
 _MAX_JOINT_STEP = 0.1  # [rad] largest joint change between two tracked configurations
 _MAX_STEPS = 2000  # configurations one motion may take; more means the map x → q jumps
+_CLOCK_EVERY = 16  # tracking steps between two looks at the clock
 
 
 @dataclass(frozen=True)
@@ -59,6 +60,32 @@ def _error(variable: StateVariable, a: object, b: object) -> float:
     if variable is StateVariable.THETA_SW:
         difference = math.remainder(difference, 2.0 * math.pi)
     return abs(difference)
+
+
+def _max_rates(trajectory: JointTrajectory) -> np.ndarray:
+    """The largest |dq/dt| [rad/s] of each joint over the whole trajectory, as the validator
+    measures it: the cubic Hermite curve through the samples (at the samples and at the
+    vertex of each interval's quadratic derivative) and the finite differences |Δq|/Δt.
+
+    On an interval of length h with end values q0, q1 and slopes v0, v1, the rate at
+    s ∈ [0, 1] is A s² + B s + C with A = 6 (q0 − q1)/h + 3 v0 + 3 v1,
+    B = −6 (q0 − q1)/h − 4 v0 − 2 v1, C = v0."""
+    t, q, qd = trajectory.t, trajectory.q, trajectory.qd
+    rates = np.max(np.abs(qd), axis=0)
+    if t.shape[0] < 2:
+        return rates
+    h = np.diff(t)[:, None]
+    chord = (q[1:] - q[:-1]) / h
+    v0, v1 = qd[:-1], qd[1:]
+    a = -6.0 * chord + 3.0 * v0 + 3.0 * v1
+    b = 6.0 * chord - 4.0 * v0 - 2.0 * v1
+    with np.errstate(divide="ignore", invalid="ignore"):
+        vertex = np.where(a != 0.0, -b / (2.0 * a), -1.0)
+    inside = (vertex > 0.0) & (vertex < 1.0)
+    peak = np.where(inside, v0 + vertex * (b + a * vertex), 0.0)
+    return np.maximum(
+        rates, np.maximum(np.max(np.abs(peak), axis=0), np.max(np.abs(chord), axis=0))
+    )
 
 
 def _shortcut(path: list[np.ndarray], motion_is_valid: Any, deadline: float) -> list[np.ndarray]:
@@ -322,19 +349,27 @@ class RrtSolver:
         points: list[tuple[np.ndarray, np.ndarray]] = []
         # walk from x1: each step halves until the point motion is within the resolution
         qa = q1
+        keys_a = space.key_points(qa)
         fraction, step = 0.0, 1.0
         depth = 0
         while fraction < 1.0:
             if len(points) > _MAX_STEPS or step < _MIN_STEP:
                 return None  # near a singularity, or a jump between IK branches
+            if (
+                world is not None
+                and len(points) % _CLOCK_EVERY == 0
+                and time.perf_counter() > self._deadline
+            ):
+                return None  # the budget is spent: the search reports failure in time
             target = min(1.0, fraction + step)
             xb = x2 if target >= 1.0 else space.interpolate(x1, x2, target)
             qb = space.configuration(xb, qa)
-            if qb is not None and self._close(space, qa, qb):
+            keys_b = self._step_keys(space, qa, keys_a, qb)
+            if keys_b is not None:
                 if world is not None and world.in_collision(qb):
                     return None
                 points.append((xb, qb))
-                qa, fraction = qb, target
+                qa, keys_a, fraction = qb, keys_b, target
                 step *= 2.0
                 depth = 0
                 continue
@@ -352,14 +387,27 @@ class RrtSolver:
                 reached[key1] = q1
         return points
 
+    def _step_keys(
+        self,
+        space: ConstrainedSpace,
+        qa: np.ndarray,
+        keys_a: np.ndarray,
+        qb: np.ndarray | None,
+    ) -> np.ndarray | None:
+        """The key points of qb if qa → qb is one step (see `_close`), else None."""
+        if qb is None or float(np.max(np.abs(qb - qa))) > _MAX_JOINT_STEP:
+            return None
+        keys_b = space.key_points(qb)
+        if float(np.max(np.abs(keys_b - keys_a))) > self.resolution:
+            return None
+        return keys_b
+
     def _close(self, space: ConstrainedSpace, qa: np.ndarray, qb: np.ndarray) -> bool:
         """Whether two tracked configurations are one step apart: no joint moves more than
         _MAX_JOINT_STEP and no key point of the arm (elbow, wrist, hand, hand's end) more
         than `resolution`. (The executed trajectory is validated at the end with the
         validator's own, joint-space bound.)"""
-        if float(np.max(np.abs(qb - qa))) > _MAX_JOINT_STEP:
-            return False
-        return float(np.max(np.abs(space.key_points(qb) - space.key_points(qa)))) <= self.resolution
+        return self._step_keys(space, qa, space.key_points(qa), qb) is not None
 
     # -- post-processing ---------------------------------------------------------------
     def _dense(
@@ -426,9 +474,9 @@ class RrtSolver:
         ratios = np.max(np.abs(steps) / lengths[:, None], axis=0)  # max |dq_i/ds|
         limit = arm.velocity_limit * self.velocity_fraction
         duration = max(nominal, 2.0 * total * float(np.max(ratios / limit)), 4 * self.dt)
-        for _ in range(4):
+        for _ in range(8):
             trajectory = self._sample(qs, xs, cumulative, total, duration, space)
-            worst = float(np.max(np.abs(trajectory.qd) / arm.velocity_limit))
+            worst = float(np.max(_max_rates(trajectory) / arm.velocity_limit))
             if worst <= self.velocity_fraction + 1e-9:
                 return trajectory
             duration *= worst / self.velocity_fraction * 1.02

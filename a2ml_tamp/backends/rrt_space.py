@@ -50,6 +50,7 @@ from a2ml_tamp.language.features import Axis
 from a2ml_tamp.language.values import direction
 
 SIGMA_RANGE = (-0.5, 1.5)  # how far before / beyond its end the path's progress may go
+_IDENTITY = np.eye(3)
 
 
 def quaternion_matrix(xyzw: np.ndarray) -> np.ndarray:
@@ -145,6 +146,23 @@ def _state(space: Space, values: dict[StateVariable, object]) -> CpsaState | Hat
         np.asarray(values[StateVariable.O_S]),
         float(values[StateVariable.THETA_E]),  # type: ignore[arg-type]
         np.asarray(values[StateVariable.O_W]),
+    )
+
+
+def _trusted_state(space: Space, values: dict[StateVariable, object]) -> CpsaState | HatState:
+    """As `_state`, without re-validating: for values computed in the search loop (a path
+    point, a quaternion's matrix, a sampled angle), which are finite and orthonormal by
+    construction."""
+    if space is Space.CPSA:
+        return CpsaState.trusted(
+            np.asarray(values[StateVariable.P_W], dtype=float),
+            np.asarray(values[StateVariable.O_W], dtype=float),
+            float(values[StateVariable.THETA_SW]),  # type: ignore[arg-type]
+        )
+    return HatState.trusted_frames(
+        np.asarray(values[StateVariable.O_S], dtype=float),
+        float(values[StateVariable.THETA_E]),  # type: ignore[arg-type]
+        np.asarray(values[StateVariable.O_W], dtype=float),
     )
 
 
@@ -280,11 +298,11 @@ class ConstrainedSpace:
         values = self.values(x)
         try:
             if not self.wrist_chart:
-                candidates = self.arm.ik_branches(_state(self.space, values), seed)
+                candidates = self.arm.ik_branches(_trusted_state(self.space, values), seed)
                 return candidates[0].q if candidates else None
             wrist = np.asarray(values.pop(StateVariable.O_W))
-            values[StateVariable.O_W] = np.eye(3)  # ignored: the wrist joints are given
-            arm_joints = self.arm.ik_arm_joints(_state(self.space, values), seed)
+            values[StateVariable.O_W] = _IDENTITY  # ignored: the wrist joints are given
+            arm_joints = self.arm.ik_arm_joints(_trusted_state(self.space, values), seed)
         except (UnreachableError, A2mlError):
             return None
         if not arm_joints:

@@ -136,3 +136,36 @@ def test_failures_are_results_with_reasons():
     )
     result = get_solver("rrt").solve(arm, CollisionWorld(arm), far, q0, time_budget=2.0)
     assert result.status is SegmentStatus.NO_VALID_GOAL and "spans" in result.message
+
+
+def test_time_parameterisation_bounds_the_rate_between_samples_as_the_validator_does():
+    """_max_rates measures the cubic Hermite curve the validator checks: at the samples, at
+    each interval's extremum of the (quadratic) rate, and by finite differences — checked
+    against the curve evaluated densely. A trajectory whose sample velocities are within
+    the limits can exceed them between samples; the RRT scales its duration by this
+    measure, so its trajectories pass the validator's velocity check."""
+    from a2ml_tamp.backends.rrt import _max_rates
+    from a2ml_tamp.trajectory import JointTrajectory
+
+    rng = np.random.default_rng(4)
+    t = np.cumsum(rng.uniform(0.01, 0.05, 40))
+    t -= t[0]
+    q = np.cumsum(rng.normal(0.0, 0.05, (40, 7)), axis=0)
+    qd = rng.normal(0.0, 1.0, (40, 7))
+    trajectory = JointTrajectory(t, q, qd)
+    dense = []
+    for k in range(len(t) - 1):
+        h = t[k + 1] - t[k]
+        s = np.linspace(0.0, 1.0, 2001)[:, None]
+        # d/dt of the Hermite basis on [t_k, t_k+1]
+        rate = (
+            (6 * s**2 - 6 * s) * (q[k] - q[k + 1]) / h
+            + (3 * s**2 - 4 * s + 1) * qd[k]
+            + (3 * s**2 - 2 * s) * qd[k + 1]
+        )
+        dense.append(np.max(np.abs(rate), axis=0))
+    expected = np.maximum(
+        np.max(dense, axis=0), np.max(np.abs(np.diff(q, axis=0)) / np.diff(t)[:, None], axis=0)
+    )
+    np.testing.assert_allclose(_max_rates(trajectory), expected, rtol=1e-5)
+    assert np.all(_max_rates(trajectory) >= np.max(np.abs(qd), axis=0))
