@@ -198,10 +198,10 @@ def run(quick: bool, repeats: int | None = None) -> harness.SuiteResult:
         )
         suite.rows.append(
             harness.Row(
-                f"{label} with {counts[-1]} obstacles (peer column: the same with none)",
+                f"{label} with {counts[-1]} obstacles",
                 timings[-1],
                 timings[0],
-                "(0 obstacles)",
+                "(the same, 0 obstacles)",
                 note=f"slope {harness.format_seconds(slope)} per obstacle, R² {r2:.3f}",
             )
         )

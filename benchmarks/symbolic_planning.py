@@ -108,10 +108,10 @@ def run(quick: bool, repeats: int | None = None) -> harness.SuiteResult:
                 {planner: lambda _, p=planner: timed(p) for planner in PLANNERS}, repeats
             )
             row = harness.Row(
-                f"symbolic plan {label}: pyperplan (peer: Fast Downward, FD)",
+                f"symbolic plan {label}, pyperplan",
                 timings[PYPERPLAN],
                 timings[FAST_DOWNWARD],
-                "(FD)",
+                "(Fast Downward)",
             )
             suite.rows.append(row)
             plan_steps = {len(a.plan) if a.solved else a.status.value for a in answers.values()}
