@@ -36,6 +36,8 @@ PLANNERS: dict[str, Callable[[ob.SpaceInformation], ob.Planner]] = {
     "prm": og.PRM,
 }
 ASYMPTOTICALLY_OPTIMAL = frozenset({"rrtstar", "informedrrtstar"})
+OMPL_RESOLUTION = 0.01
+"""OMPL's default state-validity checking resolution: a fraction of the space's extent."""
 
 
 @dataclass(frozen=True)
@@ -74,13 +76,16 @@ class SamplingProblem:
     `is_valid(x)` and `motion_is_valid(x1, x2)` take flat vectors laid out as the
     components in order. The motion check must validate the whole motion (OMPL's own
     discrete check steps a fraction of the space's extent, which misses thin obstacles).
+    `motion_is_valid=None` leaves OMPL's default in place — `is_valid` at every
+    `OMPL_RESOLUTION` of the space's extent along the motion — for comparisons with plain
+    OMPL only (benchmarks/rrt_segment.py).
     """
 
     components: Sequence[Component]
     start: np.ndarray
     goals: Sequence[np.ndarray]
     is_valid: Callable[[np.ndarray], bool]
-    motion_is_valid: Callable[[np.ndarray, np.ndarray], bool]
+    motion_is_valid: Callable[[np.ndarray, np.ndarray], bool] | None
     weights: Sequence[float] | None = None  # distance weight of each component
     planner_range: float | None = None  # RRT step length in the space's metric
 
@@ -213,8 +218,9 @@ def plan(
             return ok
 
     setup.setStateValidityChecker(state_valid)
-    motion = _Motion(information)
-    information.setMotionValidator(motion)
+    if problem.motion_is_valid is not None:
+        motion = _Motion(information)
+        information.setMotionValidator(motion)
 
     result = SamplingResult(status="not_found", planner=planner)
     if not problem.is_valid(np.asarray(problem.start, dtype=float)):

@@ -369,8 +369,11 @@ class RrtSolver:
                 if world is not None and world.in_collision(qb):
                     return None
                 points.append((xb, qb))
+                # the next step: as long as this one would have moved the arm 90 % of the
+                # resolution (the motion is locally smooth), at most twice this one
+                moved = float(np.max(np.abs(keys_b - keys_a)))
+                step *= min(2.0, 0.9 * self.resolution / moved) if moved > 0.0 else 2.0
                 qa, keys_a, fraction = qb, keys_b, target
-                step *= 2.0
                 depth = 0
                 continue
             step *= 0.5
@@ -410,6 +413,17 @@ class RrtSolver:
         return self._step_keys(space, qa, space.key_points(qa), qb) is not None
 
     # -- post-processing ---------------------------------------------------------------
+    def joint_path_trajectory(
+        self, arm: Arm, world: CollisionWorld, waypoints: list[np.ndarray], duration: float = 0.0
+    ) -> JointTrajectory:
+        """A joint-space waypoint path as this solver turns its own into a trajectory:
+        straight joint motions made dense at `resolution`, time-parameterised (eq. 9's
+        profile, at least `duration` [s], velocity limits respected). For validating
+        other planners' paths the same way (benchmarks/rrt_segment.py)."""
+        path = [np.asarray(w, dtype=float) for w in waypoints]
+        dense = self._dense(path, None, world.motion_radii(), path[0])
+        return self._time_parameterise(arm, dense, None, duration)
+
     def _dense(
         self,
         path: list[np.ndarray],

@@ -169,3 +169,31 @@ def test_time_parameterisation_bounds_the_rate_between_samples_as_the_validator_
     )
     np.testing.assert_allclose(_max_rates(trajectory), expected, rtol=1e-5)
     assert np.all(_max_rates(trajectory) >= np.max(np.abs(qd), axis=0))
+
+
+def test_plain_ompl_motion_check_misses_a_thin_wall_that_ours_sees():
+    """`motion_is_valid=None` leaves OMPL's own discrete motion check (is_valid every 1 % of
+    the space's extent, here 0.01 × 2√2 = 0.028) — what the benchmark compares with. A
+    4 mm wall falls between two of its checks on the direct motion (x = −0.5 + 0.028 k
+    steps from −0.019 to +0.009), so plain OMPL connects start and goal straight through
+    it; our 5 mm-dense check cannot."""
+    wall = lambda x: not (abs(x[0]) < 0.002 and x[1] < 0.8)  # noqa: E731
+
+    def dense(a, b):
+        n = int(np.ceil(np.linalg.norm(b - a) / 0.001)) + 1
+        return all(wall(a + (b - a) * t) for t in np.linspace(0, 1, n))
+
+    def problem(motion):
+        return SamplingProblem(
+            [RealInterval([-1, -1], [1, 1])],
+            np.array([-0.5, 0.0]),
+            [np.array([0.5, 0.0])],
+            wall,
+            motion,
+        )
+
+    plain = plan(problem(None), seed=0, time_budget=0.5)
+    assert plain.found and plain.motions_checked == 0  # OMPL's validator, not ours
+    assert not all(dense(a, b) for a, b in zip(plain.path, plain.path[1:], strict=False))
+    ours = plan(problem(dense), seed=0, time_budget=0.5)
+    assert ours.found and all(dense(a, b) for a, b in zip(ours.path, ours.path[1:], strict=False))
