@@ -34,7 +34,6 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.signal import find_peaks
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.errors import A2mlError
@@ -126,6 +125,27 @@ class MotionLikeness:
         }
 
 
+def count_prominent_peaks(x: np.ndarray, prominence: float) -> int:
+    """The number of local maxima of the 1-D signal x whose topographic prominence is at least
+    `prominence` (the definitions of `scipy.signal.find_peaks`: a plateau is one maximum; a
+    peak's prominence is its height above the higher of the two lowest points reached before
+    the signal rises above it or ends, on either side). Equal neighbours are merged first, so
+    the maxima are the strict ones of the merged signal."""
+    x = np.asarray(x, dtype=float)
+    merged = x[np.concatenate([[True], x[1:] != x[:-1]])]
+    rises = merged[1:] > merged[:-1]
+    maxima = np.flatnonzero(rises[:-1] & ~rises[1:]) + 1
+    count = 0
+    for p in maxima.tolist():
+        height = merged[p]
+        left = np.flatnonzero(merged[:p] > height)
+        right = np.flatnonzero(merged[p + 1 :] > height)
+        left_base = merged[(left[-1] + 1 if left.size else 0) : p].min()
+        right_base = merged[p + 1 : (p + 1 + right[0] if right.size else merged.size)].min()
+        count += int(height - max(left_base, right_base) >= prominence)
+    return count
+
+
 def speed_profile(t: np.ndarray, velocity: np.ndarray) -> SpeedProfile:
     """The profile of a sampled velocity (n,) or (n, k) at strictly increasing times t [s]."""
     t = np.asarray(t, dtype=float)
@@ -138,11 +158,10 @@ def speed_profile(t: np.ndarray, velocity: np.ndarray) -> SpeedProfile:
         return SpeedProfile(0.0, 0.0, 0, 0.0, None)
     top = int(np.argmax(speed))
     peak = float(speed[top])
-    padded = np.concatenate([[0.0], speed, [0.0]])
-    peaks, _ = find_peaks(padded, prominence=PEAK_PROMINENCE * peak)
+    peaks = count_prominent_peaks(np.concatenate([[0.0], speed, [0.0]]), PEAK_PROMINENCE * peak)
     length = float(np.trapezoid(speed, t))
     return SpeedProfile(
-        peak, float(t[top] - t[0]), len(peaks), length, _normalised_jerk(t, v, speed, peak)
+        peak, float(t[top] - t[0]), peaks, length, _normalised_jerk(t, v, speed, peak)
     )
 
 

@@ -15,6 +15,7 @@ from a2ml_tamp.language import parse
 from a2ml_tamp.outputs.likeness import (
     BELL_NORMALISED_JERK,
     MINIMUM_JERK_NORMALISED_JERK,
+    count_prominent_peaks,
     likeness_table,
     motion_likeness,
     speed_profile,
@@ -27,6 +28,21 @@ LINE = "Pw^p(linear, d=[0, 0, 1], S=0.1, T=2) +Pa Pw^-p(void, T=2)"
 
 def _bell(t, distance, duration):
     return (distance / duration) * (1.0 - np.cos(2.0 * np.pi * t / duration))
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_peak_count_agrees_with_scipy_find_peaks(seed):
+    """The numpy count against scipy's own definition, on noisy bumps with plateaus (values
+    rounded to a coarse grid) and random thresholds."""
+    from scipy.signal import find_peaks
+
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(3, 400))
+    t = np.linspace(0.0, 1.0, n)
+    x = np.sin(rng.uniform(1, 12) * np.pi * t) ** 2 + rng.normal(0.0, rng.uniform(0, 0.3), n)
+    x = np.round(x, int(rng.integers(1, 4)))
+    for prominence in (0.0, 0.01, 0.05, 0.2, 0.6):
+        assert count_prominent_peaks(x, prominence) == len(find_peaks(x, prominence=prominence)[0])
 
 
 @pytest.mark.parametrize(("distance", "duration"), [(0.1, 2.0), (0.5, 0.7), (2.0, 5.0)])
