@@ -48,6 +48,7 @@ _STATUS = {
 }
 
 _engine = None  # the engine running now: its FD subprocess group is killed with the worker
+_reader = None  # one PDDLReader for every request (building its grammar takes ~20 ms)
 
 
 def _terminate(signum, frame):
@@ -135,9 +136,7 @@ def _plan(request: dict, classes: dict, missing: dict) -> dict:
     planner = request["planner"]
     if planner not in classes:
         return {"status": "error", "message": missing.get(planner, f"unknown planner {planner}")}
-    from unified_planning.io import PDDLReader
-
-    problem = PDDLReader().parse_problem_string(request["domain"], request["problem"])
+    problem = _reader.parse_problem_string(request["domain"], request["problem"])
     engine = classes[planner]()
     compiled, applied, lacking = _compile(engine, problem)
     names = [kind for kind, _ in applied]
@@ -174,12 +173,13 @@ def _plan(request: dict, classes: dict, missing: dict) -> dict:
 
 
 def main() -> None:
+    global _reader
     answers = os.fdopen(os.dup(1), "w", encoding="utf-8")
     os.dup2(2, 1)
     signal.signal(signal.SIGTERM, _terminate)
     from unified_planning.io import PDDLReader
 
-    PDDLReader()  # builds UP's environment (engines, ConfigSpace, scipy): paid before "ready"
+    _reader = PDDLReader()  # builds UP's environment (engines, scipy...): paid before "ready"
 
     classes, missing = _planners()
     ready = {
