@@ -14,11 +14,34 @@ variables of MP's space; S and T of every primitive):
 - VI   G4 = Opt1(G1, G2);  (S3, G5) = Opt2(G1 ∪ G4, P3);  MS1 = P3^p(P3, S3) +Pa P3⁻^g(G5).
 - VII  as VI, then MS2 = G1^g(G1) +Pa G1⁻^p(void);  MS3 = G1^p(void) +Pa G1⁻^g(G4)   (eq. 12).
 
+In a table — the parameter, who fills it (`decompose`), and the segment solver the executor
+uses by default (`a2ml_tamp.execution.plan_action`, sec. 5.3: the QP for a segment with a
+path-constrained primitive, a held 'void' variable included; the RRT for an all-goal one;
+the other when the first does not reach the segment's end):
+
+| type | segment | parameters and who fills them                       | default solver |
+|------|---------|-----------------------------------------------------|----------------|
+| I    | MS1     | P, S: the user; the rest held                        | QP             |
+| II   | MS1     | G: the user; the rest held                           | QP             |
+| III  | MS1     | G1: the user; G1⁻ held                               | QP             |
+|      | MS2     | G1 held; G3 (G1⁻'s goal): Opt1                       | QP             |
+| IV   | MS1     | P2: the user; S2 and G3 (P2⁻'s goal): Opt2           | QP             |
+| V    | MS1     | as IV (S2, G3 by Opt2 towards G1)                    | QP             |
+|      | MS2     | G1: the user; G4 (G1⁻'s goal): nearest_completion    | RRT            |
+| VI   | MS1     | P3: the user; S3, G5 (P3⁻'s goal): Opt2 to G1 ∪ G4, G4 by Opt1 | QP  |
+| VII  | MS1     | as VI, and G1 reachable after it (below)             | QP             |
+|      | MS2     | G1: the user; G1⁻ held                               | QP             |
+|      | MS3     | G1 held; G4 (G1⁻'s goal): Opt1                       | QP             |
+
+Every T is left unknown here and set by the executor from the segment's actual start (eq.
+9's distance D and a nominal peak speed, `execution.timing`), unless the user wrote it; the
++Tr overlaps likewise (20 % of the shorter segment by default).
+
 Readings where the paper leaves a choice: VI is "III + IV" with the hard path ending the
 action (no segment may leave it); in VI/VII, Opt2 aims at the complete state G1 ∪ G4 (eq. 14);
-a lone O_w goal or path takes the CPSA space unless the other constraint fixes the space;
-durations T are left unknown here and set by the executor from each segment's actual start
-(eq. 9's distance D and a nominal peak speed), unless the user wrote them.
+in VII, Opt2 also takes MS2's end as a hard constraint — G1 must be realisable (within the
+limits, clear) with the rest of G1's space where MS1 leaves it, since MS2 holds it; a lone
+O_w goal or path takes the CPSA space unless the other constraint fixes the space.
 
 The "keep the rest constant" parts the rules add (MP⁻^p(void) of I, II, III's MS1, VII's MS2)
 are *soft holds*: sec. 5.2 wants them unchanged, but where that cannot be done while the

@@ -16,7 +16,9 @@ constraints are hard here too: a candidate whose IK leaves the limits or whose c
 is closer than `safety_distance` to an obstacle (or itself) is infeasible, and is only ever
 returned with `feasible = False`. The search is global-then-local: a seeded set of starts
 (a grid for single angles, the current values, the target's own values of shared variables,
-random rotations and positions), the best few refined with Nelder–Mead (scipy).
+random rotations and positions), the best few refined with Nelder–Mead (scipy), and the
+best of all polished by one more Nelder–Mead run on a small fresh simplex to tight
+tolerances (so a goal that is reachable exactly comes out with ~0 residual, not a few mrad).
 
 The error ‖·‖ adds, per variable: position error / 0.1 m, rotation angle [rad], angle
 difference [rad] (wrapped for θ_sw) — so 1 cm counts like 0.1 rad (5.7°). Residuals are
@@ -291,7 +293,37 @@ def _search(
         )
         if result.fun < best_f:
             best_x, best_f = np.asarray(result.x), float(result.fun)
+    if best_f < INFEASIBLE:
+        best_x, best_f = _polish(objective, best_x, best_f)
     return best_x, best_f
+
+
+POLISH_STEP = 1e-3  # [m or rad] edge of the polishing simplex
+POLISH_EVALUATIONS = 150
+
+
+def _polish(
+    objective: Callable[[np.ndarray], float], x: np.ndarray, value: float
+) -> tuple[np.ndarray, float]:
+    """Nelder–Mead restarted at the best point on a small fresh simplex, to tight tolerances:
+    a run that stopped on a collapsed simplex (or its loose tolerances) leaves residuals of
+    a few mrad that are not the problem's — a goal reachable exactly would be reported as
+    only approached."""
+    simplex = np.vstack([x, x + POLISH_STEP * np.eye(x.size)])
+    result = minimize(
+        objective,
+        x,
+        method="Nelder-Mead",
+        options={
+            "maxfev": POLISH_EVALUATIONS,
+            "xatol": 1e-7,
+            "fatol": 1e-12,
+            "initial_simplex": simplex,
+        },
+    )
+    if result.fun < value:
+        return np.asarray(result.x), float(result.fun)
+    return x, value
 
 
 def opt1(
