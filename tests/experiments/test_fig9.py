@@ -61,7 +61,8 @@ def test_fig9_on_coman_two_paths_to_one_goal(fig9_coman):
         # as in the paper, every segment here is solved by the QP (sec. 6.3)
         assert [r.backend for r in action.result.segments] == ["qp", "qp", "qp"]
         # G1's reachability after MS1 is a hard constraint of Opt2 (MS2 holds θ_sw): G1 is
-        # realisable within COMAN's limits only for θ_sw ≈ 58–81°, so MS1 must end there
+        # realisable within COMAN's limits (clear by 0.01 m) only for θ_sw in [55.5°, 81.0°]
+        # (a 0.5° scan of its IK), so MS1 must end there
         assert math.radians(55.0) < action.theta_sw_intermediate < math.radians(82.0)
     # G4 (eq. 13): the unconstrained optimum is θ_sw ≈ 89° (18.8° from G2); COMAN's
     # RForearmPlate limit (−90°) bounds the θ_sw that realise G1 at ≈ 81°, so Opt1's optimum
