@@ -49,7 +49,7 @@ from a2ml_tamp.backends.base import SegmentResult
 from a2ml_tamp.backends.gpm import GpmSolver
 from a2ml_tamp.backends.gpm_path import WristPath
 from a2ml_tamp.execution import ActionResult, plan_action
-from a2ml_tamp.language import parse
+from a2ml_tamp.language import StateVariable, parse
 from a2ml_tamp.outputs.likeness import likeness_table, motion_likeness
 from a2ml_tamp.scene import CollisionWorld, ValidationReport, scene_from_data, validate_trajectory
 from experiments.common import (
@@ -262,7 +262,7 @@ def report(result: Fig10Result) -> str:
         opt2 = a2ml.decomposition.optimisations[1]
         lines.append(
             f"    decomposed with the column: S_Os = {math.degrees(opt2.size):.1f}° about r, "
-            f"G5 θ_e = {math.degrees(opt2.values[next(iter(opt2.values))]):.1f}°"
+            f"G5 θ_e = {math.degrees(opt2.values[StateVariable.THETA_E]):.1f}°"
         )
     for record in a2ml.segments:
         tried = ", ".join(f"{name} {status}" for name, status in record.attempts)

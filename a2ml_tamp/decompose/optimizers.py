@@ -504,7 +504,8 @@ def opt2(
     free_starts = _starts(parametrisation, [initial, hints_values], rng, max(4, starts // 4))
     sizes = np.linspace(low, high, 9) if high > low else np.array([0.0])
     candidates = [np.concatenate([[s], f]) for s in sizes for f in free_starts]
-    x, _ = _search(lambda x: evaluate(x)[0], candidates, 2, 400)
+    # 300 per refinement + the polish: the residuals of 400 without it, or smaller, at +5 % time
+    x, _ = _search(lambda x: evaluate(x)[0], candidates, 2, 300)
     error, q, size, values = evaluate(x)
     feasible = q is not None
     achieved = state_values(arm, q) if q is not None else {}
