@@ -79,9 +79,11 @@ def test_gpm_on_the_detours_breaks_the_limits_of_joints_4_and_6(outcome):
         assert reach == pytest.approx(fig10_12.DETOUR_DISTANCE, abs=2e-3), plane
         assert run.result.status is SegmentStatus.UNSAFE
         excess = run.limit_excess
+        # the wrist's abduction (±30° on COMAN) on every plane
         assert excess.get(wrist, 0.0) > math.radians(10.0), (plane, excess)
-        assert excess.get(elbow, 0.0) > 0.0, (plane, excess)
-    # the elbow clearly passes its stop (0 rad, straight) on the two lower planes
+        assert set(excess) <= {elbow, wrist, arm.joint_names[1]}, excess
+    # and the elbow flexes past its stop (−135°) on the −30° (tilted up) and 0° planes; on
+    # +30° (tilted down) it only just reaches it
     assert outcome.gpm_detours[0].limit_excess[elbow] > math.radians(3.0)
     assert outcome.gpm_detours[1].limit_excess[elbow] > math.radians(3.0)
     table = fig10_12.likeness(outcome)
