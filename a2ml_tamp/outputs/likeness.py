@@ -64,7 +64,11 @@ DEFINITIONS = {
     ),
     "wrist": "the wrist centre W: speed |P_w'| [m/s], path length [m]",
     "joints": "the joint vector Q: speed |Q'| (Euclidean norm) [rad/s], path length [rad]",
-    "swivel_range": "[min, max] of the swivel angle theta_sw over the motion [rad], unwrapped",
+    "swivel_range": (
+        "[start, end] of the smallest arc that holds every swivel angle theta_sw of the motion "
+        "[rad]: start in (-pi, pi], end - start its span (the swivel angle is circular and "
+        "jumps where the wrist passes the swivel reference axis)"
+    ),
     "elbow_range": "[min, max] of the elbow angle alpha = theta_e over the motion [rad]",
     "max_limit_excess": "largest distance of a joint beyond its position limits [rad]",
 }
@@ -108,7 +112,7 @@ class MotionLikeness:
     wrist: SpeedProfile
     joints: SpeedProfile
     swivel_range: tuple[float, float]
-    """[rad] (min, max) of θ_sw, unwrapped."""
+    """[rad] (start, end) of the smallest arc holding every θ_sw (`circular_range`)."""
     elbow_range: tuple[float, float]
     """[rad] (min, max) of α."""
     max_limit_excess: float
@@ -123,6 +127,20 @@ class MotionLikeness:
             "elbow_range": list(self.elbow_range),
             "max_limit_excess": self.max_limit_excess,
         }
+
+
+def circular_range(angles: np.ndarray) -> tuple[float, float]:
+    """(start, end) [rad] of the smallest arc that holds every angle: the circle less its
+    largest gap between neighbouring angles; start in (−π, π], end − start in [0, 2π)."""
+    ordered = np.sort(np.mod(np.asarray(angles, dtype=float), 2.0 * math.pi))
+    if ordered.size == 0:
+        return (0.0, 0.0)
+    gaps = np.diff(ordered, append=ordered[0] + 2.0 * math.pi)
+    widest = int(np.argmax(gaps))
+    start = float(ordered[(widest + 1) % ordered.size])
+    span = 2.0 * math.pi - float(gaps[widest])
+    start = math.remainder(start, 2.0 * math.pi)
+    return (start, start + span)
 
 
 def count_prominent_peaks(x: np.ndarray, prominence: float) -> int:
@@ -188,7 +206,7 @@ def likeness_of_series(arm: Arm, series: KinematicSeries) -> MotionLikeness:
         duration_s=float(series.t[-1] - series.t[0]),
         wrist=speed_profile(series.t, series.P_w_rate),
         joints=speed_profile(series.t, series.qd),
-        swivel_range=(float(np.min(series.theta_sw)), float(np.max(series.theta_sw))),
+        swivel_range=circular_range(series.theta_sw),
         elbow_range=(float(np.min(series.alpha)), float(np.max(series.alpha))),
         max_limit_excess=float(max(0.0, np.max(excess))),
     )

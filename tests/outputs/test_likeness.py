@@ -15,6 +15,7 @@ from a2ml_tamp.language import parse
 from a2ml_tamp.outputs.likeness import (
     BELL_NORMALISED_JERK,
     MINIMUM_JERK_NORMALISED_JERK,
+    circular_range,
     count_prominent_peaks,
     likeness_table,
     motion_likeness,
@@ -28,6 +29,19 @@ LINE = "Pw^p(linear, d=[0, 0, 1], S=0.1, T=2) +Pa Pw^-p(void, T=2)"
 
 def _bell(t, distance, duration):
     return (distance / duration) * (1.0 - np.cos(2.0 * np.pi * t / duration))
+
+
+def test_the_swivel_range_is_the_smallest_arc_holding_every_sample():
+    """Across ±π, through a jump of a full turn, and a motion that sweeps the whole circle."""
+    assert circular_range(np.radians([170.0, 180.0, -170.0])) == pytest.approx(
+        (math.radians(170.0), math.radians(190.0))
+    )
+    jumped = np.radians([59.5, 80.0, 80.0 + 360.0, 100.0])  # an unwrapped jump of one turn
+    assert circular_range(jumped) == pytest.approx((math.radians(59.5), math.radians(100.0)))
+    sweep = np.linspace(0.0, 2.0 * math.pi, 361)[:-1]
+    start, end = circular_range(sweep)
+    assert end - start == pytest.approx(math.radians(359.0))
+    assert circular_range(np.array([0.3])) == pytest.approx((0.3, 0.3))
 
 
 @pytest.mark.parametrize("seed", range(40))
