@@ -27,6 +27,7 @@ import numpy as np
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus, get_solver
 from a2ml_tamp.backends.rrt_space import segment_is_all_goal
+from a2ml_tamp.decompose.action_types import ActionType
 from a2ml_tamp.decompose.decomposition import Decomposition, decompose
 from a2ml_tamp.errors import A2mlError, InputError, Location
 from a2ml_tamp.execution.timing import initial_state, segment_duration
@@ -45,6 +46,12 @@ from a2ml_tamp.trajectory import JointTrajectory
 BACKENDS = ("auto", "qp", "rrt")
 BLOCKING_DISTANCE = 0.02  # [m] scene bodies this close to a stalled arm count as blocking it
 SOFT_HOLD_WEIGHT = 0.05  # QP weight of a soft hold: below a goal's weight even at its dip
+SLOWED_PEAK = 0.95  # a trajectory slowed down for its velocity limits peaks at this fraction
+RESEED = 7919  # seed step between the decompositions of one action
+MIN_RETRY_TIME = 1.0  # [s] left in the budget for another decomposition to be tried
+OPTIMISED_TYPES = frozenset(
+    {ActionType.III, ActionType.IV, ActionType.V, ActionType.VI, ActionType.VII}
+)  # the types whose goal values the seeded optimisers compute
 
 
 @dataclass(frozen=True, eq=False)
@@ -122,6 +129,19 @@ def parse_constraints(text: str, source: str = "<action>") -> tuple[GoalConstrai
     return goal, path
 
 
+def _on_target(result: SegmentResult, segment: Segment, soft: frozenset[Any]) -> bool:
+    """Whether the segment's goals and user paths (all but its soft holds) end within the
+    solver's tolerances."""
+    tolerances = result.stats.get("tolerances", {"position": 1e-3, "angle": 1e-2})
+    for basic in segment.basics:
+        if basic.variable in soft:
+            continue
+        limit = tolerances["position"] if basic.variable.symbol == "Pw" else tolerances["angle"]
+        if result.residuals.get(basic.variable.symbol, 0.0) > limit:
+            return False
+    return True
+
+
 def _accept_soft_holds(
     result: SegmentResult, segment: Segment, soft: frozenset[Any]
 ) -> SegmentResult:
@@ -129,13 +149,8 @@ def _accept_soft_holds(
     its soft holds (the decomposition's "keep the rest") gave way (see Decomposition)."""
     if result.status is not SegmentStatus.STALLED or not soft or result.backend != "qp":
         return result
-    tolerances = result.stats.get("tolerances", {"position": 1e-3, "angle": 1e-2})
-    for basic in segment.basics:
-        if basic.variable in soft:
-            continue
-        limit = tolerances["position"] if basic.variable.symbol == "Pw" else tolerances["angle"]
-        if result.residuals.get(basic.variable.symbol, 0.0) > limit:
-            return result
+    if not _on_target(result, segment, soft):
+        return result
     drift = ", ".join(
         f"{v.symbol} {result.residuals.get(v.symbol, 0.0):.3g}"
         for v in sorted(soft, key=lambda v: v.symbol)
@@ -144,6 +159,46 @@ def _accept_soft_holds(
         result,
         status=SegmentStatus.REACHED,
         message=f"reached; the soft holds gave way ({drift})",
+    )
+
+
+def _slowed_down(
+    arm: Arm,
+    world: CollisionWorld,
+    result: SegmentResult,
+    segment: Segment,
+    soft: frozenset[Any],
+) -> SegmentResult:
+    """An unsafe segment result whose only fault is a joint-velocity excess — a timing
+    fault (a sampled path whose cubic overshoots a limit between two samples), not a
+    geometric one — slowed down uniformly: the same path in stretched time (t − t0 scaled
+    by c, qd by 1/c, so every velocity by exactly 1/c), c chosen so that the peak is
+    SLOWED_PEAK of its limit. Positions do not change, so the position limits and the
+    collisions it passed still hold; the slowed trajectory is validated again. Any other
+    fault, or an end off the segment's target, leaves the result as it was."""
+    trajectory = result.trajectory
+    if result.status is not SegmentStatus.UNSAFE or len(trajectory) < 2:
+        return result
+    if not _on_target(result, segment, soft):
+        return result
+    report = validate_trajectory(arm, world, trajectory)
+    if report.ok or any(v.kind != "velocity_limit" for v in report.violations):
+        return result
+    factor = report.max_velocity_ratio / SLOWED_PEAK
+    t0 = trajectory.t_start
+    slowed = JointTrajectory(
+        t0 + (trajectory.t - t0) * factor, trajectory.q, trajectory.qd / factor
+    )
+    if not validate_trajectory(arm, world, slowed).ok:
+        return result
+    return replace(
+        result,
+        status=SegmentStatus.REACHED,
+        trajectory=slowed,
+        message=(
+            f"{result.message}; slowed down by {factor:.3f} (only a velocity limit was "
+            f"exceeded, peak {report.max_velocity_ratio:.3f} of it)"
+        ),
     )
 
 
@@ -213,6 +268,7 @@ def plan_action(
     solver_options: dict[str, dict[str, Any]] | None = None,
     decomposition: Decomposition | None = None,
     segment_budget: float = 8.0,
+    decomposition_attempts: int = 3,
 ) -> ActionResult:
     """Plan one action from `q_start` in `world`.
 
@@ -221,16 +277,77 @@ def plan_action(
     text, every parameter known but T). Returns an ActionResult; planning failures are
     results, bad input raises InputError / LanguageRuleError. Each solver attempt on a
     segment gets at most `segment_budget` seconds of the overall `time_budget`.
+
+    The goal values of types III–VII come from the seeded searches of Opt1, Opt2 and G4
+    (`a2ml_tamp.decompose`): one seed's values can be a poor choice (a completion against
+    a joint limit, a configuration the next segment cannot leave) where another's are
+    not. When such an action cannot be refined (a solver's search budget spent counts),
+    it is decomposed again with another seed, up to `decomposition_attempts`
+    decompositions in all, while the overall time budget lasts (`timings["decompositions"]`
+    counts them). Types I and II compute nothing and an explicit `decomposition` is taken
+    as given: they get one attempt.
     """
     started = time.perf_counter()
     deadline = started + time_budget
     q_start = np.asarray(q_start, dtype=float)
-    if decomposition is None:
-        decomposition = _decomposition(
-            arm, world, q_start, action, goal, path, seed, safety_distance
+    given = decomposition is not None
+    attempts = 1 if given else max(1, int(decomposition_attempts))
+    decomposing = 0.0
+    result: ActionResult | None = None
+    for attempt in range(attempts):
+        attempt_seed = seed + attempt * RESEED
+        begun = time.perf_counter()
+        if not given:
+            decomposition = _decomposition(
+                arm, world, q_start, action, goal, path, attempt_seed, safety_distance
+            )
+        assert decomposition is not None
+        decomposing += time.perf_counter() - begun
+        timings = {"decomposition_s": decomposing, "decompositions": float(attempt + 1)}
+        result = _refine(
+            arm,
+            world,
+            q_start,
+            decomposition,
+            backend,
+            deadline,
+            attempt_seed,
+            safety_distance,
+            solver_options or {},
+            segment_budget,
+            started,
+            timings,
         )
-    timings = {"decomposition_s": time.perf_counter() - started}
+        if (
+            result.ok
+            or decomposition.type not in OPTIMISED_TYPES
+            or deadline - time.perf_counter() < MIN_RETRY_TIME
+        ):
+            break
+    assert result is not None
+    if result.ok or attempts == 1 or result.timings.get("decompositions", 1.0) == 1.0:
+        return result
+    count = int(result.timings["decompositions"])
+    return replace(result, message=f"{result.message} (after {count} decompositions)")
+
+
+def _refine(
+    arm: Arm,
+    world: CollisionWorld,
+    q_start: np.ndarray,
+    decomposition: Decomposition,
+    backend: str | Sequence[str],
+    deadline: float,
+    seed: int,
+    safety_distance: float,
+    options: dict[str, dict[str, Any]],
+    segment_budget: float,
+    started: float,
+    timings: dict[str, float],
+) -> ActionResult:
+    """One decomposition's segments solved, joined and validated (see `plan_action`)."""
     if not decomposition.feasible or decomposition.action is None:
+        timings["total_s"] = time.perf_counter() - started
         return ActionResult(
             "geometric_failure",
             decomposition,
@@ -243,7 +360,6 @@ def plan_action(
         )
     segments = decomposition.action.segments
     backends = _backends(backend, len(segments))
-    options = solver_options or {}
     solvers: dict[str, Any] = {}
 
     def solver(name: str, soft: frozenset[Any]) -> Any:
@@ -284,6 +400,7 @@ def plan_action(
                 arm, world, target, q, time_budget=remaining, seed=seed + index
             )
             used = name
+            result = _slowed_down(arm, world, result, target, soft)
             result = _accept_soft_holds(result, timed, soft)
             if soft_path and name == "qp" and result.status is SegmentStatus.STALLED:
                 # a soft path (types V, VII) is followed as far as it goes (sec. 5.2); the
@@ -367,8 +484,6 @@ def _decomposition(
     seed: int,
     safety_distance: float,
 ) -> Decomposition:
-    from a2ml_tamp.decompose.action_types import ActionType
-
     if action is not None and (goal is not None or path is not None):
         raise A2mlError("give either an action (text or segments) or goal/path constraints")
     if isinstance(action, str):
