@@ -4,12 +4,16 @@ The annotations of a domain (see `a2ml_tamp.pddl.annotations`) write values with
 action's parameters and the scene; this resolver gives them meaning (base frame, metres):
 
 - `?x` → the object bound to the parameter (its name);
-- a scene body's name → {position, Ow} of its current pose; a named pose → {position, Ow,
-  f, p}; `hand` → {length, depth} of the arm's hand; `shoulder` → {position} of S;
-  `arm_reach` → l_u + l_f; other names → InputError listing the known ones;
+- a scene body's name → {position, Ow, f, p} of its current pose; a named pose → {position,
+  Ow, f, p}; `hand` → {length, depth} of the arm's hand; `shoulder` → {position} of S;
+  `arm_reach` → l_u + l_f;
 - `position(x)` the centre of body x; `top(x)` the centre of its top face; `side(x, d)` the
   centre of its face whose outward normal is nearest the direction d (boxes), or the point
   of its surface along d (spheres, cylinders, capsules).
+
+Every error is an InputError located at the expression in the annotation (file, line,
+column): an unknown name, parameter or function ("unknown name hom"), and a function given
+the wrong arguments ("function side failed: side(x, direction) takes 2 arguments, got 1").
 
 A P_w goal is written as the point where the wrist centre must be; the grounding makes it
 relative to the shoulder centre, as the language's P_w is (sec. 4.2).
@@ -24,7 +28,6 @@ from typing import Any
 import numpy as np
 
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.errors import InputError
 from a2ml_tamp.language import (
     GoalConstraint,
     Orientation,
@@ -38,10 +41,12 @@ from a2ml_tamp.scene import Box, Capsule, Cylinder, Pose, Scene, Sphere
 
 
 def _unit(vector: Any) -> np.ndarray:
-    v = np.asarray(vector, dtype=float).reshape(3)
+    v = np.asarray(vector, dtype=float)
+    if v.shape != (3,):
+        raise ValueError(f"a direction is a 3-vector, got {v.size} value(s)")
     size = float(np.linalg.norm(v))
     if size == 0.0:
-        raise InputError("a direction must not be zero")
+        raise ValueError("a direction must not be zero")
     return v / size
 
 
@@ -54,6 +59,8 @@ class SceneResolver:
         self.binding = dict(binding)
 
     # -- the Resolver protocol -------------------------------------------------------
+    # Unknown names raise LookupError and bad arguments ValueError: the language layer
+    # turns both into InputErrors located at the expression.
     def parameter(self, name: str) -> object:
         if name not in self.binding:
             raise LookupError(name)
@@ -78,7 +85,9 @@ class SceneResolver:
             return {"position": np.array(self.arm.shoulder_centre)}
         if name == "arm_reach":
             return self.arm.l_u + self.arm.l_f
-        raise LookupError(name)
+        known = [b.name for b in scene.bodies] + [p.name for p in scene.named_poses]
+        known += ["hand", "shoulder", "arm_reach"]
+        raise LookupError(f"{name!r}; known: {', '.join(known)}")
 
     def call(self, function: str, args: tuple[object, ...]) -> object:
         if function == "position":
@@ -89,7 +98,7 @@ class SceneResolver:
             return self._surface(body, np.array([0.0, 0.0, 1.0]))
         if function == "side":
             if len(args) != 2:
-                raise InputError(f"side(x, direction) takes 2 arguments, got {len(args)}")
+                raise ValueError(f"side(x, direction) takes 2 arguments, got {len(args)}")
             (body,) = self._bodies(function, args[:1], 1)
             return self._surface(body, _unit(args[1]))
         raise LookupError(function)
@@ -107,16 +116,17 @@ class SceneResolver:
 
     def _bodies(self, function: str, args: tuple[object, ...], count: int) -> list[Any]:
         if len(args) != count:
-            raise InputError(f"{function}() takes {count} argument(s), got {len(args)}")
+            raise ValueError(f"{function}() takes {count} argument(s), got {len(args)}")
         bodies = []
         for arg in args:
             if not isinstance(arg, str):
-                raise InputError(f"{function}() takes a scene body's name, got {arg!r}")
+                what = "a named pose's fields" if isinstance(arg, dict) else repr(arg)
+                raise ValueError(f"{function}() takes a scene body's name, got {what}")
             try:
                 bodies.append(self.scene.body(arg))
             except Exception:
                 known = ", ".join(b.name for b in self.scene.bodies)
-                raise InputError(
+                raise ValueError(
                     f"{function}({arg}): no scene body {arg!r}; the scene has: {known}"
                 ) from None
         return bodies
@@ -142,7 +152,7 @@ class SceneResolver:
                 return centre + rotation @ np.array([0.0, 0.0, np.sign(local[2]) * half])
             radial = np.array([local[0], local[1], 0.0]) / np.linalg.norm(local[:2])
             return centre + rotation @ (shape.radius * radial)
-        raise InputError(f"no surface for a {type(shape).__name__}")
+        raise ValueError(f"no surface for a {type(shape).__name__}")
 
 
 def _relative_wrist(primitive: Primitive | None, shoulder: np.ndarray) -> Primitive | None:
