@@ -13,6 +13,15 @@
      did not move (the fact held from the start; the planner can plan around it);
    - else from the failure state, keeping the executed prefix.
    Bounded by `max_replans` and the time budget; every iteration is reported.
+4. A plan from the initial state often begins like the one before it (drop, retract, ...):
+   a step met again at the same index, in the same world and configuration, has the same
+   refinement (plan_action is deterministic for its seed, seed + index), so the solved
+   refinements are kept and reused instead of computed again.
+5. A refutation holds until any other action is applied, so the planner may answer it with
+   a detour that moves no object (withdraw the hand, come back) and try the same action
+   again. When a grounded action fails again with every object where it was at its earlier
+   failure, the detour has not changed the geometry that made it fail: the loop stops there
+   (geometric failure) instead of spending the remaining replans on more detours.
 """
 
 from __future__ import annotations
@@ -149,6 +158,8 @@ def solve_task(
     learned: list[Atom] = []
     replans: list[Replan] = []
     plans: list[tuple[str, ...]] = []
+    failed_in: dict[tuple[str, tuple[object, ...]], int] = {}  # (action, world) → iteration
+    refined: dict[tuple[object, ...], ActionResult] = {}  # step refinements, for replans
     kept: list[StepRecord] = []  # the executed prefix kept across a failure-state replan
     world = initial_world
     trajectory = JointTrajectory.stationary(q_start)
@@ -224,18 +235,22 @@ def solve_task(
             )
             carrying = annotation.objects("carries", action.args)
             carried = world.carried_placements(arm, carrying)
-            collision_world = world.collision_world(arm, carrying)
-            result = plan_action(
-                arm,
-                collision_world,
-                world.q,
-                goal=goal,
-                path=path,
-                backend=annotation.backend or backend,
-                time_budget=remaining,
-                seed=seed + len(steps),
-                safety_distance=SAFETY_DISTANCE,
-            )
+            key = (len(steps), str(action), _world_key(world), world.q.round(12).tobytes())
+            result = refined.get(key)
+            if result is None:
+                result = plan_action(
+                    arm,
+                    world.collision_world(arm, carrying),
+                    world.q,
+                    goal=goal,
+                    path=path,
+                    backend=annotation.backend or backend,
+                    time_budget=remaining,
+                    seed=seed + len(steps),
+                    safety_distance=SAFETY_DISTANCE,
+                )
+                if result.ok:
+                    refined[key] = result
             timings["geometric_s"] += time.perf_counter() - geometric_started
             if progress is not None:
                 progress(action, result)  # type: ignore[operator]
@@ -275,6 +290,25 @@ def solve_task(
         action, annotation, result = failure
         iteration += 1
         cause = _cause_key(result)
+        seen = (str(action), _world_key(world))
+        if seen in failed_in:
+            replans.append(
+                Replan(
+                    iteration,
+                    str(action),
+                    f"{result.cause}: {result.message}",
+                    (),
+                    "none: it failed before in the same world",
+                )
+            )
+            return finish(
+                "geometric_failure",
+                steps,
+                f"{action} failed again with every object where it was at its earlier failure "
+                f"(iteration {failed_in[seen]}): the detours the planner found do not change "
+                "the geometry",
+            )
+        failed_in[seen] = iteration
         blocker = next((b for b in result.blocking if b in current.objects), None)
         facts = [
             f for f in annotation.failure_facts(cause, action.args, blocker) if current.accepts(f)
@@ -308,6 +342,16 @@ def solve_task(
         added = (*(str(f) for f in facts), str(forbid_fact))
         replans.append(Replan(iteration, str(action), reason, added, "failure state"))
         kept = steps
+
+
+def _world_key(world: WorldState) -> tuple[object, ...]:
+    """What a failure's geometry depends on besides the arm: every object's pose (to 1 mm,
+    1e-3 of a quaternion) and what the hand holds."""
+    poses = tuple(
+        (o.name, tuple(np.round(o.pose.position, 3)), tuple(np.round(o.pose.quat_xyzw, 3)))
+        for o in world.scene.objects
+    )
+    return poses, tuple(sorted(world.held))
 
 
 def _text(constraint: object) -> str:
