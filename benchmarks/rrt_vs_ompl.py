@@ -7,7 +7,8 @@ halfway, so the direct motion collides and the planner must go around it.
 
 - ours: `RrtSolver` (`get_solver("rrt")`) on the all-goal segment `Pw Ow theta_sw^g(…)` of the
   goal's CPSA state; one `solve` = the goal's IK branches (collision-free ones are the goals),
-  RRTConnect in joint space with every motion checked at 5 mm of arm point motion, shortcutting,
+  RRTConnect in joint space with every motion checked by conservative advancement (distance
+  steps that are provably free, 5 mm of arm point motion where the arm is closer), shortcutting,
   the time-parameterised trajectory and its validation.
 - peer: OMPL's `SimpleSetup` on a `RealVectorStateSpace(7)` bounded by the joint limits, the
   same goal configurations as `GoalStates`, state validity = `not world.in_collision(q)` on the
@@ -38,6 +39,7 @@ from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import get_solver
 from a2ml_tamp.language import Segment, parse
 from a2ml_tamp.scene import CollisionWorld, scene_from_data
+from a2ml_tamp.scene import collision as collision_module
 
 ROBOT = "coman_right_arm"
 GOAL_OFFSET = (-0.9, -0.6, 0.3, 0.6, 0.3, 0.2, 0.0)  # [rad] the goal relative to home
@@ -182,10 +184,25 @@ def compare(seeds: int) -> dict:  # type: ignore[type-arg]
     return record
 
 
+class _CountingPinocchio:
+    """pinocchio as the collision module sees it, counting its distance computations."""
+
+    def __init__(self, module: object, calls: list[int]) -> None:
+        self._module, self._calls = module, calls
+
+    def __getattr__(self, name: str) -> object:
+        return getattr(self._module, name)
+
+    def computeDistances(self, *args: object) -> object:
+        self._calls[0] += 1
+        return self._module.computeDistances(*args)
+
+
 def collision_checks(
     arm: Arm, world: CollisionWorld, segment: Segment, q_start: np.ndarray, goals: list
 ) -> tuple[int, int]:
-    """`in_collision` calls of one solve with seed 0, ours and the peer (not timed)."""
+    """Collision tests plus distance computations (the motion checks' conservative
+    advancement and the validation) of one solve with seed 0, ours and the peer (not timed)."""
     original, calls = world.in_collision, [0]
 
     def counted(q: np.ndarray) -> bool:
@@ -193,6 +210,8 @@ def collision_checks(
         return original(q)
 
     world.in_collision = counted  # type: ignore[method-assign]
+    pinocchio = collision_module.pin
+    collision_module.pin = _CountingPinocchio(pinocchio, calls)  # type: ignore[assignment]
     try:
         ours(arm, world, segment, q_start, 0)
         mine, calls[0] = calls[0], 0
@@ -200,6 +219,7 @@ def collision_checks(
         return mine, calls[0]
     finally:
         del world.in_collision
+        collision_module.pin = pinocchio
 
 
 def run(quick: bool, seeds: int | None = None) -> harness.SuiteResult:
@@ -244,7 +264,8 @@ def run(quick: bool, seeds: int | None = None) -> harness.SuiteResult:
         harness.NO_VALUE,
     )
     mine, theirs = record["checks"]
-    table.add("collision tests in one solve (seed 0)", mine, theirs, harness.NO_VALUE)
+    label = "collision tests + distance computations in one solve (seed 0)"
+    table.add(label, mine, theirs, harness.NO_VALUE)
     suite.tables.append(table)
     suite.notes.append(
         "Ours does more per solve than the peer: it finds the goal's IK branches, checks every "

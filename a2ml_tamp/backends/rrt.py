@@ -268,10 +268,7 @@ class RrtSolver:
         def motion(q1: np.ndarray, q2: np.ndarray) -> bool:
             if time.perf_counter() > self._deadline:
                 return False
-            steps = math.ceil(float(radii @ np.abs(q2 - q1)) / resolution)
-            return all(
-                not world.in_collision(q1 + (k / steps) * (q2 - q1)) for k in range(1, steps)
-            )
+            return world.free_motion(q1, q2, resolution)
 
         problem = ompl_adapter.SamplingProblem(
             components=[ompl_adapter.RealInterval(arm.lower.tolist(), arm.upper.tolist())],

@@ -195,6 +195,7 @@ class CollisionWorld:
             [_outer_radius(item.geometry) for item in self._geometry.geometryObjects]
         )
         self._held: dict[str, tuple[str, Pose]] = {}
+        self._radii: np.ndarray | None = None  # motion_radii, kept until the held set changes
         exclusions = [*getattr(arm.descriptor, "collision_exclude", ()), *exclude]
         self._exclude: set[frozenset[str]] = set()
         for pair in exclusions:
@@ -249,6 +250,7 @@ class CollisionWorld:
 
     def _build_pairs(self) -> None:
         """(Re)build the watched pairs, the GeometryData and every per-pair array."""
+        self._radii = None
         free = [
             body
             for body in self._bodies
@@ -418,6 +420,43 @@ class CollisionWorld:
         )
 
     # ------------------------------------------------------------------ motion bound
+    def free_motion(self, q1: np.ndarray, q2: np.ndarray, resolution: float = 0.005) -> bool:
+        """Whether the straight joint motion q1 → q2 is free of collision, by conservative
+        advancement: at clearance d_k of pair k, no point of its bodies moves closer by more
+        than b_k per unit of the motion, b_k = Σ_i R_i |q2_i − q1_i| over the joints that move
+        one body and not the other (`motion_radii`), so the next d_k / b_k of the motion is
+        provably free. Where that step is shorter than `resolution` [m] of the fastest point's
+        motion, the motion advances by `resolution` instead (the validator's sampling), so a
+        grazing motion costs what fixed-step checking costs. q1 is assumed free; q2 is
+        checked."""
+        q1 = self._as_q(q1)
+        delta = self._as_q(q2) - q1
+        if not self._pairs:
+            return True
+        if self._radii is None:
+            self._radii = self.motion_radii()
+        reach = self._radii * np.abs(delta)
+        nominal = float(reach.sum())
+        bound = self._joint_masks @ reach  # (P,) [m] per unit of the motion
+        np.maximum(bound, 1e-12, out=bound)
+        least = resolution / nominal if nominal > 0.0 else 1.0
+        model, data, geometry, geometry_data = (
+            self._model,
+            self._data,
+            self._geometry,
+            self._geometry_data,
+        )
+        fraction = 0.0
+        while True:
+            q = q1 + fraction * delta
+            pin.computeDistances(model, data, geometry, geometry_data, q)
+            distance = self._results()[:, 0]
+            if distance.min() <= 0.0:
+                return False
+            if fraction >= 1.0:
+                return True
+            fraction = min(1.0, fraction + max(float((distance / bound).min()), least))
+
     def motion_radii(self) -> np.ndarray:
         """R_i [m] (7,): no point of a moving body (arm link or held object) is farther than
         R_i from joint i's axis, in any configuration. A joint step Δq moves every point by at

@@ -385,3 +385,68 @@ def test_motion_radii_bound_every_point(arm):
             shifted = after.centre + local @ after.axes.T
             motion = np.linalg.norm(shifted - points, axis=1).max()
             assert motion <= np.abs(step) @ radii + 1e-12
+
+
+# ---------------------------------------------------------------------- motion checks
+def _sampled_motion_collides(world, q1, q2, samples):
+    return any(world.in_collision(q1 + s * (q2 - q1)) for s in np.linspace(0.0, 1.0, samples))
+
+
+def _balls_around(arm) -> Scene:
+    """Balls (r = 4 cm) at the wrist and elbow of random configurations, those clear of the
+    arm at home kept, and a 3 cm crate 4 cm beyond the hand along f, to be held."""
+    home = np.array(arm.home)
+    obstacles = []
+    for k, q in enumerate(random_configurations(arm, 12, seed=21)):
+        pose = arm.pose(q)
+        for name, centre in (("wrist", pose.wrist), ("elbow", pose.elbow)):
+            obstacles.append(Obstacle(f"{name}{k}", Sphere(0.04), Pose(tuple(centre))))
+    world = CollisionWorld(arm, Scene(obstacles=tuple(obstacles)))
+    gaps = world.distances(home)
+    near = {p.other_body for p, d in zip(gaps.pairs, gaps.distance, strict=True) if d < 0.01}
+    pose = arm.pose(home)
+    crate = SceneObject(
+        "crate", Box((0.03, 0.03, 0.03)), Pose(tuple(pose.hand_position + 0.07 * pose.O_w[:, 0]))
+    )
+    return Scene(obstacles=tuple(o for o in obstacles if o.name not in near), objects=(crate,))
+
+
+def test_free_motion_agrees_with_dense_sampling(arm):
+    """Conservative advancement against 2,000 samples per motion, on motions from home among
+    balls while holding a crate (obstacle, self and held pairs all count)."""
+    world = CollisionWorld(arm, _balls_around(arm))
+    home = np.array(arm.home)
+    world.attach("crate", world.grasp_placement("crate", home))
+    assert world.clearance(home) > 0.0
+    outcomes = []
+    for q in random_configurations(arm, 40, seed=3):
+        q2 = home + 0.8 * (q - home)
+        if world.in_collision(q2):
+            continue
+        free = world.free_motion(home, q2, resolution=0.001)
+        assert free == (not _sampled_motion_collides(world, home, q2, 2000))
+        outcomes.append(free)
+    assert 0 < sum(outcomes) < len(outcomes)  # both kinds of motion were met
+
+
+def test_free_motion_finds_a_thin_obstacle_that_coarse_steps_skip(arm):
+    """A 2 mm plate across the hand's path halfway along a 1 rad turn of joint 1 (the hand
+    moves 0.34–0.54 m): checks at a quarter and three quarters of the motion miss it;
+    advancement slows down near it and finds it."""
+    q1 = np.array(arm.home)
+    q2 = q1.copy()
+    q2[0] += 1.0
+    halfway = hand_frame_pose(arm, q1 + 0.5 * (q2 - q1))[:3, 3]
+    path = hand_frame_pose(arm, q2)[:3, 3] - hand_frame_pose(arm, q1)[:3, 3]
+    normal = path / np.linalg.norm(path)  # the plate's thin side along the hand's path
+    side = np.cross(normal, [0.0, 0.0, 1.0])
+    side /= np.linalg.norm(side)
+    rotation = np.column_stack([side, normal, np.cross(side, normal)])
+    plate = Obstacle("plate", Box((0.06, 0.002, 0.06)), Pose.from_rotation(halfway, rotation))
+    world = _world_with(arm, plate)
+    assert not world.in_collision(q1) and not world.in_collision(q2)
+    assert not any(world.in_collision(q1 + s * (q2 - q1)) for s in (0.25, 0.75))
+    assert _sampled_motion_collides(world, q1, q2, 2000)
+    assert not world.free_motion(q1, q2)
+    clear = _world_with(arm)  # nothing in the way: the motion is free
+    assert clear.free_motion(q1, q2)
