@@ -34,8 +34,12 @@
 ;   hand.depth            number [m]: wrist centre to the palm's surface, along -p
 ;   hand.length           number [m]: wrist centre to the palm's centre, along f
 ; Objects are named as in the problem (box-a, box-b, thing).
-; Hand orientations: pushing left, fingers forward (f = x) and palm to the left (p = y);
-; moving B away, fingers to the left (f = y) and palm forward (p = x).
+; Hand orientation, pushing A and moving B alike: fingers forward (f = x), palm to the left
+; (p = y), the palm 1 cm from the box's right face. B is moved by an elbow sweep from between
+; the boxes: flexing the elbow by 25 deg (theta_e and O_w turning by -25 deg about l, the
+; shoulder still) swings the palm leftwards and back towards the body, and B slides on the
+; table out of A's way (and A's push). A pushed box slides on the table it stands on: it
+; ends where the hand's horizontal motion leaves it (a2ml_tamp.tamp.world).
 
 (define (domain push_box)
   (:requirements :strips :typing :negative-preconditions)
@@ -83,21 +87,23 @@
     :precondition (and (hand-beside-torso) (hand-empty))
     :effect (and (not (hand-beside-torso)) (hand-over-table)))
 
-  ; A4: approach a box from the front, ready to move it away
+  ; A4: approach a box from its right side (from between the boxes), ready to sweep it left;
+  ; theta_sw 70 deg: the elbow half out, so that the sweep about l stays near the table
   (:action approach-to-move
     :parameters (?b - box)
     ;; @gc {Pw Ow theta_sw^g(
-    ;;        Pw=side(?b, [-1, 0, 0]) - (hand.depth + 0.01) * [1, 0, 0] - hand.length * [0, 1, 0],
-    ;;        Ow=(f=[0, 1, 0], p=[1, 0, 0]),
-    ;;        theta_sw=60deg)}
+    ;;        Pw=side(?b, [0, -1, 0]) - (hand.depth + 0.01) * [0, 1, 0] - hand.length * [1, 0, 0],
+    ;;        Ow=(f=[1, 0, 0], p=[0, 1, 0]),
+    ;;        theta_sw=70deg)}
     :precondition (and (hand-over-table) (hand-empty))
     :effect (and (not (hand-over-table)) (ready-to-move ?b)))
 
   ; A5: move box ?o out of the way of ?b: shoulder still, elbow and wrist turning about l
+  ; (-25 deg: the elbow flexes, the palm sweeps leftwards and back)
   (:action move-away
     :parameters (?o - box ?b - box)
-    ;; @pc {Os theta_e Ow^p(Os=void, theta_e=(monotonic, S=20deg),
-    ;;                      Ow=(rotation, axis=l, S=20deg))}
+    ;; @pc {Os theta_e Ow^p(Os=void, theta_e=(monotonic, S=-25deg),
+    ;;                      Ow=(rotation, axis=l, S=-25deg))}
     ;; @carries ?o
     :precondition (and (ready-to-move ?o) (obstructs ?o ?b))
     :effect (and (not (ready-to-move ?o)) (not (obstructs ?o ?b)) (not (path-blocked ?b))

@@ -1,36 +1,43 @@
-# The scene of sec. 6.4 (fig. 13 a), for the push_box problems. Positions are relative to the
-# arm's shoulder centre (frame: shoulder; axes of the base frame: x forward, y left, z up; m),
-# so the same file serves COMAN and Centauro: only --robot changes.
+# The scene of sec. 6.4 (fig. 13 a) for push_box/paper_task; the layout and the reasons for it
+# are in README.md beside this file. Positions are relative to the arm's right shoulder
+# centre S (frame: shoulder; axes of the base frame: x forward, y left, z up; metres), sized
+# for COMAN; Centauro runs the same layout scaled by 1.5 about its own S (scale), the way the
+# paper ran the task in two set-ups. Only --robot changes.
 frame: shoulder
+scale:
+  centauro_right_arm: 1.5
 initial_q:
-  # hand raised above the table's right front corner, holding the thing
-  coman_right_arm: [0.0, -0.11, -0.72, -1.94, -0.16, 0.06, -0.2]
-  centauro_right_arm: [1.18, -0.22, -1.01, -2.17, -0.03, -0.28, 0.22]
+  # the hand 4 cm above the table's front right corner, palm down, holding the thing
+  coman_right_arm: [0.609, -1.311, -0.780, -1.815, 0.184, 0.058, 0.198]
+  centauro_right_arm: [-0.993, -2.267, 1.475, -1.365, -1.112, -0.354, 0.641]
 obstacles:
-  - name: table            # top face 0.22 m below the shoulder, front edge 0.12 m ahead
+  - name: table            # top face 0.17 m below S; front edge 0.20 m ahead of S
     shape: box
-    size: [0.30, 0.50, 0.04]
-    pose: {xyz: [0.27, 0.0, -0.24]}
-  - name: trash-can        # on the ground under the table's front edge, to the right
+    size: [0.30, 0.60, 0.04]
+    pose: {xyz: [0.35, 0.02, -0.19]}
+  - name: trash-can        # on the floor under the table's front edge, to the right
     shape: cylinder
-    radius: 0.10
-    length: 0.30
-    pose: {xyz: [0.10, -0.12, -0.60]}
+    radius: 0.08
+    length: 0.20
+    pose: {xyz: [0.16, -0.14, -0.45]}
 objects:
-  - name: box-a            # 6 × 6 × 10 cm boxes standing on the table; B 1 cm left of A
-    shape: box
-    size: [0.06, 0.06, 0.10]
-    pose: {xyz: [0.24, -0.02, -0.17]}
+  - name: box-a            # 5 x 5 x 12 cm boxes standing on the table, 9 cm apart: the hand
+    shape: box             # (7 cm thick) fits between them, and A pushed 15 cm hits B
+    size: [0.05, 0.05, 0.12]
+    pose: {xyz: [0.32, -0.05, -0.11]}
   - name: box-b
     shape: box
-    size: [0.06, 0.06, 0.10]
-    pose: {xyz: [0.24, 0.05, -0.17]}
+    size: [0.05, 0.05, 0.12]
+    pose: {xyz: [0.32, 0.09, -0.11]}
   - name: thing            # what the hand holds at the start: its pose is in the hand frame
     shape: sphere
     radius: 0.02
     pose: {xyz: [0.0, 0.0, 0.0]}
 held: [thing]
 named_poses:               # wrist-centre targets
-  trash_drop:   {position: [0.06, -0.12, -0.33], f: [1, 0, 0], p: [0, 0, -1]}
-  beside_torso: {position: [0.02, -0.06, -0.28], f: [1, 0, 0], p: [0, 1, 0]}
-  above_table:  {position: [0.18, -0.10, -0.05], f: [1, 0, 0], p: [0, 1, 0]}
+  # A1: the wrist in front of the table edge and under its top, palm down over the can
+  trash_drop:   {position: [0.08, -0.14, -0.26], f: [1, 0, 0], p: [0, 0, -1]}
+  # A2: beside the torso on the right (type IV: approached as far as the hard path allows)
+  beside_torso: {position: [0.04, -0.12, -0.24], f: [1, 0, 0], p: [0, 1, 0]}
+  # A3 (and withdraw): the wrist 21 cm above the table, in front of the boxes
+  above_table:  {position: [0.18, -0.12, 0.04], f: [1, 0, 0], p: [0, 1, 0]}

@@ -1,0 +1,44 @@
+# push_box/boxes_swapped: the paper_task scene (README.md beside this file) with box B to the
+# right of A, 12 cm from it: not in the way of pushing A leftwards, and far enough for the hand
+# to come down between the boxes to A's right side. The first plan works.
+# Positions are relative to the arm's right shoulder centre S (frame: shoulder; axes of the
+# base frame: x forward, y left, z up; metres), sized for COMAN; Centauro runs the same
+# layout scaled by 1.5 about its own S. Only --robot changes.
+frame: shoulder
+scale:
+  centauro_right_arm: 1.5
+initial_q:
+  # the hand 4 cm above the table's front right corner, palm down, holding the thing
+  coman_right_arm: [0.609, -1.311, -0.780, -1.815, 0.184, 0.058, 0.198]
+  centauro_right_arm: [-0.993, -2.267, 1.475, -1.365, -1.112, -0.354, 0.641]
+obstacles:
+  - name: table            # top face 0.17 m below S; front edge 0.20 m ahead of S
+    shape: box
+    size: [0.30, 0.60, 0.04]
+    pose: {xyz: [0.35, 0.02, -0.19]}
+  - name: trash-can        # on the floor under the table's front edge, to the right
+    shape: cylinder
+    radius: 0.08
+    length: 0.20
+    pose: {xyz: [0.16, -0.14, -0.45]}
+objects:
+  - name: box-a            # 5 x 5 x 12 cm boxes standing on the table, B 12 cm right of A
+    shape: box
+    size: [0.05, 0.05, 0.12]
+    pose: {xyz: [0.32, -0.05, -0.11]}
+  - name: box-b
+    shape: box
+    size: [0.05, 0.05, 0.12]
+    pose: {xyz: [0.32, -0.22, -0.11]}
+  - name: thing            # what the hand holds at the start: its pose is in the hand frame
+    shape: sphere
+    radius: 0.02
+    pose: {xyz: [0.0, 0.0, 0.0]}
+held: [thing]
+named_poses:               # wrist-centre targets
+  # A1: the wrist in front of the table edge and under its top, palm down over the can
+  trash_drop:   {position: [0.08, -0.14, -0.26], f: [1, 0, 0], p: [0, 0, -1]}
+  # A2: beside the torso on the right (type IV: approached as far as the hard path allows)
+  beside_torso: {position: [0.04, -0.12, -0.24], f: [1, 0, 0], p: [0, 1, 0]}
+  # A3 (and withdraw): the wrist 21 cm above the table, in front of the boxes
+  above_table:  {position: [0.18, -0.12, 0.04], f: [1, 0, 0], p: [0, 1, 0]}
