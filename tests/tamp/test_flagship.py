@@ -1,0 +1,79 @@
+"""The flagship task of sec. 6.4 (push_box/paper_task) end to end, with geometric replanning.
+
+The problem does not tell the planner that box B is in A's way (README.md of the problems):
+the first plan pushes A directly; the push's goal configuration puts A 1.5 cm (Centauro:
+scaled gap 13.5 cm < the 15 cm push) to 6 cm (COMAN: gap 9 cm) into B, the failure rule adds
+(obstructs box-b box-a) (path-blocked box-a), and the next plan is the paper's A1-A7: B moved
+away first. Each solve takes about 5 s (COMAN) to 8 s (Centauro) here; each runs once.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from a2ml_tamp.facade import solve
+
+PUSH = 0.15  # [m] the push of A7 (domain annotation), leftwards (+y)
+
+
+@pytest.fixture(
+    scope="module",
+    params=[
+        ("coman_right_arm", "pyperplan"),
+        ("coman_right_arm", "fast-downward"),
+        ("centauro_right_arm", "pyperplan"),
+    ],
+    ids=lambda p: f"{p[0]}-{p[1]}",
+)
+def flagship(request):
+    robot, planner = request.param
+    return solve("push_box", "push_box/paper_task", robot=robot, planner=planner, timeout=120)
+
+
+def test_it_is_solved_after_a_replan_that_names_box_b(flagship) -> None:
+    result = flagship
+    assert result.status == "solved", result.message
+    assert len(result.replans) >= 1
+    first = result.replans[0]
+    assert first.failed_action == "(push box-a)"
+    assert "(obstructs box-b box-a)" in first.facts_added
+    assert first.replanned_from == "initial state"
+    assert result.plans[0][-2:] == ("(approach-to-push box-a)", "(push box-a)")
+
+
+def test_the_final_plan_moves_b_before_pushing_a(flagship) -> None:
+    actions = [str(step.action) for step in flagship.steps]
+    assert actions == [
+        "(drop thing)",
+        "(retract)",
+        "(raise-hand)",
+        "(approach-to-move box-b)",
+        "(move-away box-b box-a)",
+        "(approach-to-push box-a)",
+        "(push box-a)",
+    ]
+    types = [step.result.decomposition.type.value for step in flagship.steps]
+    assert types == ["III", "IV", "V", "II", "I", "V", "I"]  # the paper's A1-A7
+
+
+def test_the_trajectory_validates(flagship) -> None:
+    verification = flagship.verification
+    assert verification["ok"] is True
+    assert verification["max_limit_violation"] < 1e-9  # inside the limits (up to rounding)
+    assert verification["min_clearance"] > 0.0
+    trajectory = flagship.trajectory
+    assert trajectory.duration > 10.0
+    np.testing.assert_allclose(trajectory.q[0], flagship.q_start)
+
+
+def test_box_a_ends_pushed_leftwards_and_b_out_of_its_way(flagship) -> None:
+    scene = flagship.scene
+    last = flagship.steps[-1].objects_after
+    a0, a1 = np.array(scene.object("box-a").pose.position), np.array(last["box-a"].position)
+    np.testing.assert_allclose(a1 - a0, [0.0, PUSH, 0.0], atol=1e-3)
+    b0, b1 = np.array(scene.object("box-b").pose.position), np.array(last["box-b"].position)
+    assert b1[2] == pytest.approx(b0[2], abs=1e-9)  # slid on the table, not lifted
+    assert b1[1] > b0[1] + 0.03 and b1[0] < b0[0] - 0.03  # swept left and back
+    assert "thing" not in last  # dropped into the can
+    assert flagship.timings["total_s"] > 0.0
