@@ -561,7 +561,7 @@ def _blend_all(
         joined = None
         if overlap > 1e-6:
             shifted = pieces[i].shifted(end - overlap - pieces[i].t_start)
-            candidate = blend(trajectory, shifted, end - overlap, end)
+            candidate = _distinct_times(blend(trajectory, shifted, end - overlap, end))
             window = candidate.window(
                 max(0.0, end - overlap - 0.05), min(candidate.t_end, end + 0.05)
             )
@@ -584,6 +584,26 @@ def _blend_all(
             )
         )
     return trajectory, out
+
+
+def _distinct_times(trajectory: JointTrajectory, tolerance: float = 1e-9) -> JointTrajectory:
+    """`trajectory` without the samples closer than `tolerance` [s] to the one before: eq.
+    A.1's blend keeps the second trajectory's samples after t_e¹, and a sample the shift
+    put a rounding error (≈ 4e-16 s) after t_e¹ would be a duplicate of it — one that a
+    later shift of the whole trajectory (by a few seconds) rounds onto the same time."""
+    t = trajectory.t
+    if len(t) < 2:
+        return trajectory
+    keep = np.ones(len(t), dtype=bool)
+    last = t[0]
+    for i in range(1, len(t)):
+        if t[i] - last <= tolerance:
+            keep[i] = False
+        else:
+            last = t[i]
+    if keep.all():
+        return trajectory
+    return JointTrajectory(t[keep], trajectory.q[keep], trajectory.qd[keep])
 
 
 def _blocking_along(world: CollisionWorld, q: np.ndarray, result: SegmentResult) -> tuple[str, ...]:
