@@ -40,12 +40,16 @@
     :precondition (not (hand-raised))
     :effect (and (hand-raised) (not (hand-down))))
 
+  ; the upper arm turns 20 deg about its own axis r, the elbow and the hand held: the raised
+  ; forearm swings; two waves in a row still leave COMAN's shoulder room to point
   (:action wave
     :parameters (?p - person)
-    ;; @pc {Os theta_e Ow^p(Os=(rotation, axis=r, S=30deg), theta_e=void, Ow=void)}
+    ;; @pc {Os theta_e Ow^p(Os=(rotation, axis=r, S=-20deg), theta_e=void, Ow=void)}
     :precondition (hand-raised)
     :effect (greeted ?p))
 
+  ; the wrist at 0.8 of the arm's reach towards ?t (horizontally), fingers towards it, palm
+  ; down; below that priority, the upper arm horizontal towards ?t (r), l up
   (:action point-at
     :parameters (?p - person ?t - landmark)
     ;; @gc {Pw Ow^g(
@@ -54,7 +58,7 @@
     ;;        Ow=(f=unit([position(?t).x - shoulder.position.x,
     ;;                    position(?t).y - shoulder.position.y, 0]), p=[0, 0, -1]))
     ;;      // Os^g(r=unit([position(?t).x - shoulder.position.x,
-    ;;                      position(?t).y - shoulder.position.y, -0.5]), l=[0, 0, 1])}
+    ;;                      position(?t).y - shoulder.position.y, 0]), l=[0, 0, 1])}
     ;; @pc {Os^p(rotation, axis=-z_b), soft}
     ;; @on-failure unreachable => (hidden ?t)
     ;; @on-failure limits => (hidden ?t)

@@ -1,0 +1,20 @@
+# wave_and_point/one_visitor: the arm greets one visitor and points at the exit. No obstacles:
+# only the robot's own body. Positions relative to the right shoulder centre S (frame:
+# shoulder; x forward, y left, z up; metres), sized for COMAN (README.md beside this file).
+frame: shoulder
+scale:
+  centauro_right_arm: 1.45
+initial_q:
+  # the arm at rest by the thigh (the `rest` pose below), palm to the body
+  coman_right_arm: [0.107, -0.825, 1.144, -1.071, -1.333, 0.267, -0.198]
+  centauro_right_arm: [0.234, -0.800, 1.181, -0.990, -0.332, 0.171, -1.458]
+objects:
+  - name: exit             # ahead and to the right: 34 deg right of straight ahead
+    shape: box
+    size: [0.2, 0.2, 0.2]
+    pose: {xyz: [3.0, -2.0, 0.0]}
+named_poses:
+  # the hand beside the head, fingers up, palm forward (raise-hand, wave)
+  wave_pose: {position: [0.05, -0.15, 0.10], f: [0, 0, 1], p: [1, 0, 0]}
+  # the hand hanging by the thigh, fingers down, palm to the body (lower-hand, start)
+  rest: {position: [0.04, -0.10, -0.32], f: [0, 0, -1], p: [0, 1, 0]}
