@@ -3,11 +3,16 @@
 ; Each place holds one item. An item is grasped from its right side (the right hand's palm
 ; to the left, fingers forward), lifted, carried above another place with the shoulder
 ; turning about the vertical, and put down; the hand then goes home.
-;   reach-item   II   {Pw Ow}                      void         to the pre-grasp, beside the item
-;   grasp        I    void                         {Pw linear}  4 cm leftwards; grasps the item
+; The pre-grasp fixes the swivel angle too (45 deg, the elbow half out): grasp and lift keep
+; it, and from 45 deg both COMAN and Centauro grasp and lift at every place of the problems.
+; The hand never touches what it handles: the arm keeps a clearance (5 mm) from every body it
+; does not hold, so the grasp closes to 1 cm of the item (the fingers' last centimetre is not
+; modelled), and put-down stops 5 mm above the place (the item is let go there).
+;   reach-item   II   {Pw Ow theta_sw}             void         to the pre-grasp, beside the item
+;   grasp        I    void                         {Pw linear}  2 cm leftwards; grasps the item
 ;   lift         I    void                         {Pw linear}  8 cm up; carries the item
 ;   transfer     V    {Pw Ow}                      {Os, soft}   above the target place; carries
-;   put-down     I    void                         {Pw linear}  8 cm down; carries, releases
+;   put-down     I    void                         {Pw linear}  7.5 cm down; carries, releases
 ;   retreat      III  {Pw Ow // Os}                void         home, upper arm by the torso
 ;
 ; A place the hand cannot bring an item to (transfer fails for any cause) becomes
@@ -40,15 +45,16 @@
 
   (:action reach-item
     :parameters (?i - item ?p - place)
-    ;; @gc {Pw Ow^g(
-    ;;        Pw=side(?i, [0, -1, 0]) - (hand.depth + 0.04) * [0, 1, 0] - hand.length * [1, 0, 0],
-    ;;        Ow=(f=[1, 0, 0], p=[0, 1, 0]))}
+    ;; @gc {Pw Ow theta_sw^g(
+    ;;        Pw=side(?i, [0, -1, 0]) - (hand.depth + 0.03) * [0, 1, 0] - hand.length * [1, 0, 0],
+    ;;        Ow=(f=[1, 0, 0], p=[0, 1, 0]),
+    ;;        theta_sw=45deg)}
     :precondition (and (hand-home) (hand-empty) (at ?i ?p))
     :effect (and (not (hand-home)) (pregrasp ?i)))
 
   (:action grasp
     :parameters (?i - item)
-    ;; @pc {Pw Ow theta_sw^p(Pw=(linear, d=[0, 1, 0], S=0.04), Ow=void, theta_sw=void)}
+    ;; @pc {Pw Ow theta_sw^p(Pw=(linear, d=[0, 1, 0], S=0.02), Ow=void, theta_sw=void)}
     ;; @grasps ?i
     :precondition (pregrasp ?i)
     :effect (and (not (pregrasp ?i)) (not (hand-empty)) (holding ?i)))
@@ -64,7 +70,7 @@
     :parameters (?i - item ?from - place ?to - place)
     ;; @gc {Pw Ow^g(
     ;;        Pw=top(?to) + (top(?i) - position(?i)) + (side(?i, [0, -1, 0]) - position(?i))
-    ;;           + [0, 0, 0.08] - hand.depth * [0, 1, 0] - hand.length * [1, 0, 0],
+    ;;           + [0, 0, 0.08] - (hand.depth + 0.01) * [0, 1, 0] - hand.length * [1, 0, 0],
     ;;        Ow=(f=[1, 0, 0], p=[0, 1, 0]))}
     ;; @pc {Os^p(rotation, axis=z_b), soft}
     ;; @carries ?i
@@ -74,7 +80,7 @@
 
   (:action put-down
     :parameters (?i - item ?p - place)
-    ;; @pc {Pw Ow theta_sw^p(Pw=(linear, d=[0, 0, -1], S=0.08), Ow=void, theta_sw=void)}
+    ;; @pc {Pw Ow theta_sw^p(Pw=(linear, d=[0, 0, -1], S=0.075), Ow=void, theta_sw=void)}
     ;; @carries ?i
     ;; @releases ?i
     :precondition (and (lifted ?i) (hand-above ?p) (free ?p))
