@@ -16,6 +16,7 @@ LAYERS = {
     "config_file": 0,
     "resources": 0,
     "trajectory": 0,
+    "rotations": 0,
     "arm": 1,
     "scene": 2,
     "language": 3,

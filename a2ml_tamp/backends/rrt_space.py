@@ -48,6 +48,7 @@ from a2ml_tamp.language import (
 )
 from a2ml_tamp.language.features import Axis
 from a2ml_tamp.language.values import direction
+from a2ml_tamp.rotations import axis_angle_matrix
 
 SIGMA_RANGE = (-0.5, 1.5)  # how far before / beyond its end the path's progress may go
 _IDENTITY = np.eye(3)
@@ -85,19 +86,6 @@ def slerp(a: np.ndarray, b: np.ndarray, fraction: float) -> list[float]:
     return [c / n for c in q]
 
 
-def _rodrigues(axis: np.ndarray, angle: float) -> np.ndarray:
-    x, y, z = axis
-    c, s = math.cos(angle), math.sin(angle)
-    v = 1.0 - c
-    return np.array(
-        [
-            [c + x * x * v, x * y * v - z * s, x * z * v + y * s],
-            [y * x * v + z * s, c + y * y * v, y * z * v - x * s],
-            [z * x * v - y * s, z * y * v + x * s, c + z * z * v],
-        ]
-    )
-
-
 @dataclass(frozen=True)
 class _PathPart:
     """One path-constrained variable that moves: value(σ) from its start value."""
@@ -112,7 +100,7 @@ class _PathPart:
         if self.variable is StateVariable.P_W:
             return np.asarray(self.start) + amount * self.unit
         if self.variable in (StateVariable.O_W, StateVariable.O_S):
-            return _rodrigues(self.unit, amount) @ np.asarray(self.start)
+            return axis_angle_matrix(self.unit, amount) @ np.asarray(self.start)
         return float(self.start) + amount  # type: ignore[arg-type]
 
 

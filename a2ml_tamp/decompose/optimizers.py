@@ -49,6 +49,7 @@ from a2ml_tamp.language import (
 from a2ml_tamp.language.features import Axis, Linear
 from a2ml_tamp.language.features import Rotation as RotationFeature
 from a2ml_tamp.language.values import direction
+from a2ml_tamp.rotations import axis_angle_matrix, rotvec_matrix
 
 POSITION_SCALE = 0.1  # [m] that count like 1 rad in the error
 LIMIT_MARGIN = 0.005  # [rad] a computed goal keeps this far inside every joint limit
@@ -200,7 +201,7 @@ class _Parametrisation:
         for variable, size in zip(self.variables, self.sizes, strict=True):
             part = x[offset : offset + size]
             if variable in (StateVariable.O_W, StateVariable.O_S):
-                out[variable] = Rotation.from_rotvec(part).as_matrix() @ self.base[variable]
+                out[variable] = rotvec_matrix(part) @ self.base[variable]
             elif variable is StateVariable.P_W:
                 out[variable] = np.asarray(self.base[variable]) + part
             else:
@@ -405,7 +406,7 @@ class PathEnd:
             elif variable is StateVariable.P_W:
                 out[variable] = np.asarray(start) + size * unit  # type: ignore[operator]
             elif variable in (StateVariable.O_W, StateVariable.O_S):
-                out[variable] = Rotation.from_rotvec(size * unit).as_matrix() @ np.asarray(start)
+                out[variable] = axis_angle_matrix(unit, size) @ np.asarray(start)
             else:
                 out[variable] = float(start) + size  # type: ignore[arg-type]
         return out
