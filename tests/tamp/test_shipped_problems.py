@@ -1,0 +1,37 @@
+"""Every shipped problem solves on COMAN with its own scene file, replanning exactly where its
+README says it must (the facts each replan adds are the domain's failure rules). About 30 s
+in all here (the flagship's runs are in test_flagship.py)."""
+
+from __future__ import annotations
+
+import pytest
+
+from a2ml_tamp.facade import solve
+
+EXPECTED = {
+    # problem: the facts of each replan, in order
+    "push_box/one_box": [],
+    "push_box/boxes_swapped": [],
+    "shelf_pick_place/cup_to_shelf": [],
+    "shelf_pick_place/swap": [("(out-of-reach shelf-high)",)],
+    "wave_and_point/one_visitor": [],
+    "wave_and_point/two_visitors": [("(hidden stairs)",)],
+}
+
+
+@pytest.mark.parametrize("problem", sorted(EXPECTED))
+def test_a_shipped_problem_solves_on_coman(problem) -> None:
+    domain = problem.split("/")[0]
+    result = solve(domain, problem, robot="coman_right_arm", timeout=120)
+    assert result.status == "solved", result.message
+    assert [r.facts_added for r in result.replans] == EXPECTED[problem]
+    assert all(r.replanned_from == "initial state" for r in result.replans)
+    verification = result.verification
+    assert verification["ok"] is True
+    assert verification["max_limit_violation"] < 1e-9
+    assert verification["min_clearance"] is None or verification["min_clearance"] > 0.0
+    moving = [step for step in result.steps if step.result is not None]
+    assert moving and all(step.result.validation.ok for step in moving)
+    if problem == "wave_and_point/two_visitors":
+        actions = [str(step.action) for step in result.steps]
+        assert "(point-at ada lift)" in actions and "(describe-way ada stairs)" in actions
