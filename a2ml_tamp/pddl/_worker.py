@@ -48,7 +48,6 @@ _STATUS = {
 }
 
 _engine = None  # the engine running now: its FD subprocess group is killed with the worker
-_reader = None  # one PDDLReader for every request (building its grammar takes ~20 ms)
 
 
 def _terminate(signum, frame):
@@ -136,7 +135,9 @@ def _plan(request: dict, classes: dict, missing: dict) -> dict:
     planner = request["planner"]
     if planner not in classes:
         return {"status": "error", "message": missing.get(planner, f"unknown planner {planner}")}
-    problem = _reader.parse_problem_string(request["domain"], request["problem"])
+    from unified_planning.io import PDDLReader
+
+    problem = PDDLReader().parse_problem_string(request["domain"], request["problem"])
     engine = classes[planner]()
     compiled, applied, lacking = _compile(engine, problem)
     names = [kind for kind, _ in applied]
@@ -173,13 +174,12 @@ def _plan(request: dict, classes: dict, missing: dict) -> dict:
 
 
 def main() -> None:
-    global _reader
     answers = os.fdopen(os.dup(1), "w", encoding="utf-8")
     os.dup2(2, 1)
     signal.signal(signal.SIGTERM, _terminate)
     from unified_planning.io import PDDLReader
 
-    _reader = PDDLReader()  # builds UP's environment (engines, scipy...): paid before "ready"
+    PDDLReader()  # builds UP's environment (engines, ConfigSpace, scipy): paid before "ready"
 
     classes, missing = _planners()
     ready = {
