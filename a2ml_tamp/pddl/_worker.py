@@ -58,6 +58,21 @@ def _terminate(signum, frame):
     os._exit(0)
 
 
+def _parse_cache():
+    """parse_cache.py beside this file, loaded by path (no a2ml_tamp import): once."""
+    module = sys.modules.get("_a2ml_parse_cache")
+    if module is None:
+        import importlib.util
+
+        spec = importlib.util.spec_from_file_location(
+            "_a2ml_parse_cache", os.path.join(_HERE, "parse_cache.py")
+        )
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[spec.name] = module
+        spec.loader.exec_module(module)
+    return module
+
+
 def _planners() -> tuple[dict, dict]:
     """The planner engine classes that import, and why the others do not."""
     classes, missing = {}, {}
@@ -137,7 +152,9 @@ def _plan(request: dict, classes: dict, missing: dict) -> dict:
         return {"status": "error", "message": missing.get(planner, f"unknown planner {planner}")}
     from unified_planning.io import PDDLReader
 
-    problem = PDDLReader().parse_problem_string(request["domain"], request["problem"])
+    problem = _parse_cache().parse_problem_string(
+        PDDLReader(), request["domain"], request["problem"]
+    )
     engine = classes[planner]()
     compiled, applied, lacking = _compile(engine, problem)
     names = [kind for kind, _ in applied]

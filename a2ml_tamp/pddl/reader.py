@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from a2ml_tamp.errors import InputError, Location
+from a2ml_tamp.pddl.parse_cache import parse_problem_string
 
 if TYPE_CHECKING:
     from unified_planning.io import PDDLReader
@@ -52,7 +53,7 @@ def _reader() -> PDDLReader:
 def read_domain(text: str, source: str) -> Problem:
     """The domain `text` as a unified-planning Problem without objects; errors located in it."""
     try:
-        return _reader().parse_problem_string(text)
+        return parse_problem_string(_reader(), text)
     except Exception as error:  # every failure of the reader is the text's fault
         raise located_error(error, text, source, "domain") from None
 
@@ -60,7 +61,7 @@ def read_domain(text: str, source: str) -> Problem:
 def read_problem(domain_text: str, text: str, source: str) -> Problem:
     """The problem `text` over a domain already read; errors located in the problem."""
     try:
-        return _reader().parse_problem_string(domain_text, text)
+        return parse_problem_string(_reader(), domain_text, text)
     except Exception as error:
         raise located_error(error, text, source, "problem") from None
 
