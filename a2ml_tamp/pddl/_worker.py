@@ -58,17 +58,17 @@ def _terminate(signum, frame):
     os._exit(0)
 
 
-def _parse_cache():
-    """parse_cache.py beside this file, loaded by path (no a2ml_tamp import): once."""
-    module = sys.modules.get("_a2ml_parse_cache")
+def _sibling(name: str):
+    """The standalone module `name`.py beside this file, loaded by path (no a2ml_tamp
+    import), once."""
+    key = f"_a2ml_{name}"
+    module = sys.modules.get(key)
     if module is None:
         import importlib.util
 
-        spec = importlib.util.spec_from_file_location(
-            "_a2ml_parse_cache", os.path.join(_HERE, "parse_cache.py")
-        )
+        spec = importlib.util.spec_from_file_location(key, os.path.join(_HERE, f"{name}.py"))
         module = importlib.util.module_from_spec(spec)
-        sys.modules[spec.name] = module
+        sys.modules[key] = module
         spec.loader.exec_module(module)
     return module
 
@@ -152,7 +152,7 @@ def _plan(request: dict, classes: dict, missing: dict) -> dict:
         return {"status": "error", "message": missing.get(planner, f"unknown planner {planner}")}
     from unified_planning.io import PDDLReader
 
-    problem = _parse_cache().parse_problem_string(
+    problem = _sibling("parse_cache").parse_problem_string(
         PDDLReader(), request["domain"], request["problem"]
     )
     engine = classes[planner]()
@@ -194,9 +194,10 @@ def main() -> None:
     answers = os.fdopen(os.dup(1), "w", encoding="utf-8")
     os.dup2(2, 1)
     signal.signal(signal.SIGTERM, _terminate)
+    _sibling("lazy_configspace").install()  # UP's environment without scipy.stats: -1.2 s
     from unified_planning.io import PDDLReader
 
-    PDDLReader()  # builds UP's environment (engines, ConfigSpace, scipy): paid before "ready"
+    PDDLReader()  # builds UP's environment (its engines): paid before "ready"
 
     classes, missing = _planners()
     ready = {

@@ -5,8 +5,8 @@ turns what it raises (pyparsing exceptions with `.lineno`/`.column`; its own Syn
 messages say "line: 11, col 39"; the odd KeyError) into an InputError naming the file, the line
 and the column. No exception of unified-planning or pyparsing leaves this module.
 
-unified-planning builds its environment (and so imports its engines, ConfigSpace and scipy)
-on the first reader: about 1.2 s, paid once per process.
+unified-planning builds its environment (and so imports its engines) on the first reader:
+about 0.4 s once per process, ConfigSpace and scipy.stats deferred (`lazy_configspace`).
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from a2ml_tamp.errors import InputError, Location
+from a2ml_tamp.pddl import lazy_configspace
 from a2ml_tamp.pddl.parse_cache import parse_problem_string
 
 if TYPE_CHECKING:
@@ -45,6 +46,7 @@ def source_text(path_or_text: str | Path, source: str | None, what: str) -> tupl
 
 def _reader() -> PDDLReader:
     """A new reader (15 ms once the environment exists): readers keep state between parses."""
+    lazy_configspace.install()  # the environment without ConfigSpace and scipy.stats
     from unified_planning.io import PDDLReader
 
     return PDDLReader()
