@@ -158,6 +158,20 @@ def run(quick: bool) -> harness.SuiteResult:
         suite.rows.append(harness.Row(f"flagship profile: {phase}", timing))
     suite.tables.append(table)
     suite.notes.append(
+        "**Before and after the two hot-spot fixes** (the same profile, this machine, 5 warm "
+        "solves, median): before, one solve took 2.39 s — decomposition 964 ms (40 %), PDDL "
+        "reading 308 ms, symbolic planning 298 ms, QP 293 ms, validation 206 ms, RRT 145 ms, "
+        "the rest 169 ms. Fix 1, decomposition: the axis–angle rotations of Opt1/Opt2 and of "
+        "the RRT's sampling space by Rodrigues' formula in numpy (`a2ml_tamp.rotations`) "
+        "instead of a scipy Rotation per call: 964 → 837 ms. Fix 2, PDDL reading and symbolic "
+        "planning: a domain's parse tree kept and reused for each of its problems, in process "
+        "and in the planner worker (`a2ml_tamp.pddl.parse_cache`): PDDL reading 308 → 84 ms, "
+        "symbolic 298 → 174 ms. And outside the solve, the CLI's start: unified-planning's "
+        "environment without ConfigSpace and scipy.stats (`a2ml_tamp.pddl.lazy_configspace`, "
+        "1.7 → 0.44 s) and the likeness report's peak count in numpy instead of "
+        "scipy.signal (−0.8 s): the flagship through the CLI 7.1 → 5.1 s wall."
+    )
+    suite.notes.append(
         "Phases are exclusive (validation inside a QP or RRT solve counts as validation; "
         "decomposition includes its IK and clearance queries). *The rest*: grounding, the "
         "world state, blending, the loop's bookkeeping and the result."

@@ -4,6 +4,7 @@ with quick repeat counts (seconds, not minutes)."""
 from __future__ import annotations
 
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -66,4 +67,19 @@ def test_run_writes_benchmarks_md_with_tables_and_plots(tmp_path):
     assert (figures / "obstacle_scaling.png").stat().st_size > 0
     assert (figures / "ratios.png").stat().st_size > 0
     assert "](figures/obstacle_scaling.png)" in text
-    assert "*pending*" in text  # the slots
+    # the action scaling: 16 posts pushed (63 actions), solved, and its line fitted
+    assert "push 16 posts (63 actions), end to end" in text
+    assert (figures / "box_scaling.png").stat().st_size > 0
+    assert "| *pending* |" not in text  # every slot measured
+
+
+def test_replanning_loop_splits_a_solve_into_its_iterations():
+    import replanning_loop
+
+    began = time.perf_counter()
+    spans, result = replanning_loop.iterations("push_box", "push_box/paper_task")
+    wall = time.perf_counter() - began
+    assert result.status == "solved" and len(result.replans) == 1
+    assert len(spans) == 2  # the plan that failed at (push box-a), the one that solved
+    assert all(symbolic > 0 and refinement > 0 for symbolic, refinement in spans)
+    assert sum(map(sum, spans)) <= wall
