@@ -331,3 +331,40 @@ class AnalyticIk:
                 out.append(IkCandidate(np.array(values), total, (s_index, sh_index, wr_index)))
         out.sort(key=lambda c: (c.limit_excess, float((c.q - seed) @ (c.q - seed))))
         return out
+
+    def nearest(
+        self, r: Vec, l: Vec, alpha: float, hand: Mat, seed: np.ndarray
+    ) -> np.ndarray | None:
+        """The solution within the limits nearest `seed` (the first of `candidates(...,
+        within_limits_only=True)`), or None: branch and bound, the shoulder–elbow branches
+        taken nearest first, and a branch's wrist left unsolved once its q1..q4 alone lie
+        farther from the seed than the best whole solution found."""
+        lower, upper = self.lower, self.upper
+        seed_values = seed.tolist()
+        arms = []
+        for arm_values, _, rotation4, _, _ in self.arm_candidates(
+            r, l, alpha, seed, within_limits_only=True
+        ):
+            partial = sum((arm_values[j] - seed_values[j]) ** 2 for j in range(4))
+            arms.append((partial, arm_values, rotation4))
+        arms.sort(key=lambda item: item[0])
+        best: list[float] | None = None
+        best_distance = math.inf
+        for partial, arm_values, rotation4 in arms:
+            if partial >= best_distance:
+                break
+            wrist_target = _mm(_mtm(rotation4, hand), self._hand_zero_t)
+            for wrist_angles in self.wrist.solve(wrist_target, seed_values[4]):
+                distance = partial
+                values = [*arm_values, 0.0, 0.0, 0.0]
+                for j in range(3):
+                    values[4 + j], excess = wrap_into_limits(
+                        wrist_angles[j], lower[4 + j], upper[4 + j], seed_values[4 + j]
+                    )
+                    if excess > 0.0:
+                        break
+                    distance += (values[4 + j] - seed_values[4 + j]) ** 2
+                else:
+                    if distance < best_distance:
+                        best, best_distance = values, distance
+        return None if best is None else np.array(best)

@@ -343,38 +343,41 @@ class Arm:
     def _seed(self, q_seed: np.ndarray | list[float] | None) -> np.ndarray:
         return self.home if q_seed is None else self._as_q(q_seed)
 
-    def _hat_candidates(
-        self, state: HatState, seed: np.ndarray, within_limits_only: bool
-    ) -> list[IkCandidate]:
+    def _hat_problem(self, state: HatState) -> tuple:  # type: ignore[type-arg]
+        """(r, l, α, hand rotation) of a HAT state, as the IK kernel takes them."""
         hand = hand_rotation_of(
             tuple(state.f.tolist()), tuple(state.p.tolist()), self._hand_axes_rows
         )
-        return self._ik.candidates(
-            tuple(state.r.tolist()),
-            tuple(state.l.tolist()),
-            state.alpha,
-            hand,
-            seed,
-            within_limits_only=within_limits_only,
-        )
+        return tuple(state.r.tolist()), tuple(state.l.tolist()), state.alpha, hand
 
-    def _cpsa_candidates(
-        self, state: CpsaState, seed: np.ndarray, within_limits_only: bool
-    ) -> list[IkCandidate]:
+    def _cpsa_problem(self, state: CpsaState) -> tuple:  # type: ignore[type-arg]
+        """(r, l, α, hand rotation) of a CPSA state: eqs. 10–11, then the hand frame."""
         r, l_axis, alpha = triangle_of_cpsa(
             tuple(state.P_w.tolist()), state.theta_sw, self.l_u, self.l_f
         )
         frame = state.O_w.T.tolist()  # rows f, p, f×p
         hand = hand_rotation_of(tuple(frame[0]), tuple(frame[1]), self._hand_axes_rows)
+        return r, l_axis, alpha, hand
+
+    def _hat_candidates(
+        self, state: HatState, seed: np.ndarray, within_limits_only: bool
+    ) -> list[IkCandidate]:
         return self._ik.candidates(
-            r, l_axis, alpha, hand, seed, within_limits_only=within_limits_only
+            *self._hat_problem(state), seed, within_limits_only=within_limits_only
         )
 
-    def _solve(self, candidates_of, state, q_seed) -> np.ndarray:  # type: ignore[no-untyped-def]
+    def _cpsa_candidates(
+        self, state: CpsaState, seed: np.ndarray, within_limits_only: bool
+    ) -> list[IkCandidate]:
+        return self._ik.candidates(
+            *self._cpsa_problem(state), seed, within_limits_only=within_limits_only
+        )
+
+    def _solve(self, problem_of, candidates_of, state, q_seed) -> np.ndarray:  # type: ignore[no-untyped-def]
         seed = self._seed(q_seed)
-        candidates = candidates_of(state, seed, True)
-        if candidates:
-            return candidates[0].q
+        nearest = self._ik.nearest(*problem_of(state), seed)
+        if nearest is not None:
+            return nearest
         candidates = candidates_of(state, seed, False)
         if not candidates:
             raise UnreachableError("no joint configuration realises this state")
@@ -436,7 +439,7 @@ class Arm:
         Raises UnreachableError when no configuration realises the state, OutOfLimitsError
         when every one lies outside the joint limits (naming the joints of the nearest one).
         """
-        return self._solve(self._hat_candidates, state, q_seed)
+        return self._solve(self._hat_problem, self._hat_candidates, state, q_seed)
 
     def ik_cpsa_all(
         self, state: CpsaState, q_seed: np.ndarray | list[float] | None = None
@@ -451,7 +454,7 @@ class Arm:
 
         Raises UnreachableError when the wrist is out of reach, OutOfLimitsError as `ik_hat`.
         """
-        return self._solve(self._cpsa_candidates, state, q_seed)
+        return self._solve(self._cpsa_problem, self._cpsa_candidates, state, q_seed)
 
 
 def _build_models(descriptor: ArmDescriptor) -> tuple[pin.Model, pin.GeometryModel]:

@@ -65,6 +65,22 @@ def test_ik_prefers_the_seed(arm):
         assert float(np.sum((best - seed) ** 2)) == pytest.approx(min(distances))
 
 
+def test_nearest_solution_is_the_nearest_of_all_solutions(arm):
+    """ik_cpsa / ik_hat take the branch-and-bound path (AnalyticIk.nearest); it must pick the
+    solution that enumerating every branch and sorting them picks, from seeds near and far."""
+    rng = np.random.default_rng(25)
+    configurations = random_configurations(arm, 200, seed=25)
+    for q, seed in zip(configurations, configurations[::-1], strict=True):
+        near = np.clip(q + rng.normal(0.0, 0.3, 7), arm.lower, arm.upper)
+        for start in (seed, near, arm.home):
+            cpsa, hat = arm.states(q)
+            for best, solutions in (
+                (arm.ik_cpsa(cpsa, start), arm.ik_cpsa_all(cpsa, start)),
+                (arm.ik_hat(hat, start), arm.ik_hat_all(hat, start)),
+            ):
+                np.testing.assert_array_equal(best, solutions[0])
+
+
 def test_unreachable_wrist_is_refused(arm):
     state = arm.cpsa(arm.home)
     far = CpsaState(
