@@ -333,18 +333,23 @@ class AnalyticIk:
         return out
 
     def nearest(
-        self, r: Vec, l: Vec, alpha: float, hand: Mat, seed: np.ndarray
+        self, r: Vec, l: Vec, alpha: float, hand: Mat, seed: np.ndarray, margin: float = 0.0
     ) -> np.ndarray | None:
         """The solution within the limits nearest `seed` (the first of `candidates(...,
         within_limits_only=True)`), or None: branch and bound, the shoulder–elbow branches
         taken nearest first, and a branch's wrist left unsolved once its q1..q4 alone lie
-        farther from the seed than the best whole solution found."""
+        farther from the seed than the best whole solution found. With `margin`, the first
+        of those candidates that also keeps `margin` from every limit."""
         lower, upper = self.lower, self.upper
         seed_values = seed.tolist()
         arms = []
         for arm_values, _, rotation4, _, _ in self.arm_candidates(
             r, l, alpha, seed, within_limits_only=True
         ):
+            if margin > 0.0 and any(
+                not lower[j] + margin <= arm_values[j] <= upper[j] - margin for j in range(4)
+            ):
+                continue
             partial = sum((arm_values[j] - seed_values[j]) ** 2 for j in range(4))
             arms.append((partial, arm_values, rotation4))
         arms.sort(key=lambda item: item[0])
@@ -361,7 +366,9 @@ class AnalyticIk:
                     values[4 + j], excess = wrap_into_limits(
                         wrist_angles[j], lower[4 + j], upper[4 + j], seed_values[4 + j]
                     )
-                    if excess > 0.0:
+                    if excess > 0.0 or not (
+                        lower[4 + j] + margin <= values[4 + j] <= upper[4 + j] - margin
+                    ):
                         break
                     distance += (values[4 + j] - seed_values[4 + j]) ** 2
                 else:

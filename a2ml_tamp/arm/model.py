@@ -407,6 +407,20 @@ class Arm:
             return self._cpsa_candidates(state, seed, True)
         return self._hat_candidates(state, seed, True)
 
+    def ik_nearest(
+        self,
+        state: CpsaState | HatState,
+        q_seed: np.ndarray | list[float] | None = None,
+        margin: float = 0.0,
+    ) -> np.ndarray | None:
+        """The solution nearest the seed that keeps `margin` [rad] from every limit, or None:
+        the first of `ik_branches` inside the narrowed limits, found without solving every
+        branch (the optimisers' inner loop)."""
+        seed = self._seed(q_seed)
+        if isinstance(state, CpsaState):
+            return self._ik.nearest(*self._cpsa_problem(state), seed, margin)
+        return self._ik.nearest(*self._hat_problem(state), seed, margin)
+
     def ik_arm_joints(
         self, state: CpsaState | HatState, q_seed: np.ndarray | list[float] | None = None
     ) -> list[np.ndarray]:

@@ -158,20 +158,27 @@ class ConfigurationSearch:
         self.evaluations += 1
         try:
             state = state_of(space, values)
-            candidates = self.arm.ik_branches(state, self.seed)
+            # nearest the seed first (joint distance): the configuration a continuous motion
+            # from the seed most plausibly ends in; found without solving every IK branch
+            nearest = self.arm.ik_nearest(state, self.seed, LIMIT_MARGIN)
         except (UnreachableError, A2mlError):
             return None, 2.0
-        # nearest the seed first (joint distance): the configuration a continuous motion
-        # from the seed most plausibly ends in
+        if nearest is None:
+            return None, 1.0
+        if self.clearance is None:
+            return nearest, 0.0
+        worst = self.clearance(nearest)
+        if worst >= self.safety_distance:
+            return nearest, 0.0
+        # the nearest collides: the other solutions inside the limits, nearest first
         lower = self.arm.lower + LIMIT_MARGIN
         upper = self.arm.upper - LIMIT_MARGIN
-        solutions = [c.q for c in candidates if np.all(c.q >= lower) and np.all(c.q <= upper)]
-        if not solutions:
-            return None, 1.0
-        worst = -math.inf
-        for q in solutions:
-            if self.clearance is None:
-                return q, 0.0
+        others = [
+            c.q
+            for c in self.arm.ik_branches(state, self.seed)
+            if np.all(c.q >= lower) and np.all(c.q <= upper) and not np.array_equal(c.q, nearest)
+        ]
+        for q in others:
             gap = self.clearance(q)
             if gap >= self.safety_distance:
                 return q, 0.0

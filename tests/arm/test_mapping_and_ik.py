@@ -81,6 +81,23 @@ def test_nearest_solution_is_the_nearest_of_all_solutions(arm):
                 np.testing.assert_array_equal(best, solutions[0])
 
 
+def test_nearest_with_a_margin_is_the_first_solution_inside_the_narrowed_limits(arm):
+    margin = 0.2  # [rad]: wide enough that it often rules the nearest solution out
+    lower, upper = arm.lower + margin, arm.upper - margin
+    found = []
+    for q in random_configurations(arm, 200, seed=26):
+        cpsa = arm.cpsa(q)
+        solutions = arm.ik_cpsa_all(cpsa, arm.home)
+        inside = [x for x in solutions if np.all(x >= lower) and np.all(x <= upper)]
+        nearest = arm.ik_nearest(cpsa, arm.home, margin)
+        if not inside:
+            assert nearest is None
+        else:
+            np.testing.assert_array_equal(nearest, inside[0])
+        found.append(nearest is not None)
+    assert any(found) and not all(found)  # the margin both kept and ruled out solutions
+
+
 def test_unreachable_wrist_is_refused(arm):
     state = arm.cpsa(arm.home)
     far = CpsaState(
