@@ -229,18 +229,59 @@ def load_result(path: Path) -> dict[str, Any]:
     return data
 
 
+_BULK = {"t": 0, "q": 7, "qd": 7}
+"""The trajectory's sample arrays: field → row length (0: a number per item). They are all
+but a few kB of a result: jsonschema checks their first item, `_bulk_error` the rest."""
+
+
 def validate(data: Any, source: str = "<result>") -> None:
-    """Raise InputError naming the field if `data` is not a valid plan result."""
+    """Raise InputError naming the field if `data` is not a valid plan result.
+
+    The schema checks everything but the trajectory's sample arrays past their first item
+    (t, q, qd: the schema's "number" and "seven_numbers"), which `_bulk_error` checks with
+    the same rules in a plain loop: 0.6 s → 90 ms for the flagship's result (1900 samples)."""
     import jsonschema
 
     from a2ml_tamp.errors import InputError, Location
 
+    light, bulk = data, None
+    trajectory = data.get("trajectory") if isinstance(data, dict) else None
+    if isinstance(trajectory, dict):
+        arrays = {k: trajectory[k] for k in _BULK if isinstance(trajectory.get(k), list)}
+        light = {**data, "trajectory": {**trajectory, **{k: v[:1] for k, v in arrays.items()}}}
+        bulk = _bulk_error(arrays)
     validator = jsonschema.Draft202012Validator(schema())
-    errors = sorted(validator.iter_errors(data), key=lambda e: list(e.path))
+    errors = sorted(validator.iter_errors(light), key=lambda e: list(e.path))
     if errors:
         error = errors[0]
         where = ".".join(str(p) for p in error.absolute_path) or None
         raise InputError(f"not a plan result: {error.message}", Location(source, field=where))
+    if bulk is not None:
+        where, message = bulk
+        raise InputError(f"not a plan result: {message}", Location(source, field=where))
+
+
+def _is_number(value: Any) -> bool:
+    """JSON Schema's "number": an int or a float, not a bool."""
+    return type(value) is float or type(value) is int
+
+
+def _bulk_error(arrays: dict[str, list[Any]]) -> tuple[str, str] | None:
+    """(field, message) of the first item past the first of t, q or qd that breaks the
+    schema's rule for its array, or None."""
+    for name, items in arrays.items():
+        width = _BULK[name]
+        for index in range(1, len(items)):
+            item = items[index]
+            where = f"trajectory.{name}.{index}"
+            if width == 0:
+                if not _is_number(item):
+                    return where, f"{item!r} is not of type 'number'"
+            elif not isinstance(item, list) or len(item) != width:
+                return where, f"{item!r} is not an array of {width} numbers"
+            elif not all(map(_is_number, item)):
+                return where, f"{item!r} holds a value that is not of type 'number'"
+    return None
 
 
 def schema() -> dict[str, Any]:

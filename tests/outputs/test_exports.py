@@ -28,6 +28,11 @@ def test_every_result_validates(tiny_data, symbolic_data):
         (lambda d: d["plan"][0]["segments"][0].pop("reference"), "plan.0.segments.0"),
         (lambda d: d["plan"][0]["segments"][0]["likeness"]["wrist"].update(peaks=-1), "peaks"),
         (lambda d: d["trajectory"]["q"][3].pop(), "trajectory.q.3"),
+        (lambda d: d["trajectory"]["q"].__setitem__(0, [0.0] * 8), "trajectory.q.0"),
+        (lambda d: d["trajectory"]["t"].__setitem__(40, "1.0"), "trajectory.t.40"),
+        (lambda d: d["trajectory"]["qd"][7].__setitem__(2, True), "trajectory.qd.7"),
+        (lambda d: d["trajectory"]["qd"].__setitem__(9, None), "trajectory.qd.9"),
+        (lambda d: d["trajectory"].update(q=[]), "trajectory.q"),
         (lambda d: d["robot"].update(finger_axis=[1, 0]), "robot.finger_axis"),
         (
             lambda d: d["plan"][1]["segments"][0]["reference"]["primitives"][0].update(kind="x"),
@@ -41,6 +46,39 @@ def test_a_broken_result_is_refused_naming_the_field(tiny_data, breakage, field)
         validate(tiny_data)
     if field is not None:
         assert field in (caught.value.location.field or "")
+
+
+def test_the_fast_path_judges_as_the_whole_schema_does(tiny_data):
+    """validate() leaves the trajectory's samples past the first to a plain loop: on results
+    broken there and elsewhere, it accepts and refuses exactly what jsonschema does on the
+    whole document."""
+    import copy
+
+    import jsonschema
+
+    from a2ml_tamp.outputs.result import schema
+
+    whole = jsonschema.Draft202012Validator(schema())
+    breakages = [
+        lambda d: None,
+        lambda d: d["trajectory"]["t"].__setitem__(-1, False),
+        lambda d: d["trajectory"]["t"].__setitem__(5, 3),  # an int is a JSON number
+        lambda d: d["trajectory"]["q"].__setitem__(-1, [0.5] * 6),
+        lambda d: d["trajectory"]["q"].__setitem__(2, (0.5,) * 7),  # a tuple dumps as an array
+        lambda d: d["trajectory"]["qd"][11].__setitem__(6, "0"),
+        lambda d: d["trajectory"].update(t="0.0"),
+        lambda d: d["trajectory"]["q"].__setitem__(1, {"q": 1}),
+    ]
+    for breakage in breakages:
+        data = copy.deepcopy(tiny_data)
+        breakage(data)
+        data = json.loads(json.dumps(data))  # as a client would send it
+        try:
+            validate(data)
+            ours = True
+        except InputError:
+            ours = False
+        assert ours == whole.is_valid(data)
 
 
 def test_the_json_round_trips(tiny_data, tmp_path):
