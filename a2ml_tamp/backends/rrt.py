@@ -10,11 +10,12 @@ fraction of the space's extent and misses thin bars. In the constrained space a 
 subdivided through the IK until consecutive configurations are that close; an IK branch
 jump shows up as a step that never gets small, and makes the motion invalid.
 
-The path found is shortcut (with the same motion check, so shortcuts keep the path
-constraint), made dense, and time-parameterised with eq. 9's cosine profile along its
-length (one bell-shaped speed profile), slowed until every joint stays within
-`velocity_fraction` of its velocity limit. The trajectory passes the validator before it is
-returned as reached.
+The path found is shortcut and its corners rounded (`path_smoothing`: each new motion
+through the same motion check, so both keep the path constraint; without the rounding each
+corner is a jump of the joint velocities), made dense, and time-parameterised with eq. 9's
+cosine profile along its length (one bell-shaped speed profile), slowed until every joint
+stays within `velocity_fraction` of its velocity limit. The trajectory passes the validator
+before it is returned as reached.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ from scipy.interpolate import PchipInterpolator
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends import ompl_adapter
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
+from a2ml_tamp.backends.path_smoothing import linear, round_corners, shortcut
 from a2ml_tamp.backends.rrt_space import ConstrainedSpace, _state, _values_at, segment_is_all_goal
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Segment, StateVariable, progress
@@ -86,24 +88,6 @@ def _max_rates(trajectory: JointTrajectory) -> np.ndarray:
     return np.maximum(
         rates, np.maximum(np.max(np.abs(peak), axis=0), np.max(np.abs(chord), axis=0))
     )
-
-
-def _shortcut(path: list[np.ndarray], motion_is_valid: Any, deadline: float) -> list[np.ndarray]:
-    """Greedy shortcutting with the planner's own motion check (so it keeps the path
-    constraint): from each kept waypoint, jump to the farthest one it connects to directly."""
-    kept = [path[0]]
-    i = 0
-    while i < len(path) - 1:
-        j = len(path) - 1
-        while (
-            j > i + 1 and time.perf_counter() < deadline and not motion_is_valid(path[i], path[j])
-        ):
-            j -= 1
-        if time.perf_counter() >= deadline:
-            j = i + 1
-        kept.append(path[j])
-        i = j
-    return kept
 
 
 class RrtSolver:
@@ -174,7 +158,12 @@ class RrtSolver:
         if result.found and self.simplify:
             shortcut_started = time.perf_counter()
             deadline = started + time_budget
-            result.path = _shortcut(result.path, problem.motion_is_valid, deadline)
+            result.path = round_corners(
+                shortcut(result.path, problem.motion_is_valid, deadline),
+                problem.motion_is_valid,
+                linear if space is None else space.interpolate,
+                deadline,
+            )
             result.simplification_time = time.perf_counter() - shortcut_started
         stats.update(
             planning_time=result.planning_time,
