@@ -19,7 +19,6 @@ actions (numpy.polyfit) and its R² says how linear the growth is.
 
 from __future__ import annotations
 
-import argparse
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -214,12 +213,7 @@ def run(quick: bool, repeats: int | None = None) -> harness.SuiteResult:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--repeats", type=int, default=5)
-    suite = run(False, parser.parse_args().repeats)
-    for table in suite.tables:
-        print(harness.markdown_table(table.columns, table.rows))
-    print("\n".join(suite.notes))
+    harness.script_main(run, __doc__, "--repeats", 5)
 
 
 if __name__ == "__main__":

@@ -7,6 +7,7 @@ writes BENCHMARKS.md. Times are kept in seconds and printed in a unit chosen per
 
 from __future__ import annotations
 
+import argparse
 import os
 import platform
 import statistics
@@ -258,3 +259,23 @@ def suite_markdown(suite: SuiteResult, relative_to: Path) -> str:
 def echo(*parts: Any) -> None:
     """Progress on stderr (the report goes to BENCHMARKS.md)."""
     print(*parts, file=sys.stderr, flush=True)
+
+
+def print_suite(suite: SuiteResult) -> None:
+    """A suite's tables and notes on stdout (a suite run as a script)."""
+    print(f"machine: {machine()}")
+    for table in suite.tables:
+        print(table.title)
+        print(markdown_table(table.columns, table.rows))
+    for note in suite.notes:
+        print(note)
+
+
+def script_main(
+    run: Callable[[bool, int], SuiteResult], doc: str, option: str = "--repeats", default: int = 5
+) -> None:
+    """The command line of a suite module: `option` sets its repeat count (`run(False, n)`),
+    then its tables and notes are printed."""
+    parser = argparse.ArgumentParser(description=doc.split("\n")[0])
+    parser.add_argument(option, type=int, default=default, dest="count")
+    print_suite(run(False, parser.parse_args().count))

@@ -14,7 +14,6 @@ them. The n-obstacle scene holds the first n spheres. A line is fitted to the me
 
 from __future__ import annotations
 
-import argparse
 import time
 from collections.abc import Callable
 
@@ -213,12 +212,7 @@ def run(quick: bool, repeats: int | None = None) -> harness.SuiteResult:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--repeats", type=int, default=25)
-    suite = run(False, parser.parse_args().repeats)
-    for table in suite.tables:
-        print(harness.markdown_table(table.columns, table.rows))
-    print("\n".join(suite.notes))
+    harness.script_main(run, __doc__, "--repeats", 25)
 
 
 if __name__ == "__main__":

@@ -14,7 +14,6 @@ the last is the plan that solves. One warm-up solve per task first; medians (min
 
 from __future__ import annotations
 
-import argparse
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -165,12 +164,7 @@ def run(quick: bool, repeats: int | None = None) -> harness.SuiteResult:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--repeats", type=int, default=5)
-    suite = run(False, parser.parse_args().repeats)
-    for table in suite.tables:
-        print(harness.markdown_table(table.columns, table.rows))
-    print("\n".join(suite.notes))
+    harness.script_main(run, __doc__, "--repeats", 5)
 
 
 if __name__ == "__main__":

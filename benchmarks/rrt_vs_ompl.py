@@ -23,7 +23,6 @@ coarser default check can pass motions that clip the ball.
 
 from __future__ import annotations
 
-import argparse
 import itertools
 import math
 import time
@@ -278,13 +277,7 @@ def run(quick: bool, seeds: int | None = None) -> harness.SuiteResult:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--seeds", type=int, default=12)
-    suite = run(False, parser.parse_args().seeds)
-    print(f"machine: {harness.machine()}")
-    for table in suite.tables:
-        print(table.title)
-        print(harness.markdown_table(table.columns, table.rows))
+    harness.script_main(run, __doc__, "--seeds", 12)
 
 
 if __name__ == "__main__":

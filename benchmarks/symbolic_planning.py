@@ -12,7 +12,6 @@ Run: `python benchmarks/symbolic_planning.py [--repeats R]` (or as the `symbolic
 
 from __future__ import annotations
 
-import argparse
 import time
 
 import harness  # benchmarks/ is on sys.path: run as a script, or by run.py
@@ -146,13 +145,7 @@ def run(quick: bool, repeats: int | None = None) -> harness.SuiteResult:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--repeats", type=int, default=5)
-    suite = run(False, parser.parse_args().repeats)
-    print(f"machine: {harness.machine()}")
-    for table in suite.tables:
-        print(table.title)
-        print(harness.markdown_table(table.columns, table.rows))
+    harness.script_main(run, __doc__, "--repeats", 5)
 
 
 if __name__ == "__main__":
