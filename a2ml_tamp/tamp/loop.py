@@ -288,6 +288,9 @@ def solve_task(
         if failure is None:
             return finish("solved", steps, "")
         action, annotation, result = failure
+        if result.status == "timeout" and deadline - time.perf_counter() <= 0.1:
+            # the task's budget ran out inside the refinement: nothing geometric was learnt
+            return finish("timeout", steps, f"the time budget ran out while refining {action}")
         iteration += 1
         cause = _cause_key(result)
         seen = (str(action), _world_key(world))

@@ -77,3 +77,16 @@ def test_box_a_ends_pushed_leftwards_and_b_out_of_its_way(flagship) -> None:
     assert b1[1] > b0[1] + 0.03 and b1[0] < b0[0] - 0.03  # swept left and back
     assert "thing" not in last  # dropped into the can
     assert flagship.timings["total_s"] > 0.0
+
+
+def test_a_budget_that_runs_out_mid_action_is_a_timeout_not_a_lesson() -> None:
+    """0.5 s is spent before the first action is refined: the result says timeout, and no
+    replan is recorded (a refinement cut short proves nothing about the geometry)."""
+    import time
+
+    began = time.perf_counter()
+    result = solve("push_box", "push_box/paper_task", robot="coman_right_arm", timeout=0.5)
+    assert time.perf_counter() - began < 3.0  # the budget is kept (loading aside)
+    assert result.status == "timeout"
+    assert result.replans == ()
+    assert "time budget" in result.message
