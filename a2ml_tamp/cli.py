@@ -36,21 +36,7 @@ def _parse_q(text: str, degrees: bool) -> list[float]:
 def _command_robots(args: argparse.Namespace, out: TextIO) -> int:
     from a2ml_tamp.arm import load_arm, robot_names
 
-    rows = []
-    for name in robot_names():
-        arm = load_arm(name)
-        rows.append(
-            {
-                "name": name,
-                "description": arm.description,
-                "joint_names": list(arm.joint_names),
-                "lower": arm.lower.tolist(),
-                "upper": arm.upper.tolist(),
-                "velocity_limit": arm.velocity_limit.tolist(),
-                "l_u": arm.l_u,
-                "l_f": arm.l_f,
-            }
-        )
+    rows = [load_arm(name).summary() for name in robot_names()]
     if args.json:
         json.dump(rows, out, indent=2)
         out.write("\n")

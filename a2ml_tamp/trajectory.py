@@ -14,7 +14,8 @@ import numpy as np
 from a2ml_tamp.errors import A2mlError
 
 
-def _frozen(array: np.ndarray) -> np.ndarray:
+def frozen_array(array: np.ndarray) -> np.ndarray:
+    """`array` as read-only, C-contiguous floats (a view when it already is one)."""
     array = np.ascontiguousarray(array, dtype=float)
     array.flags.writeable = False
     return array
@@ -40,9 +41,9 @@ class JointTrajectory:
             raise A2mlError("trajectory times must increase strictly")
         if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
             raise A2mlError("trajectory has non-finite positions or velocities")
-        object.__setattr__(self, "t", _frozen(t))
-        object.__setattr__(self, "q", _frozen(q))
-        object.__setattr__(self, "qd", _frozen(qd))
+        object.__setattr__(self, "t", frozen_array(t))
+        object.__setattr__(self, "q", frozen_array(q))
+        object.__setattr__(self, "qd", frozen_array(qd))
 
     @classmethod
     def stationary(cls, q: np.ndarray, t: float = 0.0) -> JointTrajectory:

@@ -2,34 +2,19 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from fastapi import APIRouter
 
 from a2ml_tamp.api.inputs import shipped_robot
 from a2ml_tamp.api.schemas import ErrorResponse, RobotDetail, RobotSummary
-from a2ml_tamp.arm import Arm, load_arm, robot_names
+from a2ml_tamp.arm import load_arm, robot_names
 
 router = APIRouter(tags=["robots"])
-
-
-def _summary(arm: Arm) -> dict[str, Any]:
-    return {
-        "name": arm.name,
-        "description": arm.description or "",
-        "joint_names": list(arm.joint_names),
-        "lower": arm.lower.tolist(),
-        "upper": arm.upper.tolist(),
-        "velocity_limit": arm.velocity_limit.tolist(),
-        "l_u": arm.l_u,
-        "l_f": arm.l_f,
-    }
 
 
 @router.get("/robots", response_model=list[RobotSummary], summary="The shipped robots")
 def list_robots() -> list[RobotSummary]:
     """Every shipped 7-DoF arm: the names POST /plan takes as `robot`."""
-    return [RobotSummary(**_summary(load_arm(name))) for name in robot_names()]
+    return [RobotSummary(**load_arm(name).summary()) for name in robot_names()]
 
 
 @router.get(
@@ -45,7 +30,7 @@ def get_robot(name: str) -> RobotDetail:
     """A shipped robot's joints, limits [rad, rad/s], frames, home and URDF text."""
     arm = load_arm(shipped_robot(name, field="name"))
     return RobotDetail(
-        **_summary(arm),
+        **arm.summary(),
         urdf=arm.urdf_text,
         base_frame=arm.descriptor.base_frame,
         hand_frame=arm.descriptor.hand_frame,

@@ -205,6 +205,20 @@ class Arm:
     def __repr__(self) -> str:
         return f"Arm({self.name!r}, l_u={self.l_u:.4f} m, l_f={self.l_f:.4f} m)"
 
+    def summary(self) -> dict[str, object]:
+        """Name, description, joints, their limits [rad, rad/s] and l_u, l_f [m] as plain
+        JSON values (`a2ml-tamp robots --json`, GET /robots)."""
+        return {
+            "name": self.name,
+            "description": self.description or "",
+            "joint_names": list(self.joint_names),
+            "lower": self.lower.tolist(),
+            "upper": self.upper.tolist(),
+            "velocity_limit": self.velocity_limit.tolist(),
+            "l_u": self.l_u,
+            "l_f": self.l_f,
+        }
+
     # ------------------------------------------------------------------ limits
     def within_limits(self, q: np.ndarray, tolerance: float = 0.0) -> bool:
         q = np.asarray(q, dtype=float)

@@ -25,14 +25,9 @@ from numpy.typing import ArrayLike
 from scipy.spatial.transform import Rotation, Slerp
 
 from a2ml_tamp.errors import A2mlError
+from a2ml_tamp.trajectory import frozen_array
 
 _ROTATION_TOLERANCE = 1e-6
-
-
-def _readonly(array: np.ndarray) -> np.ndarray:
-    array = np.ascontiguousarray(array, dtype=float)
-    array.flags.writeable = False
-    return array
 
 
 @dataclass(frozen=True, eq=False)
@@ -61,9 +56,9 @@ class WristPath:
         orthogonality = np.abs(np.einsum("nji,njk->nik", o_w, o_w) - np.eye(3)).max()
         if orthogonality > _ROTATION_TOLERANCE or np.any(np.linalg.det(o_w) < 0.0):
             raise A2mlError("every O_w of a wrist path must be a rotation matrix")
-        object.__setattr__(self, "t", _readonly(t))
-        object.__setattr__(self, "P_w", _readonly(p_w))
-        object.__setattr__(self, "O_w", _readonly(o_w))
+        object.__setattr__(self, "t", frozen_array(t))
+        object.__setattr__(self, "P_w", frozen_array(p_w))
+        object.__setattr__(self, "O_w", frozen_array(o_w))
 
     @classmethod
     def from_samples(cls, t: ArrayLike, P_w: ArrayLike, O_w: ArrayLike) -> WristPath:

@@ -28,6 +28,7 @@ C-contiguous memory: the matrices given to `solve` must be C-contiguous.
 
 from __future__ import annotations
 
+import abc
 import ctypes
 import math
 from typing import Any
@@ -71,7 +72,7 @@ def check_solver_name(name: str) -> str:
     raise UnknownNameError("QP solver", str(name), installed)
 
 
-class QpBackend:
+class QpBackend(abc.ABC):
     """A persistent solver of the standard-form QP for `n` variables (see the module
     docstring). Not thread-safe: one per control loop.
 
@@ -88,13 +89,13 @@ class QpBackend:
         self.failures = 0
         self.box = np.zeros((2, n))
 
+    @abc.abstractmethod
     def solve(
         self, P: np.ndarray, c: np.ndarray, C: np.ndarray | None = None, l: np.ndarray | None = None
     ) -> np.ndarray | None:
         """The minimiser x (n,) of ½ xᵀPx + cᵀx within `box` and C x ≥ l (an array the next
         solve may overwrite), or None when the solver reports failure. P (n×n) and c (n,)
         C-contiguous; C (k×n), l (k,) may be None or have k = 0 rows (k ≤ max_rows)."""
-        raise NotImplementedError
 
 
 def qp_backend(name: str, n: int = 7, max_rows: int = 0, *, persistent: bool = True) -> QpBackend:

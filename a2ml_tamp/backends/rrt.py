@@ -33,9 +33,10 @@ from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends import ompl_adapter
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.backends.path_smoothing import linear, round_corners, shortcut
-from a2ml_tamp.backends.rrt_space import ConstrainedSpace, _state, _values_at, segment_is_all_goal
+from a2ml_tamp.backends.rrt_space import ConstrainedSpace, segment_is_all_goal
+from a2ml_tamp.decompose.values import goal_value, residuals, state_of, state_values
 from a2ml_tamp.errors import A2mlError, UnreachableError
-from a2ml_tamp.language import Segment, StateVariable, progress
+from a2ml_tamp.language import Segment, progress
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.trajectory import JointTrajectory
 
@@ -50,18 +51,6 @@ _CLOCK_EVERY = 16  # tracking steps between two looks at the clock
 class _DensePath:
     q: list[np.ndarray]
     x: list[np.ndarray] | None  # the constrained coordinates of each q, if any
-
-
-def _error(variable: StateVariable, a: object, b: object) -> float:
-    if variable is StateVariable.P_W:
-        return float(np.linalg.norm(np.asarray(a) - np.asarray(b)))
-    if variable in (StateVariable.O_W, StateVariable.O_S):
-        cosine = (float(np.trace(np.asarray(a) @ np.asarray(b).T)) - 1.0) / 2.0
-        return math.acos(min(1.0, max(-1.0, cosine)))
-    difference = float(a) - float(b)  # type: ignore[arg-type]
-    if variable is StateVariable.THETA_SW:
-        difference = math.remainder(difference, 2.0 * math.pi)
-    return abs(difference)
 
 
 def _max_rates(trajectory: JointTrajectory) -> np.ndarray:
@@ -221,18 +210,9 @@ class RrtSolver:
         q_start: np.ndarray,
         radii: np.ndarray,
     ) -> tuple[ompl_adapter.SamplingProblem | None, dict[str, Any]]:
-        values = {
-            b.variable: (
-                b.goal.array
-                if hasattr(b.goal, "array")
-                else b.goal.matrix
-                if hasattr(b.goal, "matrix")
-                else float(b.goal)  # type: ignore[union-attr, arg-type]
-            )
-            for b in segment.basics
-        }
+        values = {b.variable: goal_value(b.goal) for b in segment.basics}
         try:
-            candidates = arm.ik_branches(_state(segment.space, values), q_start)
+            candidates = arm.ik_branches(state_of(segment.space, values, trusted=False), q_start)
         except UnreachableError as exc:
             return None, {"goal_configurations": 0, "reason": str(exc)}
         if not candidates:
@@ -515,18 +495,5 @@ class RrtSolver:
     def _residuals(
         self, arm: Arm, segment: Segment, space: ConstrainedSpace | None, q_final: np.ndarray
     ) -> dict[str, float]:
-        achieved = _values_at(arm, q_final)
-        out = {}
-        for basic in segment.basics:
-            goal = basic.goal
-            if goal is None:
-                continue
-            value = (
-                goal.array
-                if hasattr(goal, "array")
-                else goal.matrix
-                if hasattr(goal, "matrix")
-                else float(goal)
-            )  # type: ignore[union-attr, arg-type]
-            out[basic.variable.symbol] = _error(basic.variable, achieved[basic.variable], value)
-        return out
+        target = {b.variable: goal_value(b.goal) for b in segment.basics if b.goal is not None}
+        return residuals(target, state_values(arm, q_final))

@@ -31,18 +31,16 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation as _Rotation
 
-from a2ml_tamp.arm import Arm, CpsaState, HatState
+from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.ompl_adapter import Angle, Component, RealInterval, Rotation3
+from a2ml_tamp.decompose.values import goal_value, state_of, state_values
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import (
     Kind,
     Linear,
     Monotonic,
-    Orientation,
-    Position,
     Rotation,
     Segment,
-    Space,
     StateVariable,
     Void,
 )
@@ -104,56 +102,6 @@ class _PathPart:
         return float(self.start) + amount  # type: ignore[arg-type]
 
 
-def _values_at(arm: Arm, q: np.ndarray) -> dict[StateVariable, object]:
-    cpsa, hat = arm.states(q)
-    return {
-        StateVariable.P_W: np.array(cpsa.P_w),
-        StateVariable.O_W: np.array(cpsa.O_w),
-        StateVariable.THETA_SW: float(cpsa.theta_sw),
-        StateVariable.O_S: np.array(hat.O_s),
-        StateVariable.THETA_E: float(hat.alpha),
-    }
-
-
-def _goal_value(goal: object) -> object:
-    if isinstance(goal, Position):
-        return goal.array
-    if isinstance(goal, Orientation):
-        return goal.matrix
-    return float(goal)  # type: ignore[arg-type]
-
-
-def _state(space: Space, values: dict[StateVariable, object]) -> CpsaState | HatState:
-    if space is Space.CPSA:
-        return CpsaState(
-            np.asarray(values[StateVariable.P_W]),
-            np.asarray(values[StateVariable.O_W]),
-            float(values[StateVariable.THETA_SW]),  # type: ignore[arg-type]
-        )
-    return HatState.from_frames(
-        np.asarray(values[StateVariable.O_S]),
-        float(values[StateVariable.THETA_E]),  # type: ignore[arg-type]
-        np.asarray(values[StateVariable.O_W]),
-    )
-
-
-def _trusted_state(space: Space, values: dict[StateVariable, object]) -> CpsaState | HatState:
-    """As `_state`, without re-validating: for values computed in the search loop (a path
-    point, a quaternion's matrix, a sampled angle), which are finite and orthonormal by
-    construction."""
-    if space is Space.CPSA:
-        return CpsaState.trusted(
-            np.asarray(values[StateVariable.P_W], dtype=float),
-            np.asarray(values[StateVariable.O_W], dtype=float),
-            float(values[StateVariable.THETA_SW]),  # type: ignore[arg-type]
-        )
-    return HatState.trusted_frames(
-        np.asarray(values[StateVariable.O_S], dtype=float),
-        float(values[StateVariable.THETA_E]),  # type: ignore[arg-type]
-        np.asarray(values[StateVariable.O_W], dtype=float),
-    )
-
-
 def segment_is_all_goal(segment: Segment) -> bool:
     """Pattern 2 of sec. 5.3: MS = MP^g +Pa MP⁻^g (no path-constrained primitive at all)."""
     return all(b.kind is Kind.GOAL for b in segment.basics)
@@ -168,7 +116,7 @@ class ConstrainedSpace:
         self.arm = arm
         self.space = segment.space
         self.q_start = np.asarray(q_start, dtype=float)
-        start = _values_at(arm, self.q_start)
+        start = state_values(arm, self.q_start)
         self.start_values = start
         self.fixed: dict[StateVariable, object] = {}
         self.moving: list[_PathPart] = []
@@ -179,7 +127,7 @@ class ConstrainedSpace:
             variable = basic.variable
             if basic.kind is Kind.GOAL:
                 self.free.append(variable)
-                self.goal_values[variable] = _goal_value(basic.goal)
+                self.goal_values[variable] = goal_value(basic.goal)
                 continue
             feature, size = basic.feature, float(basic.size)  # type: ignore[arg-type]
             if isinstance(feature, Void) or size == 0.0:
@@ -263,7 +211,8 @@ class ConstrainedSpace:
         the IK solution nearest the start configuration; None if it has none."""
         values = {**self.start_values, **self.goal_values_at_end()}
         try:
-            candidates = self.arm.ik_branches(_state(self.space, values), self.q_start)
+            state = state_of(self.space, values, trusted=False)
+            candidates = self.arm.ik_branches(state, self.q_start)
         except (UnreachableError, A2mlError):
             return None
         if not candidates:
@@ -286,11 +235,11 @@ class ConstrainedSpace:
         values = self.values(x)
         try:
             if not self.wrist_chart:
-                candidates = self.arm.ik_branches(_trusted_state(self.space, values), seed)
+                candidates = self.arm.ik_branches(state_of(self.space, values), seed)
                 return candidates[0].q if candidates else None
             wrist = np.asarray(values.pop(StateVariable.O_W))
             values[StateVariable.O_W] = _IDENTITY  # ignored: the wrist joints are given
-            arm_joints = self.arm.ik_arm_joints(_trusted_state(self.space, values), seed)
+            arm_joints = self.arm.ik_arm_joints(state_of(self.space, values), seed)
         except (UnreachableError, A2mlError):
             return None
         if not arm_joints:

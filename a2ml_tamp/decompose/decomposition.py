@@ -68,12 +68,11 @@ from a2ml_tamp.decompose.optimizers import (
     ClearanceFunction,
     ConfigurationSearch,
     OptimisationResult,
-    Values,
-    goal_values,
     nearest_completion,
     opt1,
     opt2,
 )
+from a2ml_tamp.decompose.values import Values, goal_values
 from a2ml_tamp.errors import LanguageRuleError
 from a2ml_tamp.language import (
     Action,

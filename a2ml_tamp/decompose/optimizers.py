@@ -35,12 +35,18 @@ import numpy as np
 from scipy.optimize import minimize
 from scipy.spatial.transform import Rotation
 
-from a2ml_tamp.arm import Arm, CpsaState, HatState
+from a2ml_tamp.arm import Arm
+from a2ml_tamp.decompose.values import (
+    Values,
+    goal_values,
+    residuals,
+    state_of,
+    state_values,
+    variable_error,
+)
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import (
     BasicPrimitive,
-    Orientation,
-    Position,
     Primitive,
     Space,
     StateVariable,
@@ -54,75 +60,12 @@ from a2ml_tamp.rotations import axis_angle_matrix, rotvec_matrix
 POSITION_SCALE = 0.1  # [m] that count like 1 rad in the error
 LIMIT_MARGIN = 0.005  # [rad] a computed goal keeps this far inside every joint limit
 INFEASIBLE = 1e3  # added to the error of an infeasible candidate
-Values = dict[StateVariable, object]  # P_w: (3,), O_*: (3, 3), angles: float
 
 ClearanceFunction = Callable[[np.ndarray], float]
 
 
-def state_values(arm: Arm, q: np.ndarray) -> Values:
-    """All five local state variables at q (both spaces share O_w)."""
-    cpsa, hat = arm.states(q)
-    return {
-        StateVariable.P_W: np.array(cpsa.P_w),
-        StateVariable.O_W: np.array(cpsa.O_w),
-        StateVariable.THETA_SW: float(cpsa.theta_sw),
-        StateVariable.O_S: np.array(hat.O_s),
-        StateVariable.THETA_E: float(hat.alpha),
-    }
-
-
-def goal_values(primitive: Primitive) -> Values:
-    """The goal values G of a goal-directed primitive, as arrays and floats."""
-    out: Values = {}
-    for basic in primitive.basics:
-        goal = basic.goal
-        if isinstance(goal, Position):
-            out[basic.variable] = goal.array
-        elif isinstance(goal, Orientation):
-            out[basic.variable] = goal.matrix
-        elif isinstance(goal, float):
-            out[basic.variable] = goal
-        else:
-            raise A2mlError(f"the goal of {basic.variable.symbol} is not known yet")
-    return out
-
-
-def variable_error(variable: StateVariable, a: object, b: object) -> float:
-    """The distance between two values of one variable [m or rad]."""
-    if variable is StateVariable.P_W:
-        return float(np.linalg.norm(np.asarray(a) - np.asarray(b)))
-    if variable in (StateVariable.O_W, StateVariable.O_S):
-        relative = np.asarray(a) @ np.asarray(b).T
-        cosine = (float(np.trace(relative)) - 1.0) / 2.0
-        return math.acos(min(1.0, max(-1.0, cosine)))
-    difference = float(a) - float(b)  # type: ignore[arg-type]
-    if variable is StateVariable.THETA_SW:
-        difference = math.remainder(difference, 2.0 * math.pi)
-    return abs(difference)
-
-
 def scaled(variable: StateVariable, error: float) -> float:
     return error / POSITION_SCALE if variable is StateVariable.P_W else error
-
-
-def residuals(target: Values, achieved: Values) -> dict[str, float]:
-    return {v.symbol: variable_error(v, achieved[v], value) for v, value in target.items()}
-
-
-def state_of(space: Space, values: Values) -> CpsaState | HatState:
-    """The CPSA or HAT state of a complete set of one space's values (computed values:
-    orthonormal rotations by construction, so no re-validation in the search loop)."""
-    if space is Space.CPSA:
-        return CpsaState.trusted(
-            np.asarray(values[StateVariable.P_W]),
-            np.asarray(values[StateVariable.O_W]),
-            float(values[StateVariable.THETA_SW]),  # type: ignore[arg-type]
-        )
-    return HatState.trusted_frames(
-        np.asarray(values[StateVariable.O_S]),
-        float(values[StateVariable.THETA_E]),  # type: ignore[arg-type]
-        np.asarray(values[StateVariable.O_W]),
-    )
 
 
 @dataclass
@@ -334,6 +277,32 @@ def _polish(
     return x, value
 
 
+def _outcome(
+    name: str,
+    arm: Arm,
+    free: Sequence[StateVariable],
+    values: Values,
+    size: float | None,
+    q: np.ndarray | None,
+    error: float,
+    target: Values,
+    search: ConfigurationSearch,
+) -> OptimisationResult:
+    """An optimiser's result from its best candidate: the free variables' values, the error
+    and the residuals against `target` (feasible only with a configuration q)."""
+    feasible = q is not None
+    return OptimisationResult(
+        name=name,
+        values={v: values[v] for v in free},
+        size=size,
+        q=q,
+        error=math.sqrt(error) if feasible else math.inf,
+        residuals=residuals(target, state_values(arm, q)) if feasible else {},
+        feasible=feasible,
+        evaluations=search.evaluations,
+    )
+
+
 def opt1(
     arm: Arm,
     primary: Primitive,
@@ -368,18 +337,7 @@ def opt1(
     hints = [current]
     x, _ = _search(lambda x: evaluate(x)[0], _starts(parametrisation, hints, rng, starts), 3, 400)
     error, q, values = evaluate(x)
-    feasible = q is not None
-    achieved = state_values(arm, q) if q is not None else {}
-    return OptimisationResult(
-        name="Opt1",
-        values={v: values[v] for v in free},
-        size=None,
-        q=q,
-        error=math.sqrt(error) if feasible else math.inf,
-        residuals=residuals(g2, achieved) if feasible else {},
-        feasible=feasible,
-        evaluations=search.evaluations,
-    )
+    return _outcome("Opt1", arm, free, values, None, q, error, g2, search)
 
 
 class PathEnd:
@@ -515,18 +473,7 @@ def opt2(
     # 300 per refinement + the polish: the residuals of 400 without it, or smaller, at +5 % time
     x, _ = _search(lambda x: evaluate(x)[0], candidates, 2, 300)
     error, q, size, values = evaluate(x)
-    feasible = q is not None
-    achieved = state_values(arm, q) if q is not None else {}
-    return OptimisationResult(
-        name="Opt2",
-        values={v: values[v] for v in free},
-        size=size,
-        q=q,
-        error=math.sqrt(error) if feasible else math.inf,
-        residuals=residuals(target, achieved) if feasible else {},
-        feasible=feasible,
-        evaluations=search.evaluations,
-    )
+    return _outcome("Opt2", arm, free, values, size, q, error, target, search)
 
 
 def nearest_completion(

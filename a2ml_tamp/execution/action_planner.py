@@ -214,7 +214,8 @@ def _relax_soft_holds(
     at the completion of the segment's goals nearest (in joint space) the start — what the
     QP's low weights do. None when there is no such completion (or nothing to relax)."""
     from a2ml_tamp.decompose.decomposition import _goal_primitive
-    from a2ml_tamp.decompose.optimizers import ConfigurationSearch, goal_values, nearest_completion
+    from a2ml_tamp.decompose.optimizers import ConfigurationSearch, nearest_completion
+    from a2ml_tamp.decompose.values import goal_values
     from a2ml_tamp.language import Kind, Primitive
 
     goals = [b for b in segment.basics if b.kind is Kind.GOAL]
