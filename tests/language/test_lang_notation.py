@@ -21,7 +21,6 @@ from a2ml_tamp.language import (
     Rotation,
     Segment,
     Space,
-    StateVariable,
     Strength,
     Task,
     Void,
@@ -30,14 +29,7 @@ from a2ml_tamp.language import (
     to_text,
 )
 from a2ml_tamp.language.expressions import Call, Field, Name, Parameter
-
-Os, th_e, Ow, Pw, th_sw = (
-    StateVariable.O_S,
-    StateVariable.THETA_E,
-    StateVariable.O_W,
-    StateVariable.P_W,
-    StateVariable.THETA_SW,
-)
+from tests.language.names import Os, Ow, Pw, th_e, th_sw
 
 # eq. 12 with the symbols of the paper (its parameters unknown), ASCII transliteration
 EQ12_SYMBOLS = """

@@ -23,14 +23,7 @@ from a2ml_tamp.language import (
     complement,
 )
 from a2ml_tamp.language.expressions import Name
-
-Os, th_e, Ow, Pw, th_sw = (
-    StateVariable.O_S,
-    StateVariable.THETA_E,
-    StateVariable.O_W,
-    StateVariable.P_W,
-    StateVariable.THETA_SW,
-)
+from tests.language.names import Os, Ow, Pw, th_e, th_sw
 
 
 def test_the_library_has_the_50_primitives_of_footnote_1() -> None:

@@ -21,18 +21,11 @@ from a2ml_tamp.language import (
     Segment,
     SegmentReference,
     SpaceState,
-    StateVariable,
     parse,
     progress,
 )
+from tests.language.names import Os, Ow, Pw, th_e, th_sw
 
-Os, th_e, Ow, Pw, th_sw = (
-    StateVariable.O_S,
-    StateVariable.THETA_E,
-    StateVariable.O_W,
-    StateVariable.P_W,
-    StateVariable.THETA_SW,
-)
 T = 2.0
 TIMES = np.linspace(0.0, T, 4001)
 

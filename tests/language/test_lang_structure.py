@@ -18,14 +18,7 @@ from a2ml_tamp.language import (
     Task,
     Void,
 )
-
-Os, th_e, Ow, Pw, th_sw = (
-    StateVariable.O_S,
-    StateVariable.THETA_E,
-    StateVariable.O_W,
-    StateVariable.P_W,
-    StateVariable.THETA_SW,
-)
+from tests.language.names import Os, Ow, Pw, th_e, th_sw
 
 
 def goal(*variables: StateVariable, duration: float | None = None) -> Primitive:

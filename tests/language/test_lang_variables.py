@@ -5,14 +5,7 @@ import pytest
 from a2ml_tamp.errors import InputError
 from a2ml_tamp.language import Space, StateVariable, ValueKind, complete_variables, velocity_rows
 from a2ml_tamp.language.variables import variables_from_text
-
-Os, th_e, Ow, Pw, th_sw = (
-    StateVariable.O_S,
-    StateVariable.THETA_E,
-    StateVariable.O_W,
-    StateVariable.P_W,
-    StateVariable.THETA_SW,
-)
+from tests.language.names import Os, Ow, Pw, th_e, th_sw
 
 
 def test_complete_primitives_follow_eq4_lines_12_13() -> None:
