@@ -1,5 +1,11 @@
 """The seven action types of section 5.2 (fig. 3), found by table lookup on GC(A), PC(A).
 
+The one copy of the table: the decomposer (`decompose`, for `plan_action`'s texts) and the
+PDDL reader (`pddl.annotations`, for a domain's `@gc`/`@pc`) both call `classify`, so an action
+has one type wherever it comes from. It looks only at the structure of the pair — the
+variables, their spaces, whether each S is written, the strength — never at values, so it
+works on ungrounded constraints (`?b`, `position(?b)`) as well as on numbers.
+
 | type | GC(A)       | PC(A)          |
 |------|-------------|----------------|
 | I    | void        | {P, S}         |
@@ -10,33 +16,45 @@
 | VI   | {G1 // G2}  | {P3, hard}     |
 | VII  | {G1 // G2}  | {P3, soft}     |
 
-Combinations that are no action type:
+Readings where a pair is not literally in the table (each pinned by a test):
+
 - GC and PC both void: nothing to do — refused.
-- A path and a goal in the same space (footnote 3): "there will be no conflict … the action
-  can be completed simply by keeping the rest of the local state variable(s) constant". It
-  becomes one segment G^g +Pa P^p +Pa rest^p(void) — reported as type II (the goal drives it;
-  the path only replaces part of the held complement), with a note. If the goal and the path
-  share a variable, it is refused.
-- Type I with hard/soft: a lone path constraint has nothing to give way to; the strength is
-  ignored. {P} without S is refused for type I (its S is not computed by any optimiser).
+- A void GC with {P, hard} or {P, soft}: refused. Type I is {P, S}; sec. 5.2 introduces
+  'hard' and 'soft' for types IV-VII only, to say whether the path may give way to the goal
+  at the end. With no goal the word has no meaning, and accepting it would hide an action
+  whose goal was forgotten.
+- A goal with {P, S} (no strength), the path in the other space: refused. The strength is
+  what tells IV from V and VI from VII; no default is in the paper.
+- A goal and a path in the same space (footnote 3): "there will be no conflict if they are
+  from the same space ... the action can be completed simply by keeping the rest of the local
+  state variable(s) constant". Types IV-VII are defined for different spaces (Opt2, eq. 6,
+  maps the path's space onto the goal's), so this is not IV/V: it is one segment
+  G^g +Pa P^p +Pa rest^p(void) — the type II segment whose held complement is partly the
+  path — reported as type II with a note. Nothing computes the path's S there, so it must be
+  written; a strength, if written, changes nothing (nothing gives way). A goal and a path on
+  the same variable, or G1 // G2 with the path in G1's space (eq. 14 needs the path in the
+  other space), are refused.
+- {P} needs every S written for type I and for footnote 3 (no optimiser computes it); for
+  IV-VII, Opt2 computes S (eq. 6).
 - Two path constraints cannot be written in the notation (footnote 2: a path over several
   variables of one space is one path constraint).
-- Types VI and VII need G1 and the path in different spaces (eq. 14 maps the path's space
-  onto G1's complete state): a path in G1's space is refused.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 
 from a2ml_tamp.errors import LanguageRuleError
-from a2ml_tamp.language import GoalConstraint, PathConstraint, Primitive, Space, Strength
+from a2ml_tamp.language import GoalConstraint, PathConstraint, Primitive, Space, Strength, Void
 
 TYPE_RULE = "sec. 5.2, fig. 3: an action type is a combination of GC(A) and PC(A)"
+SAME_SPACE_NOTE = "footnote 3: goal and path in one space; the path holds part of the complement"
 
 
-class ActionType(Enum):
+class ActionType(StrEnum):
+    """Fig. 3's action types; the value is the Roman numeral (`ActionType.IV == "IV"`)."""
+
     I = "I"
     II = "II"
     III = "III"
@@ -66,45 +84,71 @@ def primitive_space(primitive: Primitive, other: Primitive | None = None) -> Spa
     return Space.CPSA
 
 
+def unsized(path: Primitive) -> tuple[str, ...]:
+    """The variables of a path primitive whose size S is not written ('void' parts have S=0)."""
+    return tuple(
+        b.variable.symbol for b in path.basics if b.size is None and not isinstance(b.feature, Void)
+    )
+
+
 def classify(goal: GoalConstraint, path: PathConstraint) -> Classification:
     """Table lookup of fig. 3; refuses what is no action type, naming the reason."""
     goals = goal.goals
-    path_primitive = path.primitive
-    if not goals and path_primitive is None:
-        raise LanguageRuleError(
-            "GC(A) and PC(A) are both void: the action moves nothing", TYPE_RULE
-        )
+    p = path.primitive
     if not goals:
-        assert path_primitive is not None
-        if not path.is_complete():
+        if p is None:
             raise LanguageRuleError(
-                "type I needs PC(A) = {P, S} with every size S given (no optimiser computes it)",
+                "GC(A) and PC(A) are both void: the action moves nothing", TYPE_RULE
+            )
+        if path.strength is not None:
+            raise LanguageRuleError(
+                f"with a void GC the path is {{P, S}} (type I), not {{P, {path.strength.value}}}:"
+                " hard and soft say how a path yields to a goal",
+                TYPE_RULE,
+            )
+        missing = unsized(p)
+        if missing:
+            raise LanguageRuleError(
+                f"type I is {{P, S}}: give the size S of {', '.join(missing)}"
+                " (every size S given; no optimiser computes it)",
                 TYPE_RULE,
             )
         return Classification(ActionType.I)
-    if path_primitive is None:
+    if p is None:
         return Classification(ActionType.II if len(goals) == 1 else ActionType.III)
     g1 = goals[0]
-    g1_space = primitive_space(g1, path_primitive)
-    p_space = primitive_space(path_primitive, g1)
-    if g1_space is p_space or (g1.space is None and path_primitive.space is None):
-        if len(goals) == 2:
-            raise LanguageRuleError(
-                "types VI and VII need the path in the other space than G1 (eq. 14)", TYPE_RULE
-            )
-        shared = set(g1.variables) & set(path_primitive.variables)
-        if shared:
-            names = ", ".join(sorted(v.symbol for v in shared))
-            raise LanguageRuleError(
-                f"the goal and the path of one space both constrain {names} (footnote 3)",
-                TYPE_RULE,
-            )
-        return Classification(
-            ActionType.II,
-            note="footnote 3: goal and path in one space; the path holds part of the complement",
-            same_space_path=True,
+    if primitive_space(g1, p) is primitive_space(p, g1) or (g1.space is None and p.space is None):
+        return _same_space(goal, p)
+    if path.strength is None:
+        raise LanguageRuleError(
+            "with a goal, PC is {P, hard} or {P, soft} (types IV-VII); {P, S} alone is type I,"
+            " whose GC is void",
+            TYPE_RULE,
         )
-    strength = path.strength or Strength.HARD
+    hard = path.strength is Strength.HARD
     if len(goals) == 1:
-        return Classification(ActionType.IV if strength is Strength.HARD else ActionType.V)
-    return Classification(ActionType.VI if strength is Strength.HARD else ActionType.VII)
+        return Classification(ActionType.IV if hard else ActionType.V)
+    return Classification(ActionType.VI if hard else ActionType.VII)
+
+
+def _same_space(goal: GoalConstraint, path: Primitive) -> Classification:
+    """Footnote 3: a goal and a path of one space — one type II segment, or refused."""
+    g1 = goal.goals[0]
+    if goal.secondary is not None:
+        raise LanguageRuleError(
+            "types VI and VII need the path in the other space than G1 (eq. 14)", TYPE_RULE
+        )
+    shared = set(g1.variables) & set(path.variables)
+    if shared:
+        names = ", ".join(sorted(v.symbol for v in shared))
+        raise LanguageRuleError(
+            f"the goal and the path of one space both constrain {names} (footnote 3)", TYPE_RULE
+        )
+    missing = unsized(path)
+    if missing:
+        raise LanguageRuleError(
+            f"a path in the goal's own space keeps its S (footnote 3): give the size S of"
+            f" {', '.join(missing)}",
+            TYPE_RULE,
+        )
+    return Classification(ActionType.II, note=SAME_SPACE_NOTE, same_space_path=True)

@@ -207,6 +207,9 @@ def decompose(
         raise LanguageRuleError("GC(A) has unknown goal values: ground it first", "sec. 5.2")
     classification = classify(goal, path)
     kind = classification.type
+    if (kind is ActionType.I or classification.same_space_path) and not path.is_complete():
+        # classify checked that P and S are written; here their values must be numbers
+        raise LanguageRuleError("PC(A) has unknown path values: ground it first", "sec. 5.2")
     q_start = np.asarray(q_start, dtype=float)
     notes = [classification.note] if classification.note else []
     results: list[OptimisationResult] = []
@@ -229,10 +232,6 @@ def decompose(
     assert g1 is not None
     if kind is ActionType.II and classification.same_space_path:
         assert path.primitive is not None
-        if not path.is_complete():
-            raise LanguageRuleError(
-                "a path in the goal's own space keeps its S (footnote 3): give S", "footnote 3"
-            )
         space = primitive_space(g1, None) if g1.space else primitive_space(path.primitive)
         taken = g1.variables + path.primitive.variables
         rest = _rest(space, taken)

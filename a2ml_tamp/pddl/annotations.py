@@ -42,8 +42,16 @@ from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, fields, is_dataclass
 from typing import TYPE_CHECKING, Literal, cast, get_args
 
-from a2ml_tamp.errors import A2mlError, A2mlSyntaxError, InputError, Location, UnknownNameError
-from a2ml_tamp.language import GoalConstraint, PathConstraint, Strength, Void, parse
+from a2ml_tamp.decompose.action_types import ActionType, classify
+from a2ml_tamp.errors import (
+    A2mlError,
+    A2mlSyntaxError,
+    InputError,
+    LanguageRuleError,
+    Location,
+    UnknownNameError,
+)
+from a2ml_tamp.language import GoalConstraint, PathConstraint, parse
 from a2ml_tamp.language.expressions import Parameter
 from a2ml_tamp.pddl.atoms import Atom
 
@@ -93,7 +101,7 @@ class ActionAnnotation:
     parameters: tuple[str, ...]  # the action's parameter names, without '?'
     gc: GoalConstraint
     pc: PathConstraint
-    action_type: str
+    action_type: ActionType  # a StrEnum: == "IV" holds
     gc_text: str = "void"
     pc_text: str = "void"
     carries: tuple[str, ...] = ()  # '?param' or constant names, as written
@@ -409,37 +417,15 @@ class _Builder:
         return f"{term} is not a parameter of {self.action} (its parameters: {declared})"
 
     @staticmethod
-    def action_type(gc: GoalConstraint, pc: PathConstraint, where: Location) -> str:
-        """The action type of fig. 3 the pair (GC, PC) makes, or a located error."""
-        if gc.is_void:
-            if pc.is_void:
-                message = "GC and PC are both void: no action type (fig. 3); an action without"
-                raise InputError(f"{message} motion takes no annotations", where)
-            if pc.strength is not None:
-                message = (
-                    f"with a void GC the path is {{P, S}} (type I), not {{P, {pc.strength.value}}}"
-                )
-                raise InputError(f"{message}: hard and soft say how a path yields to a goal", where)
-            assert pc.primitive is not None
-            unsized = [
-                b.variable.symbol
-                for b in pc.primitive.basics
-                if b.size is None and not isinstance(b.feature, Void)
-            ]
-            if unsized:
-                message = f"type I is {{P, S}}: give the size S of {', '.join(unsized)}"
-                raise InputError(f"{message} (no optimiser computes it)", where)
-            return "I"
-        priority = gc.secondary is not None
-        if pc.is_void:
-            return "III" if priority else "II"
-        if pc.strength is None:
-            message = "with a goal, PC is {P, hard} or {P, soft} (types IV-VII); {P, S}"
-            raise InputError(f"{message} alone is type I, whose GC is void", where)
-        hard = pc.strength is Strength.HARD
-        if priority:
-            return "VI" if hard else "VII"
-        return "IV" if hard else "V"
+    def action_type(gc: GoalConstraint, pc: PathConstraint, where: Location) -> ActionType:
+        """The action type of fig. 3 the pair (GC, PC) makes (`classify`), or a located error."""
+        if gc.is_void and pc.is_void:
+            message = "GC and PC are both void: no action type (fig. 3); an action without"
+            raise InputError(f"{message} motion takes no annotations", where)
+        try:
+            return classify(gc, pc).type
+        except LanguageRuleError as error:
+            raise InputError(str(error), where) from None
 
     # -- @carries, @grasps, @releases, @removes
 

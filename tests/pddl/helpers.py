@@ -26,6 +26,31 @@ PLAIN_DOMAIN = """(define (domain corridor)
     :effect (and (not (robot-at ?from)) (robot-at ?to) (visited ?to))))
 """
 
+ANNOTATED_TEMPLATE = """(define (domain arm)
+  (:requirements :strips :typing)
+  (:types box hand - object)
+  (:constants home - box)
+  (:predicates (at ?b - box) (near ?a - box ?b - box) (holds ?h - hand) (free))
+{outside}
+  (:action push
+    :parameters (?b - box ?c - box)
+{annotations}
+    :precondition (at ?b)
+    :effect (not (at ?b)))
+
+  (:action wait
+    :parameters ()
+    :precondition (free)
+    :effect (free))
+)
+"""
+
+
+def domain_text(annotations: str, outside: str = "") -> str:
+    """A domain whose action `push` (?b ?c - box) carries `annotations` (`;;` lines)."""
+    return ANNOTATED_TEMPLATE.format(annotations=annotations, outside=outside)
+
+
 PLAIN_PROBLEM = """(define (problem three) (:domain corridor)
   (:objects c1 c2 c3 - cell)
   (:init (robot-at c1) (next c1 c2) (next c2 c1) (next c2 c3) (next c3 c2))

@@ -10,31 +10,7 @@ from a2ml_tamp.language import GoalConstraint, PathConstraint, Strength
 from a2ml_tamp.language.expressions import Call, Parameter
 from a2ml_tamp.pddl import Atom, load_domain
 
-from .helpers import PLAIN_DOMAIN, position
-
-TEMPLATE = """(define (domain arm)
-  (:requirements :strips :typing)
-  (:types box hand - object)
-  (:constants home - box)
-  (:predicates (at ?b - box) (near ?a - box ?b - box) (holds ?h - hand) (free))
-{outside}
-  (:action push
-    :parameters (?b - box ?c - box)
-{annotations}
-    :precondition (at ?b)
-    :effect (not (at ?b)))
-
-  (:action wait
-    :parameters ()
-    :precondition (free)
-    :effect (free))
-)
-"""
-
-
-def domain_text(annotations: str, outside: str = "") -> str:
-    return TEMPLATE.format(annotations=annotations, outside=outside)
-
+from .helpers import PLAIN_DOMAIN, domain_text, position
 
 FULL = """\
     ;; @gc {Pw Ow^g(Pw=position(?b) + [0, 0, 0.1],
@@ -236,9 +212,7 @@ def test_an_annotation_outside_any_action() -> None:
         load_domain(text, source="bad.pddl")
     location = caught.value.location
     assert (location.line, location.column, location.field) == (*position(text, "@gc"), None)
-    after = TEMPLATE.format(annotations="", outside="").replace(
-        "\n)\n", "\n  ;; @pc {Os^p(rotation, axis=l, S=0.1)}\n)\n"
-    )
+    after = domain_text("").replace("\n)\n", "\n  ;; @pc {Os^p(rotation, axis=l, S=0.1)}\n)\n")
     with pytest.raises(InputError, match="outside any action"):
         load_domain(after, source="bad.pddl")
 
