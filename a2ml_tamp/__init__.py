@@ -1,6 +1,6 @@
 """a2ml-tamp: task-and-motion planning for 7-DoF anthropomorphic arms with A²ML.
 
-The facade (DESIGN.md, "Python facade"):
+The facade (docs/ARCHITECTURE.md, "Contracts"):
 
     from a2ml_tamp import load_arm, robot_names, solve, plan_action
     arm = load_arm("coman_right_arm")

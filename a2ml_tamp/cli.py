@@ -1,6 +1,6 @@
 """The `a2ml-tamp` command line.
 
-Exit codes (DESIGN.md): 0 solved / ok; 1 no plan found; 2 bad input (the message names
+Exit codes (docs/ARCHITECTURE.md): 0 solved / ok; 1 no plan found; 2 bad input (the message names
 the file, line and what is wrong); 3 timeout. Errors are printed without tracebacks.
 Heavy modules are imported inside the commands, so `a2ml-tamp --help` starts fast.
 """
@@ -14,6 +14,7 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any, TextIO
 
+from a2ml_tamp.budget import DEFAULT_TIMEOUT_S
 from a2ml_tamp.errors import A2mlError
 
 EXIT_OK = 0
@@ -147,7 +148,7 @@ def _command_solve(args: argparse.Namespace, out: TextIO) -> int:
             robot=args.robot,
             planner=args.planner,
             backend=args.backend,
-            timeout=args.timeout,
+            timeout_s=args.timeout_s,
             seed=args.seed,
             progress=progress,
         )
@@ -233,7 +234,14 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--robot", help="a shipped robot's name or a descriptor path")
     solve.add_argument("--planner", default="pyperplan", help="pyperplan | fast-downward")
     solve.add_argument("--backend", default="auto", help="auto | qp | rrt")
-    solve.add_argument("--timeout", type=float, default=120.0, help="time budget [s]")
+    solve.add_argument(
+        "--timeout-s",
+        "--timeout",
+        dest="timeout_s",
+        type=float,
+        default=DEFAULT_TIMEOUT_S,
+        help=f"time budget [s] (default {DEFAULT_TIMEOUT_S:g}; --timeout is its former name)",
+    )
     solve.add_argument("--seed", type=int, default=0)
     solve.add_argument("--out", help="write the plan result here")
     solve.add_argument(

@@ -1,9 +1,10 @@
-"""The Python facade of the product's main jobs (DESIGN.md): one task, one action.
+"""The Python facade of the product's main jobs: one task, one action.
 
     from a2ml_tamp import solve, plan_action
-    result = solve("push_box", "push_box/paper_task", robot="coman_right_arm")
+    from a2ml_tamp.outputs.result import result_to_json
+    result = solve("push_box", "push_box/paper_task", robot="coman_right_arm", timeout_s=60)
     result.status, result.steps, result.trajectory
-    to_json(result)                       # the plan result JSON of DESIGN.md
+    result_to_json(result)                # the plan result JSON (docs/ARCHITECTURE.md)
 
 `solve` takes a domain and a problem as a shipped name, a file path or PDDL text; the
 scene as a path, data, a Scene, or nothing (then `<problem>.scene.yaml` beside the problem
@@ -20,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from a2ml_tamp.arm import Arm, load_arm
+from a2ml_tamp.budget import DEFAULT_TIMEOUT_S, checked_timeout_s, renamed_timeout
 from a2ml_tamp.errors import InputError, Location, UnknownNameError
 from a2ml_tamp.scene import CollisionWorld, Scene, load_scene, scene_from_data
 
@@ -105,13 +107,15 @@ def solve(
     robot: str | Path | Arm | None = None,
     planner: str = "pyperplan",
     backend: str = "auto",
-    timeout: float = 60.0,
+    timeout_s: float = DEFAULT_TIMEOUT_S,
     seed: int = 0,
     max_replans: int = 5,
     q_start: Any = None,
     progress: Any = None,
+    timeout: float | None = None,
 ) -> Any:
-    """Plan a task end to end (see the module docstring); returns a TaskResult."""
+    """Plan a task end to end (see the module docstring) within `timeout_s` seconds; returns a
+    TaskResult. `timeout` is the former name of `timeout_s` (deprecated)."""
     from a2ml_tamp.execution.action_planner import BACKENDS
     from a2ml_tamp.pddl import PLANNERS, default_worker
     from a2ml_tamp.tamp import solve_task
@@ -120,8 +124,7 @@ def solve(
         raise UnknownNameError("planner", planner, PLANNERS)
     if backend not in BACKENDS:
         raise UnknownNameError("backend", backend, BACKENDS)
-    if not (isinstance(timeout, int | float) and 0 < timeout < float("inf")):
-        raise InputError(f"the time budget must be a positive number of seconds, got {timeout!r}")
+    timeout_s = checked_timeout_s(renamed_timeout(timeout_s, timeout, "timeout", "solve"))
     default_worker().start()  # the planner's imports overlap with the rest of the loading
     domain_obj, _ = _domain(domain)
     problem_obj, problem_path = _problem(domain_obj, problem, domain_obj.name)
@@ -155,7 +158,7 @@ def solve(
         q,
         planner=planner,
         backend=backend,
-        time_budget=float(timeout),
+        timeout_s=timeout_s,
         seed=int(seed),
         max_replans=int(max_replans),
         progress=progress,

@@ -91,7 +91,7 @@ def solve_posts(count: int, seed: int = 0):  # type: ignore[no-untyped-def]
         problem_text(count),
         scene=scene_data(count),
         robot=ROBOT,
-        timeout=TIMEOUT,
+        timeout_s=TIMEOUT,
         seed=seed,
         max_replans=0,
     )

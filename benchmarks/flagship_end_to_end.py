@@ -3,7 +3,7 @@ the HTTP service (one server, started once), parametrised by the task.
 Run: `python benchmarks/flagship_end_to_end.py [--repeats R] [--task NAME...]`
 (or as the `flagship` suite of run.py).
 
-- CLI: `a2ml-tamp solve DOMAIN PROBLEM [--scene S] --out plan.json --quiet --timeout T` as a
+- CLI: `a2ml-tamp solve DOMAIN PROBLEM [--scene S] --out plan.json --quiet --timeout-s T` as a
   subprocess, wall time from spawn to exit (imports, planner worker, planning, the plan result
   written); the floor of any CLI call is `a2ml-tamp robots` (start-up and one listing).
 - HTTP: `a2ml-tamp serve --host 127.0.0.1 --port P` once (its time until /health reports every
@@ -203,7 +203,7 @@ def run(
                         "--out",
                         str(folder / "plan.json"),
                         "--quiet",
-                        "--timeout",
+                        "--timeout-s",
                         f"{TIMEOUT_S:g}",
                     ]
                     seconds, code = run_cli(["solve", *task.cli_arguments(), *options], folder)

@@ -122,14 +122,14 @@ def profile(repeats: int) -> tuple[dict[str, harness.Timing], dict[str, int], ha
     """(phase → exclusive seconds per solve, phase → calls per solve, solve wall time)."""
     from a2ml_tamp import solve
 
-    solve(DOMAIN, PROBLEM, robot=ROBOT, timeout=TIMEOUT)  # warm-up: planner worker, caches
+    solve(DOMAIN, PROBLEM, robot=ROBOT, timeout_s=TIMEOUT)  # warm-up: planner worker, caches
     samples: dict[str, list[float]] = {}
     walls, calls = [], {}
     for _ in range(repeats):
         clock = _Clock()
         with _timed_phases(clock):
             began = time.perf_counter()
-            result = solve(DOMAIN, PROBLEM, robot=ROBOT, timeout=TIMEOUT)
+            result = solve(DOMAIN, PROBLEM, robot=ROBOT, timeout_s=TIMEOUT)
             wall = time.perf_counter() - began
         if result.status != "solved":
             raise RuntimeError(f"the flagship ended {result.status}, not solved")

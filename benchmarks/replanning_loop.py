@@ -57,7 +57,7 @@ def iterations(domain: str, problem: str) -> tuple[list[tuple[float, float]], An
 
     calls: list[tuple[float, float]] = []
     with _timed_symbolic(calls):
-        result = solve(domain, problem, robot=ROBOT, timeout=TIMEOUT)
+        result = solve(domain, problem, robot=ROBOT, timeout_s=TIMEOUT)
         ended = time.perf_counter()
     if result.status != "solved" or not result.replans:
         raise RuntimeError(f"{problem}: {result.status} after {len(result.replans)} replans")

@@ -206,7 +206,7 @@ def run(seed: int = 0) -> Fig10Result:
         q_start,
         fig9_action(AXES["a"]),
         backend=["rrt", "auto", "auto"],
-        time_budget=120.0,
+        timeout_s=120.0,
         segment_budget=30.0,
         seed=seed,
     )

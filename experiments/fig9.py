@@ -93,7 +93,7 @@ def run_action(
     arm: Arm, world: CollisionWorld, q_start: np.ndarray, label: str, seed: int = 0
 ) -> Fig9Action:
     axis = AXES[label]
-    result = plan_action(arm, world, q_start, fig9_action(axis), time_budget=60.0, seed=seed)
+    result = plan_action(arm, world, q_start, fig9_action(axis), timeout_s=60.0, seed=seed)
     decomposition = result.decomposition
     if not decomposition.feasible:
         raise RuntimeError(f"fig. 9 ({label}) on {arm.name}: {result.message}")

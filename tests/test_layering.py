@@ -14,6 +14,7 @@ API = Path(__file__).resolve().parents[1] / "api"
 LAYERS = {
     "errors": 0,
     "config_file": 0,
+    "budget": 0,
     "resources": 0,
     "trajectory": 0,
     "rotations": 0,

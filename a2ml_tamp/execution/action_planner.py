@@ -27,6 +27,7 @@ import numpy as np
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus, get_solver
 from a2ml_tamp.backends.rrt_space import segment_is_all_goal
+from a2ml_tamp.budget import DEFAULT_TIMEOUT_S, renamed_timeout
 from a2ml_tamp.decompose.action_types import ActionType
 from a2ml_tamp.decompose.decomposition import Decomposition, decompose
 from a2ml_tamp.errors import A2mlError, InputError, Location
@@ -263,13 +264,14 @@ def plan_action(
     goal: GoalConstraint | str | None = None,
     path: PathConstraint | str | None = None,
     backend: str | Sequence[str] = "auto",
-    time_budget: float = 30.0,
+    timeout_s: float = DEFAULT_TIMEOUT_S,
     seed: int = 0,
     safety_distance: float = 0.01,
     solver_options: dict[str, dict[str, Any]] | None = None,
     decomposition: Decomposition | None = None,
     segment_budget: float = 8.0,
     decomposition_attempts: int = 3,
+    time_budget: float | None = None,
 ) -> ActionResult:
     """Plan one action from `q_start` in `world`.
 
@@ -277,7 +279,8 @@ def plan_action(
     `"GC(A) = {…}; PC(A) = {…}"`, or as explicit segments (an Action or Segment, or their
     text, every parameter known but T). Returns an ActionResult; planning failures are
     results, bad input raises InputError / LanguageRuleError. Each solver attempt on a
-    segment gets at most `segment_budget` seconds of the overall `time_budget`.
+    segment gets at most `segment_budget` seconds of the overall `timeout_s` (`time_budget`:
+    its former name, deprecated).
 
     The goal values of types III–VII come from the seeded searches of Opt1, Opt2 and G4
     (`a2ml_tamp.decompose`): one seed's values can be a poor choice (a completion against
@@ -288,8 +291,9 @@ def plan_action(
     counts them). Types I and II compute nothing and an explicit `decomposition` is taken
     as given: they get one attempt.
     """
+    timeout_s = renamed_timeout(timeout_s, time_budget, "time_budget", "plan_action")
     started = time.perf_counter()
-    deadline = started + time_budget
+    deadline = started + timeout_s
     q_start = np.asarray(q_start, dtype=float)
     given = decomposition is not None
     attempts = 1 if given else max(1, int(decomposition_attempts))

@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import atexit
 import json
-import math
 import os
 import select
 import signal
@@ -38,6 +37,7 @@ from enum import Enum
 from pathlib import Path
 from typing import IO, TYPE_CHECKING
 
+from a2ml_tamp.budget import DEFAULT_TIMEOUT_S, checked_timeout_s, renamed_timeout
 from a2ml_tamp.errors import A2mlError, InputError, Location, UnknownNameError
 from a2ml_tamp.pddl.atoms import GroundAction
 
@@ -125,20 +125,20 @@ class PlannerWorker:
         self._buffer, self._ready, self._spawned_at = b"", None, time.perf_counter()
 
     def plan(
-        self, problem: SymbolicProblem, planner: str = "pyperplan", time_budget: float = 30.0
+        self,
+        problem: SymbolicProblem,
+        planner: str = "pyperplan",
+        timeout_s: float = DEFAULT_TIMEOUT_S,
+        *,
+        time_budget: float | None = None,
     ) -> SymbolicPlanResult:
-        """A plan for `problem` by `planner` within `time_budget` seconds (see `plan`)."""
+        """A plan for `problem` by `planner` within `timeout_s` seconds (see `plan`);
+        `time_budget` is the former name of `timeout_s` (deprecated)."""
         if planner not in PLANNERS:
             raise UnknownNameError("planner", planner, PLANNERS)
-        if not (isinstance(time_budget, (int, float)) and math.isfinite(time_budget)):
-            raise InputError(
-                "the time budget must be a number of seconds", Location(field="time_budget")
-            )
-        if time_budget <= 0:
-            raise InputError(
-                f"the time budget must be positive, got {time_budget}",
-                Location(field="time_budget"),
-            )
+        timeout_s = checked_timeout_s(
+            renamed_timeout(timeout_s, time_budget, "time_budget", "plan")
+        )
         text = problem.to_pddl()
         with self._lock:
             startup = self._wait_ready()
@@ -147,11 +147,11 @@ class PlannerWorker:
                 "planner": planner,
                 "domain": text.domain,
                 "problem": text.problem,
-                "budget": float(time_budget),
+                "budget": timeout_s,
             }
             began = time.perf_counter()
             try:
-                answer = self._ask(request, time_budget + _GRACE_S)
+                answer = self._ask(request, timeout_s + _GRACE_S)
             except _WorkerDied as died:
                 self._discard()
                 return SymbolicPlanResult(
@@ -167,7 +167,7 @@ class PlannerWorker:
             if answer is None:
                 self._kill()
                 self.start()  # the next call finds a worker importing already
-                message = f"no plan within the budget of {time_budget:g} s"
+                message = f"no plan within the budget of {timeout_s:g} s"
                 return SymbolicPlanResult(
                     PlanStatus.TIMEOUT, (), planner, elapsed, (), message, startup
                 )
@@ -339,8 +339,14 @@ def default_worker() -> PlannerWorker:
 
 
 def plan(
-    problem: SymbolicProblem, planner: str = "pyperplan", time_budget: float = 30.0
+    problem: SymbolicProblem,
+    planner: str = "pyperplan",
+    timeout_s: float = DEFAULT_TIMEOUT_S,
+    *,
+    time_budget: float | None = None,
 ) -> SymbolicPlanResult:
-    """A plan for `problem` by `planner` ('pyperplan' or 'fast-downward') within `time_budget`
-    seconds, in the shared worker process. The same input gives the same plan every time."""
-    return default_worker().plan(problem, planner, time_budget)
+    """A plan for `problem` by `planner` ('pyperplan' or 'fast-downward') within `timeout_s`
+    seconds, in the shared worker process. The same input gives the same plan every time.
+    `time_budget` is the former name of `timeout_s` (deprecated)."""
+    timeout_s = renamed_timeout(timeout_s, time_budget, "time_budget", "plan")
+    return default_worker().plan(problem, planner, timeout_s)

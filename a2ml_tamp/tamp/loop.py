@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from a2ml_tamp.arm import Arm
+from a2ml_tamp.budget import DEFAULT_TIMEOUT_S, renamed_timeout
 from a2ml_tamp.errors import A2mlError
 from a2ml_tamp.execution import ActionResult, plan_action
 from a2ml_tamp.language import to_text
@@ -141,14 +142,17 @@ def solve_task(
     *,
     planner: str = "pyperplan",
     backend: str = "auto",
-    time_budget: float = 60.0,
+    timeout_s: float = DEFAULT_TIMEOUT_S,
     seed: int = 0,
     max_replans: int = 5,
     progress: object | None = None,
+    time_budget: float | None = None,
 ) -> TaskResult:
-    """Plan the task; see the module docstring. `scene` is in the arm's base frame."""
+    """Plan the task within `timeout_s` seconds; see the module docstring. `scene` is in the
+    arm's base frame. `time_budget` is the former name of `timeout_s` (deprecated)."""
+    timeout_s = renamed_timeout(timeout_s, time_budget, "time_budget", "solve_task")
     started = time.perf_counter()
-    deadline = started + time_budget
+    deadline = started + timeout_s
     timings = {"symbolic_s": 0.0, "geometric_s": 0.0}
     q_start = np.asarray(q_start, dtype=float)
     initial_world = WorldState.initial(arm, scene, q_start)
@@ -191,7 +195,7 @@ def solve_task(
         remaining = deadline - time.perf_counter()
         if remaining <= 0.1:
             return finish("timeout", kept, "the time budget ran out before a plan was found")
-        symbolic = plan(current, planner=planner, time_budget=remaining)
+        symbolic = plan(current, planner=planner, timeout_s=remaining)
         timings["symbolic_s"] += symbolic.planning_time_s + symbolic.startup_time_s
         if not symbolic.solved:
             status = {"timeout": "timeout", "unsolvable": "unsolvable"}.get(
@@ -245,7 +249,7 @@ def solve_task(
                     goal=goal,
                     path=path,
                     backend=annotation.backend or backend,
-                    time_budget=remaining,
+                    timeout_s=remaining,
                     seed=seed + len(steps),
                     safety_distance=SAFETY_DISTANCE,
                 )

@@ -115,7 +115,7 @@ def setting(request):  # type: ignore[no-untyped-def]
 
 def _planned(setting, kind: str):  # type: ignore[no-untyped-def]
     arm, world, goals = setting
-    result = plan_action(arm, world, arm.home, goals.text(kind), time_budget=60.0)
+    result = plan_action(arm, world, arm.home, goals.text(kind), timeout_s=60.0)
     assert result.decomposition.type is ActionType[kind]
     assert result.ok, (arm.name, kind, result.message)
     assert validate_trajectory(arm, world, result.trajectory).ok
@@ -235,7 +235,7 @@ def test_footnote_3_a_goal_and_a_path_of_one_space_make_one_segment(setting):
         f"GC(A) = {{Pw^g(G={_v(goals.c.P_w + np.array([0.04, 0, 0.04]))})}}; "
         "PC(A) = {theta_sw^p(monotonic, S=0.2), hard}"
     )
-    result = plan_action(arm, world, arm.home, text, time_budget=30.0)
+    result = plan_action(arm, world, arm.home, text, timeout_s=30.0)
     assert result.decomposition.type is ActionType.II
     assert result.ok, result.message
     end = arm.cpsa(result.q_final)

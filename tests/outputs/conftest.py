@@ -73,7 +73,9 @@ SYMBOLIC_PROBLEM = "(define (problem w) (:domain words) (:init (a)) (:goal (b)))
 @pytest.fixture(scope="session")
 def tiny_task():
     """The TaskResult of the tiny task (solved)."""
-    result = solve(TINY_DOMAIN, TINY_PROBLEM, scene=TINY_SCENE, robot="coman_right_arm", timeout=60)
+    result = solve(
+        TINY_DOMAIN, TINY_PROBLEM, scene=TINY_SCENE, robot="coman_right_arm", timeout_s=60
+    )
     assert result.status == "solved", result.message
     return result
 
@@ -92,6 +94,6 @@ def tiny_data(_tiny_data):
 @pytest.fixture(scope="session")
 def symbolic_data():
     """The plan result of a task without geometry: one sample, no segments."""
-    result = solve(SYMBOLIC_DOMAIN, SYMBOLIC_PROBLEM, robot="coman_right_arm", timeout=30)
+    result = solve(SYMBOLIC_DOMAIN, SYMBOLIC_PROBLEM, robot="coman_right_arm", timeout_s=30)
     assert result.status == "solved", result.message
     return result_to_json(result)

@@ -31,7 +31,7 @@ def test_each_action_and_segment_is_reported_on_a_terminal():
         assert callable(progress)
         result = solve(
             TINY_DOMAIN, TINY_PROBLEM, scene=TINY_SCENE, robot="coman_right_arm",
-            timeout=60, progress=progress,
+            timeout_s=60, progress=progress,
         )  # fmt: skip
     assert result.solved
     text = buffer.getvalue()

@@ -41,7 +41,7 @@ def test_every_shipped_problem_has_an_expected_length() -> None:
 @pytest.mark.parametrize(("domain", "problem"), SHIPPED)
 def test_both_planners_solve_every_shipped_problem(worker, domain, problem, planner) -> None:
     loaded = shipped_problem(domain, problem)
-    result = worker.plan(loaded, planner, time_budget=30.0)
+    result = worker.plan(loaded, planner, timeout_s=30.0)
     assert result.status is PlanStatus.SOLVED and result.solved, result.message
     assert result.planner == planner and result.planning_time_s > 0.0
     assert len(result.plan) == LENGTHS[(domain, problem)]
@@ -96,7 +96,7 @@ def test_misuse_raises(worker) -> None:
     for budget in (0, -1.0, float("nan")):
         with pytest.raises(InputError) as caught:
             worker.plan(problem, "pyperplan", budget)
-        assert caught.value.location.field == "time_budget"
+        assert caught.value.location.field == "timeout_s"
 
 
 NUMERIC_DOMAIN = """(define (domain fuel)
@@ -181,7 +181,7 @@ def test_a_hard_problem_times_out_within_about_its_budget(worker, planner) -> No
     hard = load_problem(load_domain(domain), text)
     worker.plan(load_problem(load_domain(PLAIN_DOMAIN), PLAIN_PROBLEM), planner, 30.0)  # warm
     began = time.perf_counter()
-    result = worker.plan(hard, planner, time_budget=1.0)
+    result = worker.plan(hard, planner, timeout_s=1.0)
     waited = time.perf_counter() - began
     assert result.status is PlanStatus.TIMEOUT and result.plan == ()
     assert "budget of 1 s" in result.message

@@ -97,7 +97,7 @@ def test_bad_input_exits_2_with_a_located_message(tmp_path, problem, message) ->
 
 
 def test_a_plain_domain_gives_a_symbolic_only_result() -> None:
-    result = solve(PLAIN_DOMAIN, PLAIN_PROBLEM, robot="coman_right_arm", timeout=60)
+    result = solve(PLAIN_DOMAIN, PLAIN_PROBLEM, robot="coman_right_arm", timeout_s=60)
     assert result.status == "solved"
     assert result.symbolic_only is True
     assert [str(s.action) for s in result.steps] == [

@@ -28,7 +28,7 @@ PUSH = 0.15  # [m] the push of A7 (domain annotation), leftwards (+y)
 )
 def flagship(request):
     robot, planner = request.param
-    return solve("push_box", "push_box/paper_task", robot=robot, planner=planner, timeout=120)
+    return solve("push_box", "push_box/paper_task", robot=robot, planner=planner, timeout_s=120)
 
 
 def test_it_is_solved_after_a_replan_that_names_box_b(flagship) -> None:
@@ -85,7 +85,7 @@ def test_a_budget_that_runs_out_mid_action_is_a_timeout_not_a_lesson() -> None:
     import time
 
     began = time.perf_counter()
-    result = solve("push_box", "push_box/paper_task", robot="coman_right_arm", timeout=0.5)
+    result = solve("push_box", "push_box/paper_task", robot="coman_right_arm", timeout_s=0.5)
     assert time.perf_counter() - began < 3.0  # the budget is kept (loading aside)
     assert result.status == "timeout"
     assert result.replans == ()

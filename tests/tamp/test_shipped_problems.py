@@ -22,7 +22,7 @@ EXPECTED = {
 @pytest.mark.parametrize("problem", sorted(EXPECTED))
 def test_a_shipped_problem_solves_on_coman(problem) -> None:
     domain = problem.split("/")[0]
-    result = solve(domain, problem, robot="coman_right_arm", timeout=120)
+    result = solve(domain, problem, robot="coman_right_arm", timeout_s=120)
     assert result.status == "solved", result.message
     assert [r.facts_added for r in result.replans] == EXPECTED[problem]
     assert all(r.replanned_from == "initial state" for r in result.replans)
