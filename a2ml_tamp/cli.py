@@ -16,11 +16,18 @@ from typing import Any, TextIO
 
 from a2ml_tamp.budget import DEFAULT_TIMEOUT_S
 from a2ml_tamp.errors import A2mlError
+from a2ml_tamp.status import TaskStatus
 
 EXIT_OK = 0
 EXIT_NO_PLAN = 1
 EXIT_BAD_INPUT = 2
 EXIT_TIMEOUT = 3
+EXIT_CODES = {
+    TaskStatus.SOLVED: EXIT_OK,
+    TaskStatus.UNSOLVABLE: EXIT_NO_PLAN,
+    TaskStatus.GEOMETRIC_FAILURE: EXIT_NO_PLAN,
+    TaskStatus.TIMEOUT: EXIT_TIMEOUT,
+}
 
 
 def _parse_q(text: str, degrees: bool) -> list[float]:
@@ -165,12 +172,7 @@ def _command_solve(args: argparse.Namespace, out: TextIO) -> int:
         written = write_plots(data, Path(args.plot))
         if not args.quiet:
             out.write(f"wrote {len(written)} plots to {args.plot}\n")
-    return {
-        "solved": EXIT_OK,
-        "unsolvable": EXIT_NO_PLAN,
-        "geometric_failure": EXIT_NO_PLAN,
-        "timeout": EXIT_TIMEOUT,
-    }[result.status]
+    return EXIT_CODES[TaskStatus(result.status)]
 
 
 def _load_result(path: str) -> dict[str, Any]:

@@ -15,6 +15,7 @@ LAYERS = {
     "errors": 0,
     "config_file": 0,
     "budget": 0,
+    "status": 0,
     "resources": 0,
     "trajectory": 0,
     "rotations": 0,

@@ -54,14 +54,14 @@ from a2ml_tamp.errors import (
 from a2ml_tamp.language import GoalConstraint, PathConstraint, parse
 from a2ml_tamp.language.expressions import Parameter
 from a2ml_tamp.pddl.atoms import Atom
+from a2ml_tamp.status import FeedbackCause
 
 if TYPE_CHECKING:
     from unified_planning.model import Problem
 
-Cause = Literal["collision", "unreachable", "limits", "any"]
 Role = Literal["carries", "grasps", "releases", "removes"]
 Backend = Literal["auto", "qp", "rrt"]
-CAUSES: tuple[str, ...] = get_args(Cause)
+CAUSES: tuple[str, ...] = tuple(FeedbackCause)
 ROLES: tuple[str, ...] = get_args(Role)
 BACKENDS: tuple[str, ...] = get_args(Backend)
 KEYS: tuple[str, ...] = ("gc", "pc", *ROLES, "backend", "on-failure")
@@ -86,7 +86,7 @@ class FactPattern:
 class FailureRule:
     """`@on-failure cause(?variable) => facts`: what the domain declares for a failure."""
 
-    cause: Cause
+    cause: FeedbackCause
     variable: str | None  # the cause's variable, without '?' (collision only)
     facts: tuple[FactPattern, ...]
     location: Location = field(default_factory=Location, compare=False)
@@ -128,21 +128,21 @@ class ActionAnnotation:
         return tuple(_bound(term, binding) for term in getattr(self, role))
 
     def failure_facts(
-        self, cause: Cause, args: Sequence[str], blocker: str | None = None
+        self, cause: FeedbackCause | str, args: Sequence[str], blocker: str | None = None
     ) -> tuple[Atom, ...]:
         """The facts the domain declares when the grounded action fails for `cause`: the rule of
         that cause, then the `any` rule. `blocker` is the scene object a collision was with."""
-        if cause not in CAUSES or cause == "any":
+        if cause not in CAUSES or cause == FeedbackCause.ANY:
             raise UnknownNameError("failure cause", cause, CAUSES[:-1])
         binding = self.bind(args)
         atoms: list[Atom] = []
         for rule in self.on_failure:
-            if rule.cause not in (cause, "any"):
+            if rule.cause not in (cause, FeedbackCause.ANY):
                 continue
             local = dict(binding)
             if rule.variable is not None:
                 if blocker is None:
-                    if rule.cause == "any":
+                    if rule.cause is FeedbackCause.ANY:
                         continue
                     message = f"the collision facts of {self.action} need the blocking object"
                     raise A2mlError(message)
@@ -478,7 +478,7 @@ class _Builder:
         variable = None
         if reader.peek("("):
             opening = reader.take("'('")
-            if name != "collision":
+            if name != FeedbackCause.COLLISION:
                 message = f"{name} takes no variable; only collision(?v) names the blocker"
                 raise InputError(message, self.at(opening.line, opening.column))
             token = reader.take("a variable such as ?other")
@@ -500,7 +500,7 @@ class _Builder:
         if not facts:
             raise InputError("@on-failure declares at least one fact after '=>'", reader.end())
         location = self.at(cause.line, cause.column)
-        return FailureRule(cast(Cause, name), variable, tuple(facts), location)
+        return FailureRule(FeedbackCause(name), variable, tuple(facts), location)
 
     def pattern(self, reader: _TokenReader, variable: str | None) -> FactPattern:
         opening = reader.expect("(")

@@ -42,10 +42,12 @@ from a2ml_tamp.pddl import (
     AnnotatedDomain,
     Atom,
     GroundAction,
+    PlanStatus,
     SymbolicProblem,
     plan,
 )
 from a2ml_tamp.scene import Pose, Scene
+from a2ml_tamp.status import ActionStatus, FailureCause, FeedbackCause, TaskStatus
 from a2ml_tamp.tamp.grounding import ground_constraints
 from a2ml_tamp.tamp.world import WorldState
 from a2ml_tamp.trajectory import JointTrajectory
@@ -84,9 +86,10 @@ class Replan:
 
 @dataclass(frozen=True, eq=False)
 class TaskResult:
-    """The outcome of a task. status: "solved", "unsolvable", "geometric_failure", "timeout"."""
+    """The outcome of a task. `status` may be given as its word ("timeout"); it is a
+    TaskStatus once built (an unknown word is a ValueError)."""
 
-    status: str
+    status: TaskStatus | str
     arm: Arm
     scene: Scene
     q_start: np.ndarray
@@ -103,20 +106,23 @@ class TaskResult:
     symbolic_only: bool = False
     plans: tuple[tuple[str, ...], ...] = field(default=())
 
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "status", TaskStatus(self.status))
+
     @property
     def solved(self) -> bool:
-        return self.status == "solved"
+        return self.status is TaskStatus.SOLVED
 
 
-def _cause_key(result: ActionResult) -> str:
+def _cause_key(result: ActionResult) -> FeedbackCause:
     """The @on-failure cause a geometric failure stands for: `collision` when scene bodies
     blocked the motion, `limits` when only the joint limits stood in the way, else
     `unreachable` (no IK, search exhausted, stalled without a blocker)."""
-    if result.blocking or result.cause == "collision":
-        return "collision"
-    if result.cause == "limits":
-        return "limits"
-    return "unreachable"
+    if result.blocking or result.cause == FailureCause.COLLISION:
+        return FeedbackCause.COLLISION
+    if result.cause == FailureCause.LIMITS:
+        return FeedbackCause.LIMITS
+    return FeedbackCause.UNREACHABLE
 
 
 def _verification(steps: list[StepRecord]) -> dict[str, object]:
@@ -169,7 +175,7 @@ def solve_task(
     trajectory = JointTrajectory.stationary(q_start)
     clock = 0.0
 
-    def finish(status: str, steps: list[StepRecord], message: str) -> TaskResult:
+    def finish(status: TaskStatus, steps: list[StepRecord], message: str) -> TaskResult:
         timings["total_s"] = time.perf_counter() - started
         return TaskResult(
             status,
@@ -194,15 +200,18 @@ def solve_task(
     while True:
         remaining = deadline - time.perf_counter()
         if remaining <= 0.1:
-            return finish("timeout", kept, "the time budget ran out before a plan was found")
+            return finish(
+                TaskStatus.TIMEOUT, kept, "the time budget ran out before a plan was found"
+            )
         symbolic = plan(current, planner=planner, timeout_s=remaining)
         timings["symbolic_s"] += symbolic.planning_time_s + symbolic.startup_time_s
         if not symbolic.solved:
-            status = {"timeout": "timeout", "unsolvable": "unsolvable"}.get(
-                symbolic.status.value, "unsolvable"
-            )
-            if status == "unsolvable" and replans:
-                status = "geometric_failure"
+            if symbolic.status is PlanStatus.TIMEOUT:
+                status = TaskStatus.TIMEOUT
+            elif replans:  # no plan left once the failures were fed back
+                status = TaskStatus.GEOMETRIC_FAILURE
+            else:
+                status = TaskStatus.UNSOLVABLE
             return finish(status, kept, f"{planner}: {symbolic.message or symbolic.status.value}")
         plans.append(tuple(str(a) for a in symbolic.plan))
         steps = list(kept)
@@ -233,7 +242,7 @@ def solve_task(
             remaining = deadline - time.perf_counter()
             if remaining <= 0.1:
                 timings["geometric_s"] += time.perf_counter() - geometric_started
-                return finish("timeout", steps, f"the time budget ran out before {action}")
+                return finish(TaskStatus.TIMEOUT, steps, f"the time budget ran out before {action}")
             goal, path = ground_constraints(
                 annotation.gc, annotation.pc, arm, world.scene, annotation.bind(action.args)
             )
@@ -290,11 +299,12 @@ def solve_task(
             clock += result.trajectory.duration
             executed.append(action)
         if failure is None:
-            return finish("solved", steps, "")
+            return finish(TaskStatus.SOLVED, steps, "")
         action, annotation, result = failure
-        if result.status == "timeout" and deadline - time.perf_counter() <= 0.1:
+        if result.status == ActionStatus.TIMEOUT and deadline - time.perf_counter() <= 0.1:
             # the task's budget ran out inside the refinement: nothing geometric was learnt
-            return finish("timeout", steps, f"the time budget ran out while refining {action}")
+            message = f"the time budget ran out while refining {action}"
+            return finish(TaskStatus.TIMEOUT, steps, message)
         iteration += 1
         cause = _cause_key(result)
         seen = (str(action), _world_key(world))
@@ -309,7 +319,7 @@ def solve_task(
                 )
             )
             return finish(
-                "geometric_failure",
+                TaskStatus.GEOMETRIC_FAILURE,
                 steps,
                 f"{action} failed again with every object where it was at its earlier failure "
                 f"(iteration {failed_in[seen]}): the detours the planner found do not change "
@@ -324,7 +334,7 @@ def solve_task(
         if iteration > max_replans:
             replans.append(Replan(iteration, str(action), reason, (), "none: replan limit reached"))
             return finish(
-                "geometric_failure",
+                TaskStatus.GEOMETRIC_FAILURE,
                 steps,
                 f"{action} failed and the replan limit ({max_replans}) is reached",
             )
