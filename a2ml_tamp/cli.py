@@ -11,7 +11,7 @@ import argparse
 import json
 import math
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from typing import Any, TextIO
 
 from a2ml_tamp.budget import DEFAULT_TIMEOUT_S
@@ -44,32 +44,34 @@ def _parse_q(text: str, degrees: bool) -> list[float]:
 def _command_robots(args: argparse.Namespace, out: TextIO) -> int:
     from a2ml_tamp.arm import load_arm, robot_names
 
-    rows = [load_arm(name).summary() for name in robot_names()]
+    arms = [load_arm(name) for name in robot_names()]
     if args.json:
-        json.dump(rows, out, indent=2)
+        json.dump([arm.summary() for arm in arms], out, indent=2)
         out.write("\n")
         return EXIT_OK
-    for row in rows:
-        out.write(f"{row['name']}  (upper arm {row['l_u']:.4f} m, forearm {row['l_f']:.4f} m)\n")
-        if row["description"]:
-            out.write(f"  {row['description']}\n")
+    for arm in arms:
+        out.write(f"{arm.name}  (upper arm {arm.l_u:.4f} m, forearm {arm.l_f:.4f} m)\n")
+        if arm.description:
+            out.write(f"  {arm.description}\n")
         for joint, lo, hi, vel in zip(
-            row["joint_names"], row["lower"], row["upper"], row["velocity_limit"], strict=True
+            arm.joint_names, arm.lower, arm.upper, arm.velocity_limit, strict=True
         ):
             out.write(f"  {joint:<20} [{lo:+8.4f}, {hi:+8.4f}] rad   {vel:6.2f} rad/s\n")
     return EXIT_OK
 
 
-def _fmt(vector: Sequence[float]) -> str:
+def _fmt(vector: Iterable[float]) -> str:
     return "[" + ", ".join(f"{v:+.4f}" for v in vector) + "]"
 
 
 def _command_inspect(args: argparse.Namespace, out: TextIO) -> int:
+    import numpy as np
+
     from a2ml_tamp.arm import load_arm
 
     arm = load_arm(args.robot)
     q = arm.home.tolist() if args.q is None else _parse_q(args.q, args.deg)
-    violations = arm.limit_violations(q)
+    violations = arm.limit_violations(np.asarray(q, dtype=float))
     cpsa, hat = arm.states(q)
     if args.json:
         payload = {

@@ -92,19 +92,19 @@ class WristPath:
         """P_w (m, 3), O_w (m, 3, 3), P_w' (m, 3) [m/s] and ω_w (m, 3) [rad/s] at `times`, an
         evenly spaced grid [s] (clamped to [0, duration]); velocities by central differences
         on that grid (one-sided at its ends)."""
-        times = np.clip(np.asarray(times, dtype=float).reshape(-1), 0.0, self.duration)
-        positions = np.column_stack([np.interp(times, self.t, self.P_w[:, i]) for i in range(3)])
-        rotations = Slerp(self.t, Rotation.from_matrix(self.O_w))(times)
+        grid = np.clip(np.asarray(times, dtype=float).reshape(-1), 0.0, self.duration)
+        positions = np.column_stack([np.interp(grid, self.t, self.P_w[:, i]) for i in range(3)])
+        rotations = Slerp(self.t, Rotation.from_matrix(self.O_w))(grid)
         matrices = rotations.as_matrix()
-        if times.shape[0] < 2:
+        if grid.shape[0] < 2:
             return positions, matrices, np.zeros_like(positions), np.zeros_like(positions)
-        step = np.gradient(times)
+        step = np.gradient(grid)
         step[step == 0.0] = 1.0
         linear = np.gradient(positions, axis=0) / step[:, None]
         # ω from the rotation between the neighbours: log(R_{k+1} R_{k−1}ᵀ) / (t_{k+1} − t_{k−1})
-        after = np.concatenate([np.arange(1, times.shape[0]), [times.shape[0] - 1]])
-        before = np.concatenate([[0], np.arange(times.shape[0] - 1)])
-        span = times[after] - times[before]
+        after = np.concatenate([np.arange(1, grid.shape[0]), [grid.shape[0] - 1]])
+        before = np.concatenate([[0], np.arange(grid.shape[0] - 1)])
+        span = grid[after] - grid[before]
         span[span == 0.0] = 1.0
         turn = (rotations[after] * rotations[before].inv()).as_rotvec()
         angular = turn / span[:, None]

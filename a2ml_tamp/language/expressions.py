@@ -21,7 +21,7 @@ from typing import Protocol
 import numpy as np
 
 from a2ml_tamp.errors import A2mlError, InputError, Location
-from a2ml_tamp.language.values import Orientation
+from a2ml_tamp.language.values import Orientation, as_vector3
 
 
 class Expr:
@@ -190,6 +190,7 @@ def fold(expr: Expr) -> Expr:
     value = evaluate(expr, _NoResolver())
     if isinstance(value, float):
         return Number(value, expr.location)
+    assert isinstance(value, np.ndarray), "a constant is a number or a vector"
     return Vector(tuple(Number(float(v), expr.location) for v in value), expr.location)
 
 
@@ -283,34 +284,50 @@ _OPERATORS = ("+", "-", "*", "/")
 
 def _arithmetic(
     op: str, left: object, right: object, location: Location | None, unary: bool = False
-) -> object:
+) -> float | np.ndarray:
     """number ± number, vector ± vector, number * vector, vector * number, x / number, -x."""
-    number_left, number_right = isinstance(left, float), isinstance(right, float)
-    vector_left = isinstance(left, np.ndarray) and left.ndim == 1
-    vector_right = isinstance(right, np.ndarray) and right.ndim == 1
-    result: object = None
-    if unary:
-        if number_right or vector_right:
-            result = -right
-    elif op in "+-":
-        same = (number_left and number_right) or (
-            vector_left and vector_right and left.shape == right.shape
-        )
-        if same:
-            result = left + right if op == "+" else left - right
-    elif op == "*":
-        if (number_left and (number_right or vector_right)) or (vector_left and number_right):
-            result = left * right
-    elif number_right and (number_left or vector_left):
-        if right == 0.0:
-            raise InputError("division by zero", location)
-        result = left / right
+    result = _combine(op, _operand(left), _operand(right), location, unary)
     if result is None:
         operands = _kind_of(right) if unary else f"{_kind_of(left)} and {_kind_of(right)}"
         raise InputError(f"cannot apply {op!r} to {operands}", location)
     if not np.all(np.isfinite(result)):
         raise InputError(f"{op!r} gives a value that is not finite", location)
     return result
+
+
+def _operand(value: object) -> float | np.ndarray | None:
+    """`value` if arithmetic takes it (a number or a 1-D vector), else None."""
+    if isinstance(value, float) or (isinstance(value, np.ndarray) and value.ndim == 1):
+        return value
+    return None
+
+
+def _combine(
+    op: str,
+    left: float | np.ndarray | None,
+    right: float | np.ndarray | None,
+    location: Location | None,
+    unary: bool,
+) -> float | np.ndarray | None:
+    """`left op right` (or `-right`), or None where the operands do not go together."""
+    if right is None:
+        return None
+    if unary:
+        return -right
+    if left is None:
+        return None
+    if op in "+-":
+        if isinstance(left, float) != isinstance(right, float) or np.shape(left) != np.shape(right):
+            return None
+        return left + right if op == "+" else left - right
+    if op == "*":
+        both_vectors = isinstance(left, np.ndarray) and isinstance(right, np.ndarray)
+        return None if both_vectors else left * right
+    if not isinstance(right, float):
+        return None
+    if right == 0.0:
+        raise InputError("division by zero", location)
+    return left / right
 
 
 def _vector_arg(value: object, name: str, location: Location | None) -> np.ndarray:
@@ -358,6 +375,7 @@ def _builtin(name: str, args: tuple[object, ...], location: Location | None) -> 
     arity, takes_vectors, function = _BUILTINS[name]
     if len(args) != arity:
         raise InputError(f"{name}() takes {arity} argument(s), got {len(args)}", location)
+    values: list[np.ndarray] | list[float]
     if takes_vectors:
         values = [_vector_arg(a, name, location) for a in args]
     else:
@@ -366,7 +384,7 @@ def _builtin(name: str, args: tuple[object, ...], location: Location | None) -> 
         result = function(*values)
     except (ValueError, OverflowError) as error:
         raise InputError(f"{name}() is undefined here: {error}", location) from None
-    if not np.all(np.isfinite(result)):
+    if not np.all(np.isfinite(np.asarray(result, dtype=float))):
         raise InputError(f"{name}() gives a value that is not finite", location)
     return result
 
@@ -381,6 +399,7 @@ def _orientation(values: dict[str, object], location: Location | None) -> Orient
         if "quat_xyzw" in values:
             return Orientation.from_quaternion(values["quat_xyzw"])
         x, y = values.values()
-        return Orientation(x, y)
+        first = as_vector3(x, "an orientation's first axis")
+        return Orientation(first, as_vector3(y, "an orientation's second axis"))
     except InputError as error:
         raise InputError(error.message, location) from error

@@ -16,7 +16,7 @@ import re
 from collections.abc import Iterator
 from importlib import resources
 from pathlib import Path
-from typing import Literal, cast, get_args
+from typing import Literal, cast, get_args, overload
 
 from lark import Lark, Token, Tree
 from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedInput, UnexpectedToken
@@ -94,6 +94,20 @@ def _grammar() -> Lark:
     )
 
 
+@overload
+def parse(text: str, source: str = ..., *, start: Literal["primitive"]) -> Primitive: ...
+@overload
+def parse(text: str, source: str = ..., *, start: Literal["segment"]) -> Segment: ...
+@overload
+def parse(text: str, source: str = ..., *, start: Literal["action"]) -> Action: ...
+@overload
+def parse(text: str, source: str = ..., *, start: Literal["task"]) -> Task: ...
+@overload
+def parse(text: str, source: str = ..., *, start: Literal["goal_constraint"]) -> GoalConstraint: ...
+@overload
+def parse(text: str, source: str = ..., *, start: Literal["path_constraint"]) -> PathConstraint: ...
+@overload
+def parse(text: str, source: str = ..., start: Start = ...) -> Parsed: ...
 def parse(text: str, source: str = "<text>", start: Start = "auto") -> Parsed:
     """The structure `text` writes in the A²ML notation; `source` names it in errors.
 
@@ -385,7 +399,9 @@ class _Builder:
             return _Term(self.combine(terms, self.at(tree)), None, self.at(tree))
         if tree.data == "explicit_complement":
             return self.explicit_complement(tree)
-        return self.reference(tree.children[0])
+        name = tree.children[0]
+        assert isinstance(name, Token)  # the grammar's reference is one NAME token
+        return self.reference(name)
 
     def reference(self, token: Token) -> object:
         name = str(token).strip("'")
@@ -409,7 +425,9 @@ class _Builder:
         arguments: Tree | None = None
         for child in tree.children[1:]:
             if child.data == "space":
-                space = self.space(child.children[0])
+                token = child.children[0]
+                assert isinstance(token, Token)  # the grammar's space is one token
+                space = self.space(token)
             else:
                 arguments = child
         complements: tuple[StateVariable, ...] | None = None
@@ -520,6 +538,12 @@ class _Builder:
 
     # -- what the caller asked for
 
+    @overload
+    def coerce(self, value: object, start: Literal["segment"], location: Location) -> Segment: ...
+    @overload
+    def coerce(self, value: object, start: Literal["action"], location: Location) -> Action: ...
+    @overload
+    def coerce(self, value: object, start: Start, location: Location) -> Parsed: ...
     def coerce(self, value: object, start: Start, location: Location) -> Parsed:
         """`value` as the structure `start` names, wrapping a smaller structure if it can."""
         if start in ("goal_constraint", "path_constraint"):

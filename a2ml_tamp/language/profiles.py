@@ -18,13 +18,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike
 from scipy.spatial.transform import Rotation as _Rotation
 
 from a2ml_tamp.errors import A2mlError, InputError
+from a2ml_tamp.language.expressions import Expr
 from a2ml_tamp.language.features import Axis, Linear, Monotonic, Rotation, Void
 from a2ml_tamp.language.primitives import BasicPrimitive
 from a2ml_tamp.language.structure import Segment
@@ -45,9 +46,9 @@ def progress(t: ArrayLike, duration: float) -> tuple[np.ndarray, np.ndarray]:
     """σ(t) and σ'(t) [1/s] of eq. 9's cosine profile over [0, T]; constant outside it."""
     if not duration > 0.0:
         raise A2mlError(f"the duration must be positive, got {duration!r}")
-    t = np.clip(np.asarray(t, dtype=float), 0.0, duration)
-    phase = (2.0 * math.pi / duration) * t
-    sigma = t / duration - np.sin(phase) / (2.0 * math.pi)
+    clipped = np.clip(np.asarray(t, dtype=float), 0.0, duration)
+    phase = (2.0 * math.pi / duration) * clipped
+    sigma = clipped / duration - np.sin(phase) / (2.0 * math.pi)
     rate = (1.0 - np.cos(phase)) / duration
     return sigma, rate
 
@@ -199,7 +200,9 @@ class BasicReference:
         size = basic.size
         assert isinstance(size, float)
         if isinstance(basic.feature, Linear):
-            return size * direction(basic.feature.direction)
+            line = basic.feature.direction
+            assert not isinstance(line, Expr), "a profile is made of a grounded primitive"
+            return size * direction(line)
         if isinstance(basic.feature, Monotonic):
             return np.asarray(size)
         assert isinstance(basic.feature, Void)
@@ -223,6 +226,7 @@ class BasicReference:
                     shoulder = start
                 axis = direction(given.vector(shoulder))
             else:
+                assert not isinstance(given, Expr), "a profile is made of a grounded primitive"
                 axis = direction(given)
             assert isinstance(basic.size, float)
             angle = basic.size
@@ -288,7 +292,8 @@ class SegmentReference:
     def state(self, t: ArrayLike) -> SpaceState:
         """x_ref(t) of every variable of the segment's space."""
         sigma = progress(t, self.duration)[0]
-        return SpaceState(**{_FIELDS[v]: r._value(sigma) for v, r in self.references.items()})
+        values: dict[str, Any] = {_FIELDS[v]: r._value(sigma) for v, r in self.references.items()}
+        return SpaceState(**values)
 
     def velocity(self, t: ArrayLike) -> np.ndarray:
         """V_ref(t): (…, 7), [P_w', O_w', θ_sw'] in CPSA or [O_s', θ_e', O_w'] in HAT."""

@@ -274,7 +274,7 @@ def _items(text: str, source: str) -> tuple[list[_Item], list[_Span]]:
             at = Location(source, number, column)
             key = _KEY.match(stripped)
             if key is None:
-                problem = f"'@' starts a key; valid keys: {', '.join(KEYS)}"
+                problem: str | None = f"'@' starts a key; valid keys: {', '.join(KEYS)}"
                 items.append(_Item("", at, offset, [], problem))
                 current = None
             else:
@@ -388,9 +388,13 @@ class _Builder:
         for segment in item.segments:
             padded.append("\n" * (segment.line - line) + " " * (segment.column - 1) + segment.text)
             line = segment.line
-        start = "goal_constraint" if item.key == "gc" else "path_constraint"
+        text = "".join(padded)
         try:
-            value = parse("".join(padded), source=self.source, start=start)
+            value: GoalConstraint | PathConstraint
+            if item.key == "gc":
+                value = parse(text, source=self.source, start="goal_constraint")
+            else:
+                value = parse(text, source=self.source, start="path_constraint")
         except A2mlSyntaxError as error:
             raise self.relocated(error, item) from None
         except InputError as error:
@@ -402,7 +406,7 @@ class _Builder:
                 location = parameter.location or item.start()
                 where = self.at(location.line, location.column)
                 raise InputError(self.undeclared(f"?{parameter.name}"), where)
-        return cast(GoalConstraint | PathConstraint, value)
+        return value
 
     def relocated(self, error: InputError, item: _Item) -> InputError:
         line, column = error.location.line, error.location.column

@@ -18,6 +18,8 @@ from a2ml_tamp.outputs.result import validate
 from tests.api.conftest import Service
 from tests.api.tasks import CORRIDOR_DOMAIN, corridor_problem, hard_task, plan_body
 
+pytestmark = pytest.mark.slow  # every test here takes seconds (a full solve or a server)
+
 CAP = 1_000_000  # the default body cap
 
 

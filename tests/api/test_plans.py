@@ -77,6 +77,7 @@ def test_motion_plan_respects_the_robots_limits(client: httpx.Client, robot: str
     assert result["robot"]["upper"] == pytest.approx(limits["upper"])
 
 
+@pytest.mark.slow
 def test_eight_parallel_requests_are_each_answered_with_their_own_plan(
     service: Service,
 ) -> None:
@@ -132,6 +133,7 @@ def test_a_planning_failure_is_a_200_with_its_status(client: httpx.Client) -> No
     assert result["message"]
 
 
+@pytest.mark.slow
 def test_the_flagship_answers_a_valid_result_within_its_budget(client: httpx.Client) -> None:
     """The paper's task with its shipped scene: solved, or a failure the result reports (the
     scene is being tuned); either way a valid result, within the budget."""

@@ -37,6 +37,7 @@ CASES = [(operation, GenerationMode.POSITIVE) for operation in OPERATIONS] + [
 ]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("operation", "mode"), CASES, ids=[f"{o.label} {m.value}" for o, m in CASES]
 )

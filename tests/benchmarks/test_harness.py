@@ -54,6 +54,7 @@ def test_main_table_has_ratio_peer_and_pending_rows():
     assert "cores" in harness.machine() and "Python" in harness.machine()
 
 
+@pytest.mark.slow
 def test_run_writes_benchmarks_md_with_tables_and_plots(tmp_path):
     output, figures = tmp_path / "BENCHMARKS.md", tmp_path / "figures"
     only = ["kinematics", "rrt", "obstacles", "boxes"]
@@ -73,6 +74,7 @@ def test_run_writes_benchmarks_md_with_tables_and_plots(tmp_path):
     assert "| *pending* |" not in text  # every slot measured
 
 
+@pytest.mark.slow
 def test_replanning_loop_splits_a_solve_into_its_iterations():
     import replanning_loop
 

@@ -61,6 +61,7 @@ def _signature(segment):
     return [(b.variable.symbol, b.kind.value, isinstance(b.feature, Void)) for b in segment.basics]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("robot", ["coman_right_arm", "centauro_right_arm"])
 def test_segments_of_every_type(robot):
     arm = load_arm(robot)

@@ -16,6 +16,8 @@ from a2ml_tamp.decompose.action_types import ActionType
 from a2ml_tamp.scene import validate_trajectory
 from experiments import sec62
 
+pytestmark = pytest.mark.slow  # every test here takes seconds (a full solve or a server)
+
 
 @pytest.fixture(scope="module")
 def outcome() -> sec62.Sec62Result:

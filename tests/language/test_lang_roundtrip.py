@@ -6,6 +6,7 @@ huge, -0.0), orientations from random quaternions, and value expressions.
 
 import re
 
+import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
@@ -232,6 +233,7 @@ def round_trip(value: object, start: str) -> None:
     assert to_text(again) == text  # bit-exact: -0.0, 5e-324 and 1e308 print the same again
 
 
+@pytest.mark.slow
 @settings(max_examples=200, deadline=None)
 @given(primitives())
 def test_primitives_round_trip(primitive: Primitive) -> None:
@@ -239,24 +241,28 @@ def test_primitives_round_trip(primitive: Primitive) -> None:
     round_trip(primitive, "auto")  # one term, or one group: always a primitive
 
 
+@pytest.mark.slow
 @settings(max_examples=200, deadline=None)
 @given(segments())
 def test_segments_round_trip(segment: Segment) -> None:
     round_trip(segment, "segment")
 
 
+@pytest.mark.slow
 @settings(max_examples=75, deadline=None)
 @given(actions())
 def test_actions_round_trip(action: Action) -> None:
     round_trip(action, "action")
 
 
+@pytest.mark.slow
 @settings(max_examples=40, deadline=None)
 @given(tasks)
 def test_tasks_round_trip(task: Task) -> None:
     round_trip(task, "task")
 
 
+@pytest.mark.slow
 @settings(max_examples=150, deadline=None)
 @given(goal_constraints(), path_constraints)
 def test_constraints_round_trip(goal: GoalConstraint, path: PathConstraint) -> None:

@@ -5,11 +5,14 @@ from __future__ import annotations
 import io
 import json
 
+import pytest
+
 from a2ml_tamp.cli import main
 from a2ml_tamp.outputs.exports import write_export
 from tests.outputs.conftest import TINY_DOMAIN, TINY_PROBLEM, TINY_SCENE
 
 
+@pytest.mark.slow
 def test_solve_writes_the_csv_and_the_plots(tmp_path):
     (tmp_path / "domain.pddl").write_text(TINY_DOMAIN, encoding="utf-8")
     (tmp_path / "problem.pddl").write_text(TINY_PROBLEM, encoding="utf-8")
@@ -30,6 +33,7 @@ def test_solve_writes_the_csv_and_the_plots(tmp_path):
     assert len(list((tmp_path / "plots").glob("*.png"))) == 5
 
 
+@pytest.mark.slow
 def test_plot_and_view_read_a_saved_result(tiny_data, tmp_path):
     saved = tmp_path / "plan.json"
     write_export(tiny_data, saved, "json")

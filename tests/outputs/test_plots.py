@@ -20,6 +20,7 @@ def _ink(path) -> float:
     return float(np.mean(np.any(image < 0.9, axis=-1)))
 
 
+@pytest.mark.slow
 def test_every_plot_is_written_and_drawn(tiny_data, tmp_path):
     written = write_plots(tiny_data, tmp_path / "plots")
     assert [p.name for p in written] == [f"{name}.png" for name in PLOTS]
@@ -30,12 +31,14 @@ def test_every_plot_is_written_and_drawn(tiny_data, tmp_path):
         assert _ink(path) > 0.01, f"{path.name} is blank"
 
 
+@pytest.mark.slow
 def test_a_symbolic_result_has_no_speed_profiles(symbolic_data, tmp_path):
     written = write_plots(symbolic_data, tmp_path)
     assert {p.stem for p in written} == set(PLOTS) - {"speed_profiles"}
     assert not (tmp_path / "speed_profiles.png").exists()
 
 
+@pytest.mark.slow
 def test_an_unshipped_robot_is_rebuilt_from_the_result(tiny_data, tmp_path):
     shipped = arm_of_result(tiny_data)
     tiny_data["robot"]["name"] = "my_arm"

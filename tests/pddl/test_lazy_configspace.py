@@ -24,6 +24,7 @@ def _run(code: str) -> str:
     return done.stdout.strip()
 
 
+@pytest.mark.slow
 def test_reading_pddl_does_not_import_scipy_stats() -> None:
     out = _run(
         """
@@ -39,6 +40,7 @@ def test_reading_pddl_does_not_import_scipy_stats() -> None:
     assert out == "False False"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "use",
     [

@@ -28,6 +28,7 @@ def test_every_shipped_pair_is_found():
     assert len(PAIRS) >= 6
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("repeat", [0, 1])
 def test_cached_parses_equal_the_public_parse(repeat):
     pairs = PAIRS if repeat == 0 else list(reversed(PAIRS))

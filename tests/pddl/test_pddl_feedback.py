@@ -71,6 +71,7 @@ def test_forbid_keeps_the_domain_strips_and_adds_the_predicate_once() -> None:
     )
 
 
+@pytest.mark.slow
 def test_a_forbidden_first_step_changes_the_plan(worker) -> None:
     """c1 has one exit; from c2 the robot may not go on to c3 at once: it steps back first."""
     problem = corridor()
@@ -118,6 +119,7 @@ def test_with_facts_validates_and_records() -> None:
         problem.with_facts(["obstructs box-b box-a"])
 
 
+@pytest.mark.slow
 def test_the_flagship_replans_with_the_declared_facts(worker) -> None:
     """Sec. 6.4: the first plan pushes A; the push collides with B; the facts push declares for
     a collision make the planner move B first: the paper's A1-A7."""
@@ -199,6 +201,7 @@ print(text.domain + text.problem)
 """
 
 
+@pytest.mark.slow
 def test_the_pddl_text_is_the_same_in_every_process() -> None:
     """The planner reads this text: it must not follow the caller's string hashing."""
     runs = [

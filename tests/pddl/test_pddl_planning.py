@@ -175,6 +175,7 @@ def pigeonholes(pigeons: int, holes: int) -> tuple[str, str]:
     return domain, problem
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("planner", PLANNERS)
 def test_a_hard_problem_times_out_within_about_its_budget(worker, planner) -> None:
     domain, text = pigeonholes(14, 13)
@@ -193,6 +194,7 @@ def test_a_hard_problem_times_out_within_about_its_budget(worker, planner) -> No
     assert after.solved and len(after.plan) == 2
 
 
+@pytest.mark.slow
 def test_runs_are_reproducible_in_one_worker_and_across_fresh_ones(worker) -> None:
     """swap leaves the planner a choice of buffer place; the plan must not change."""
     problem = shipped_problem("shelf_pick_place", "swap")

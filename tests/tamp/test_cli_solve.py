@@ -39,6 +39,7 @@ def cli(*args: str, timeout: float = 180.0) -> subprocess.CompletedProcess[str]:
     )
 
 
+@pytest.mark.slow
 def test_the_flagship_from_the_command_line(tmp_path) -> None:
     out = tmp_path / "plan.json"
     done = cli(
@@ -68,6 +69,7 @@ def test_the_flagship_from_the_command_line(tmp_path) -> None:
     assert {"table", "trash-can"} <= names
 
 
+@pytest.mark.slow
 def test_no_plan_exits_1(tmp_path) -> None:
     problem = tmp_path / "stuck.pddl"
     problem.write_text(UNSOLVABLE)
@@ -76,6 +78,7 @@ def test_no_plan_exits_1(tmp_path) -> None:
     assert "unsolvable" in done.stdout
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("problem", "message"),
     [

@@ -14,6 +14,8 @@ import pytest
 
 from a2ml_tamp.facade import solve
 
+pytestmark = pytest.mark.slow  # every test here takes seconds (a full solve or a server)
+
 PUSH = 0.15  # [m] the push of A7 (domain annotation), leftwards (+y)
 
 

@@ -8,6 +8,8 @@ import pytest
 
 from a2ml_tamp.facade import solve
 
+pytestmark = pytest.mark.slow  # every test here takes seconds (a full solve or a server)
+
 EXPECTED = {
     # problem: the facts of each replan, in order
     "push_box/one_box": [],
