@@ -5,11 +5,12 @@ costs ~70 µs a call on small inputs (its array-API dispatch)."""
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
 
-def axis_angle_matrix(axis: np.ndarray | list[float], angle: float) -> np.ndarray:
+def axis_angle_matrix(axis: np.ndarray | Sequence[float], angle: float) -> np.ndarray:
     """e^{[w]× angle} for a unit axis w (3,) and an angle [rad]: the 3×3 rotation."""
     x, y, z = (float(v) for v in axis)
     c, s = math.cos(angle), math.sin(angle)

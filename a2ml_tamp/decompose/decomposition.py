@@ -122,7 +122,9 @@ def _goal_primitive(values: Values) -> Primitive:
     basics = []
     for variable, value in values.items():
         if variable is StateVariable.P_W:
-            goal: object = Position(tuple(np.asarray(value, dtype=float).tolist()))
+            goal: Position | Orientation | float = Position(
+                tuple(np.asarray(value, dtype=float).tolist())
+            )
         elif variable in (StateVariable.O_W, StateVariable.O_S):
             goal = Orientation.from_matrix(np.asarray(value, dtype=float))
         else:

@@ -297,7 +297,7 @@ def _outcome(
         size=size,
         q=q,
         error=math.sqrt(error) if feasible else math.inf,
-        residuals=residuals(target, state_values(arm, q)) if feasible else {},
+        residuals=residuals(target, state_values(arm, q)) if q is not None else {},
         feasible=feasible,
         evaluations=search.evaluations,
     )
@@ -369,8 +369,10 @@ class PathEnd:
             if not moves:
                 out[variable] = start
             elif variable is StateVariable.P_W:
-                out[variable] = np.asarray(start) + size * unit  # type: ignore[operator]
+                assert unit is not None  # a moving P_w is a linear path with its direction
+                out[variable] = np.asarray(start) + size * unit
             elif variable in (StateVariable.O_W, StateVariable.O_S):
+                assert unit is not None  # a moving orientation turns about its axis
                 out[variable] = axis_angle_matrix(unit, size) @ np.asarray(start)
             else:
                 out[variable] = float(start) + size  # type: ignore[arg-type]

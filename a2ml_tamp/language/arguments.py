@@ -13,6 +13,7 @@ import math
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from functools import partial
 from typing import TypeVar
 
 from lark import Token, Tree
@@ -33,9 +34,9 @@ from a2ml_tamp.language.expressions import (
     fold,
     is_constant,
 )
-from a2ml_tamp.language.features import FEATURES, Axis, Feature, Linear, Rotation, Void
+from a2ml_tamp.language.features import FEATURES, Axis, Feature, Linear, Monotonic, Rotation, Void
 from a2ml_tamp.language.primitives import BasicPrimitive
-from a2ml_tamp.language.values import AXIS_NAMES, Orientation, Position, Vector3
+from a2ml_tamp.language.values import AXIS_NAMES, Orientation, Position, Vector3, as_vector3
 from a2ml_tamp.language.variables import Kind, StateVariable, ValueKind, variable_from_symbol
 
 _T = TypeVar("_T")
@@ -148,7 +149,9 @@ class Reader:
             raise InputError(f"expected a value, got {node!s}", location)
         data, children = node.data, node.children
         if data == "number":
-            return Number(self.number(children[0]), location)
+            token = children[0]
+            assert isinstance(token, Token)  # the grammar's number is one NUMBER token
+            return Number(self.number(token), location)
         if data == "parameter":
             return Parameter(str(children[0])[1:], location)
         if data == "name":
@@ -305,7 +308,9 @@ def orientation(variable: StateVariable, group: Group) -> Orientation | Orientat
             return located(group.location, lambda: Orientation.from_rpy(*constants[0]))
         if keys == ("quat_xyzw",):
             return located(group.location, lambda: Orientation.from_quaternion(constants[0]))
-        return located(group.location, lambda: Orientation(constants[0], constants[1]))
+        x = as_vector3(constants[0], "an orientation's first axis")
+        y = as_vector3(constants[1], "an orientation's second axis")
+        return located(group.location, lambda: Orientation(x, y))
     fields = tuple(
         (key, v if isinstance(v, Expr) else Vector(tuple(Number(x) for x in v)))
         for key, v in zip(keys, values, strict=True)
@@ -325,7 +330,8 @@ def feature(arg: Arg, params: dict[str, Arg]) -> Feature | None:
         params.update(value.keywords)
         if len(value.positional) == 2:
             extra_positional = value.positional[1]
-        value, location = value.positional[0].value, value.positional[0].location
+        first = value.positional[0]
+        value, location = first.value, first.location
     if unknown(value, "P"):
         if params or extra_positional:
             raise InputError("an unknown feature P has no parameters", location)
@@ -354,7 +360,8 @@ def feature(arg: Arg, params: dict[str, Arg]) -> Feature | None:
     if name == "rotation":
         given = params["axis"]
         return located(given.location, lambda: Rotation(axis(given)))
-    return FEATURES[name]()
+    without: dict[str, Callable[[], Feature]] = {"void": Void, "monotonic": Monotonic}
+    return without[name]()
 
 
 def axis(arg: Arg) -> Axis | Vector3 | Expr:
@@ -433,10 +440,7 @@ def _bind_goal(
         value = goal(variable, given) if given is not None else None
         where = given.location if given is not None else location
         basics.append(
-            located(
-                where,
-                lambda v=variable, g=value: BasicPrimitive(v, Kind.GOAL, goal=g, duration=time),
-            )
+            located(where, partial(BasicPrimitive, variable, Kind.GOAL, goal=value, duration=time))
         )
     return tuple(basics)
 
@@ -500,8 +504,8 @@ def _bind_path(
         basics.append(
             located(
                 where,
-                lambda v=variable, f=path, s=amount: BasicPrimitive(
-                    v, Kind.PATH, feature=f, size=s, duration=time
+                partial(
+                    BasicPrimitive, variable, Kind.PATH, feature=path, size=amount, duration=time
                 ),
             )
         )

@@ -54,19 +54,25 @@ def progress(t: ArrayLike, duration: float) -> tuple[np.ndarray, np.ndarray]:
 
 
 class CpsaLike(Protocol):
-    """A CPSA state: P_w (3,) [m], O_w (3, 3), theta_sw [rad]."""
+    """A CPSA state: P_w (3,) [m], O_w (3, 3), theta_sw [rad] (read-only is enough)."""
 
-    P_w: np.ndarray
-    O_w: np.ndarray
-    theta_sw: float
+    @property
+    def P_w(self) -> np.ndarray: ...
+    @property
+    def O_w(self) -> np.ndarray: ...
+    @property
+    def theta_sw(self) -> float: ...
 
 
 class HatLike(Protocol):
-    """A HAT state: O_s (3, 3), theta_e [rad], O_w (3, 3)."""
+    """A HAT state: O_s (3, 3), theta_e [rad], O_w (3, 3) (read-only is enough)."""
 
-    O_s: np.ndarray
-    theta_e: float
-    O_w: np.ndarray
+    @property
+    def O_s(self) -> np.ndarray: ...
+    @property
+    def theta_e(self) -> float: ...
+    @property
+    def O_w(self) -> np.ndarray: ...
 
 
 @dataclass(frozen=True, eq=False)

@@ -210,11 +210,11 @@ def animation_payload(data: dict[str, Any], fps: float = DEFAULT_FPS) -> dict[st
         pin.updateGeometryPlacements(arm.model, model_data, arm.collision_model, geometry_data)
         for column, index in enumerate(moving):
             poses[f, column] = _se3_pose7(geometry_data.oMg[index])
-        pose = arm.pose(q)
-        hand = Pose.from_rotation(pose.hand_position, pose.hand_rotation)
+        arm_pose = arm.pose(q)
+        hand = Pose.from_rotation(arm_pose.hand_position, arm_pose.hand_rotation)
         for k, name in enumerate(objects):
             poses[f, len(moving) + k] = tracks.pose(name, float(t), hand)
-        wrist[f] = pose.wrist
+        wrist[f] = arm_pose.wrist
     verification = data.get("verification", {})
     return {
         "meta": {

@@ -50,7 +50,7 @@ def arm_of_result(data: dict[str, Any]) -> Arm:
         description="",
         axis_tolerance=DEFAULT_AXIS_TOLERANCE,
         locked_joints={k: float(v) for k, v in robot.get("locked_joints", {}).items()},
-        collision_exclude=tuple(tuple(pair) for pair in robot.get("collision_exclude", ())),  # type: ignore[misc]
+        collision_exclude=tuple(tuple(pair) for pair in robot.get("collision_exclude", ())),
         source=_SOURCE,
     )
     return Arm(descriptor)

@@ -67,6 +67,8 @@ def _sibling(name: str):
         import importlib.util
 
         spec = importlib.util.spec_from_file_location(key, os.path.join(_HERE, f"{name}.py"))
+        if spec is None or spec.loader is None:
+            raise ImportError(f"cannot load {name}.py beside the worker")
         module = importlib.util.module_from_spec(spec)
         sys.modules[key] = module
         spec.loader.exec_module(module)

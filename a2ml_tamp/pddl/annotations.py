@@ -175,9 +175,9 @@ class _Vocabulary:
         for user_type in problem.user_types:
             names, current = set(), user_type
             while current is not None:
-                names.add(current.name)  # type: ignore[attr-defined]
-                current = current.father  # type: ignore[attr-defined]
-            supertypes[user_type.name] = frozenset(names)  # type: ignore[attr-defined]
+                names.add(current.name)
+                current = current.father
+            supertypes[user_type.name] = frozenset(names)
         actions = {
             a.name: tuple((p.name, _type_name(p.type)) for p in a.parameters)
             for a in problem.actions

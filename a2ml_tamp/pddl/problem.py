@@ -52,7 +52,7 @@ class SymbolicProblem:
     initial_state: State
     goal: str
     modifications: tuple[Modification, ...] = ()
-    _problem: Problem = field(default=None, repr=False)  # type: ignore[assignment]
+    _problem: Problem = field(default=None, repr=False)
 
     @property
     def up_problem(self) -> Problem:

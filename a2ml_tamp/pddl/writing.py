@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from unified_planning.model import Problem
@@ -42,6 +42,8 @@ def _writer_class() -> type:
 
     class SortedConstantsWriter(PDDLWriter):
         """PDDLWriter listing the domain's constants by name (UP keeps them in sets)."""
+
+        domain_objects: dict[Any, Any]  # the base class sets it untyped: type -> objects
 
         def _populate_domain_objects(self, obe) -> None:
             super()._populate_domain_objects(obe)
