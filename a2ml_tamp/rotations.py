@@ -1,6 +1,6 @@
 """Rotation matrices from axis–angle and rotation vectors (Rodrigues' formula), for loops that
-build one per call: a scalar formula costs a few µs where `scipy.spatial.transform.Rotation`
-costs ~70 µs a call on small inputs (its array-API dispatch)."""
+build one per call: a scalar formula is much cheaper than a `scipy.spatial.transform.Rotation`
+call on small inputs, whose array-API dispatch dominates there."""
 
 from __future__ import annotations
 

@@ -271,7 +271,8 @@ def run(quick: bool, seeds: int | None = None) -> harness.SuiteResult:
         "motion so that no point of the arm moves more than 5 mm between checks (OMPL's default "
         "steps 1 % of the joint space's extent), shortcuts, time-parameterises and validates the "
         "trajectory. The search-alone row compares the RRTConnect calls only. 'unsafe' outcomes "
-        "of ours are trajectories the validator refused (see the report of issue 10)."
+        "of ours are trajectories the validator refused (a motion it does not pass is never "
+        "returned as solved)."
     )
     return suite
 

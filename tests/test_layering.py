@@ -1,4 +1,5 @@
-"""The layers of DESIGN.md, enforced: a module imports only its own layer and those below.
+"""The layers of docs/ARCHITECTURE.md ("Layers"), enforced: a module imports only its own
+layer and those below.
 
 Also: only the collision module imports coal, only the OMPL adapter imports ompl.
 """

@@ -8,7 +8,7 @@ call, reading the joint placements and the world-frame joint Jacobian through nu
 of pinocchio's Data (checked live on construction, with a slower fallback), so one update
 costs a handful of numpy calls and some scalar arithmetic.
 
-Conventions are this layer's (DESIGN.md, `model`, `swivel`), and the tests check every
+Conventions are this layer's (`model`, `swivel`), and the tests check every
 number against `Arm.differential` / `Arm.states` on every shipped arm:
 
 - CPSA state (13 floats): P_w = W − S [m] (3), O_w = R_7 H [f, p, f×p] row-major (9), θ_sw.

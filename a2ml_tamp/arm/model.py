@@ -3,8 +3,9 @@
 Built once from a descriptor and its URDF (pinocchio), then reused; an `Arm` holds one
 pinocchio Data, so one Arm should not be shared between threads.
 
-Conventions (DESIGN.md): everything in the base frame (z up), P_w = W − S, r = (E − S)/l_u,
-l ∝ (W − E) × (E − S), α the angle at E, θ_sw full-circle (eq. 10).
+Conventions (README, "The arm in the paper's two spaces"): everything in the base frame
+(z up), P_w = W − S, r = (E − S)/l_u, l ∝ (W − E) × (E − S), α the angle at E, θ_sw
+full-circle (eq. 10).
 """
 
 from __future__ import annotations

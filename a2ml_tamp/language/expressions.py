@@ -1,6 +1,6 @@
 """Value expressions: parameters a primitive takes from an action and a scene.
 
-An annotated PDDL action (issue 7) writes its goal and path constraints with values that are
+An annotated PDDL action writes its goal and path constraints with values that are
 known only once the action is grounded: `?box` (a parameter), `box_a.position` (a name and a
 field), `offset(?box, [0, 0, 0.1])` (a function), `+`, `-`, `*`, `/` and unary `-`. They parse
 into this small AST; `evaluate` computes a value with a `Resolver` the caller supplies.

@@ -1,4 +1,4 @@
-"""Grounding: the same structure with every value expression evaluated (issue 7's step from an
+"""Grounding: the same structure with every value expression evaluated (the step from an
 annotated PDDL action to numbers). Unknown parameters (None) stay unknown; the values are
 validated as they are put in place, and errors are located at the expression that gave them.
 """

@@ -1,6 +1,6 @@
 """Exports of a plan result: the JSON itself, CSV, and a ROS-style joint trajectory.
 
-- "json": the plan result of DESIGN.md, as is (validated against the schema first).
+- "json": the plan result itself, as is (validated against plan_result.schema.json first).
 - "csv": one row per trajectory sample, with the header `t,q1,…,q7,qd1,…,qd7`: t [s] from
   the task's start, q [rad], qd [rad/s] in the robot's joint order (`robot.joint_names`).
 - "ros": the fields of a `trajectory_msgs/JointTrajectory` as JSON: `header.frame_id` (the

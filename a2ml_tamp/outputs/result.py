@@ -1,9 +1,9 @@
-"""The plan result JSON of DESIGN.md ("Plan result JSON"): self-contained, so anyone can check
-it without the inputs — the robot (with its URDF text), the scene (obstacles and objects,
+"""The plan result JSON (docs/ARCHITECTURE.md, "Plan result JSON"): self-contained, so anyone
+can check it without the inputs — the robot (with its URDF text), the scene (obstacles and objects,
 with the objects' poses after every action and what the hand carried), the plan, the joint
 trajectory, the replanning iterations, the verification and the timings.
 
-Beyond DESIGN.md's fields: the hand axes and locked joints of the robot (so the arm can be
+Beyond the contract's core fields: the hand axes and locked joints of the robot (so the arm can be
 rebuilt from the result alone, `a2ml_tamp.outputs.result_arm`), each segment's eq. 9
 reference (`reference`) and the human-likeness report (`likeness`): per segment (the
 segment's own trajectory as its solver produced it, from rest to rest, before the +Tr
@@ -154,7 +154,7 @@ def _action(arm: Arm, step: Any, series: KinematicSeries) -> dict[str, Any]:
 
 
 def result_to_json(result: TaskResult) -> dict[str, Any]:
-    """The plan result as JSON-ready data (DESIGN.md's contract, plus a few extra fields)."""
+    """The plan result as JSON-ready data (plan_result.schema.json)."""
     trajectory = result.trajectory
     verification = dict(result.verification)
     verification["min_clearance"] = _finite(verification.get("min_clearance"))  # type: ignore[arg-type]
@@ -239,7 +239,7 @@ def validate(data: Any, source: str = "<result>") -> None:
 
     The schema checks everything but the trajectory's sample arrays past their first item
     (t, q, qd: the schema's "number" and "seven_numbers"), which `_bulk_error` checks with
-    the same rules in a plain loop: 0.6 s → 90 ms for the flagship's result (1900 samples)."""
+    the same rules in a plain loop, several times faster on a result of thousands of samples."""
     import jsonschema
 
     from a2ml_tamp.errors import InputError, Location

@@ -1,4 +1,4 @@
-"""Defer ConfigSpace (and the scipy.stats it imports, ~1.2 s) until something uses it.
+"""Defer ConfigSpace (and the scipy.stats it imports, a slow import) until something uses it.
 
 unified-planning's `engines/engine.py` imports `ConfigSpace.ConfigurationSpace` at module
 level, so creating any unified-planning environment — which the PDDL reader does — pays for

@@ -45,7 +45,7 @@ def source_text(path_or_text: str | Path, source: str | None, what: str) -> tupl
 
 
 def _reader() -> PDDLReader:
-    """A new reader (15 ms once the environment exists): readers keep state between parses."""
+    """A new reader (cheap once the environment exists): readers keep state between parses."""
     lazy_configspace.install()  # the environment without ConfigSpace and scipy.stats
     from unified_planning.io import PDDLReader
 

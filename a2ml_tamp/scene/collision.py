@@ -21,12 +21,10 @@ Watched pairs (see `distance_set` for the sign and direction conventions):
     neither on the holding body nor adjacent to it (its pairs with the hand disappear).
 Object × object and obstacle × obstacle pairs are not watched (neither moves).
 
-Cost: coal's narrow phase for one primitive pair takes about 0.3–0.4 µs in C++ (its
-collision test about 0.2 µs, and it stops at the first collision), while each numpy call
-costs several µs here; a numpy-side broad phase (bounding spheres, per-query pair masks) was
-measured at ≈ 25–30 µs per query and paid for itself only beyond ~200 pairs, so every query
-runs coal over all pairs in one C++ call and touches the results with a handful of numpy
-calls (`benchmarks/scene_distances.py`).
+Cost: coal's narrow phase for one primitive pair is far cheaper in C++ than a numpy call
+here, and a numpy-side broad phase (bounding spheres, per-query pair masks) paid for itself
+only with some hundreds of pairs, so every query runs coal over all pairs in one C++ call and
+touches the results with a handful of numpy calls (measured by `benchmarks/scene_distances.py`).
 
 Bulk reading: coal stores each pair's result (distance, normal, both nearest points) in a
 std::vector in GeometryData. The world maps that memory once as one strided numpy view

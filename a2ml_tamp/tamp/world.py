@@ -1,4 +1,4 @@
-"""The geometric world state carried through a plan (issue 7 item 2).
+"""The geometric world state carried through a plan.
 
 The scene with every object where the plan has left it, the objects in the hand (with
 their placement in the hand frame) and the arm's configuration. An action that carries an

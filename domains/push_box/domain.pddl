@@ -4,8 +4,8 @@
 ; side on the table (B to the left of A, in the way of pushing A leftwards), something in the
 ; right hand at the start. Goal: box A pushed aside leftwards.
 ;
-; The seven actions of the paper carry its goal and path constraints (sec. 6.4; tabled in
-; PAPER-NOTES.md); approach, move and push take the box as a parameter:
+; The seven actions of the paper carry its goal and path constraints (sec. 6.4, listed
+; below); approach, move and push take the box as a parameter:
 ;   A1 drop              III  {Pw Ow // Os}                     void
 ;   A2 retract           IV   {Pw Ow}                           {Os theta_e, hard}
 ;   A3 raise-hand        V    {Pw theta_sw}                     {Os, soft}

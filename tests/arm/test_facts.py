@@ -1,4 +1,5 @@
-"""The shipped URDFs reproduce the kinematic facts of the paper's two arms (robots/facts.md)."""
+"""The shipped URDFs reproduce the kinematic facts of the paper's two arms (the COMAN and
+CENTAURO right arms' link offsets and zero poses, as their URDFs give them)."""
 
 from __future__ import annotations
 
@@ -15,9 +16,9 @@ def test_three_arms_are_shipped():
 @pytest.mark.parametrize(
     ("name", "l_u", "l_f", "shoulder", "hanging"),
     [
-        # facts.md §1: l_u = √(0.015² + 0.18²), l_f = √(0.015² + 0.19468²), |S − W| at q = 0
+        # COMAN: l_u = √(0.015² + 0.18²), l_f = √(0.015² + 0.19468²), |S − W| at q = 0
         ("coman_right_arm", 0.180624, 0.195257, (-0.014976504, -0.1558, 0.15770847), 0.37468),
-        # facts.md §2: l_u = √(0.045² + 0.29215²), l_f = √(0.015² + 0.251²)
+        # CENTAURO: l_u = √(0.045² + 0.29215²), l_f = √(0.015² + 0.251²)
         ("centauro_right_arm", 0.295595, 0.251448, (0.076277, -0.222015, 0.127392), 0.543978),
     ],
 )
@@ -30,7 +31,7 @@ def test_link_lengths_and_shoulder_centre(name, l_u, l_f, shoulder, hanging):
 
 
 def test_coman_hangs_straight_down_at_zero():
-    # facts.md: at q = 0 the COMAN arm hangs straight down, |S − W| = 0.37468 m.
+    # at q = 0 the COMAN arm hangs straight down, |S − W| = 0.37468 m.
     state = load_arm("coman_right_arm").cpsa(np.zeros(7))
     np.testing.assert_allclose(state.P_w, [0.0, 0.0, -0.37468], atol=1e-6)
 
@@ -38,7 +39,7 @@ def test_coman_hangs_straight_down_at_zero():
 def test_centauro_tilt_and_zero_pose():
     arm = load_arm("centauro_right_arm")
     pose = arm.pose(np.zeros(7))
-    # facts.md: S→E direction (0.1318, 0.0761, −0.9883), E→W (−0.0517, −0.0298, −0.9982)
+    # CENTAURO at q = 0: S→E direction (0.1318, 0.0761, −0.9883), E→W (−0.0517, −0.0298, −0.9982)
     upper = (pose.elbow - pose.shoulder) / arm.l_u
     fore = (pose.wrist - pose.elbow) / arm.l_f
     np.testing.assert_allclose(upper, [0.1318, 0.0761, -0.9883], atol=1e-4)
@@ -55,7 +56,7 @@ def test_centauro_tilt_and_zero_pose():
 
 
 def test_centauro_forearm_points_forward_at_elbow_minus_90():
-    # facts.md: at j_arm2_4 = −π/2 (others 0) the forearm axis points (0.866, 0.5, 0)
+    # at j_arm2_4 = −π/2 (others 0) the forearm axis points (0.866, 0.5, 0)
     arm = load_arm("centauro_right_arm")
     q = np.zeros(7)
     q[3] = -np.pi / 2

@@ -18,7 +18,7 @@ from a2ml_tamp.language.expressions import Binary, Name, Number, Parameter, fold
 
 
 class Box:
-    """A scene object with a position, as issue 7's grounding might pass one."""
+    """A scene object with a position, as the TAMP loop's grounding might pass one."""
 
     def __init__(self, position: list[float]) -> None:
         self.position = np.array(position)

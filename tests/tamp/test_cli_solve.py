@@ -1,5 +1,5 @@
 """`a2ml-tamp solve` for real, in a subprocess: the plan result JSON and the exit codes of
-DESIGN.md (0 solved, 1 no plan, 2 bad input), and a plain domain's symbolic-only result.
+docs/ARCHITECTURE.md (0 solved, 1 no plan, 2 bad input), and a plain domain's symbolic-only result.
 
 The solve of the flagship takes about 6 s here (the process's imports included)."""
 
