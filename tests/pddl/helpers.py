@@ -16,6 +16,25 @@ from a2ml_tamp.pddl import (
 
 SHIPPED = [(d, p) for d in shipped_domains() for p in shipped_problems(d)]
 
+# push_box/paper_task (sec. 6.4): the first plan, not knowing B is in A's way, and the
+# paper's A1-A7, once the failure of pushing A has been fed back
+FIRST_PLAN = [
+    "(drop thing)",
+    "(retract)",
+    "(raise-hand)",
+    "(approach-to-push box-a)",
+    "(push box-a)",
+]
+PAPER_A1_A7 = [
+    "(drop thing)",
+    "(retract)",
+    "(raise-hand)",
+    "(approach-to-move box-b)",
+    "(move-away box-b box-a)",
+    "(approach-to-push box-a)",
+    "(push box-a)",
+]
+
 PLAIN_DOMAIN = """(define (domain corridor)
   (:requirements :strips :typing)
   (:types cell)

@@ -13,18 +13,9 @@ import pytest
 from a2ml_tamp.errors import InputError, UnknownNameError
 from a2ml_tamp.pddl import PLANNERS, Atom, GroundAction, load_domain, load_problem
 
-from .helpers import PLAIN_DOMAIN, PLAIN_PROBLEM, shipped_problem
+from .helpers import FIRST_PLAN, PAPER_A1_A7, PLAIN_DOMAIN, PLAIN_PROBLEM, shipped_problem
 
-PAPER_A1_A7 = [
-    "(drop thing)",
-    "(retract)",
-    "(raise-hand)",
-    "(approach-to-move box-b)",
-    "(move-away box-b box-a)",
-    "(approach-to-push box-a)",
-    "(push box-a)",
-]
-FIRST_PLAN = ["(drop thing)", "(retract)", "(raise-hand)", "(approach-to-push box-a)"]
+BEFORE_THE_PUSH = FIRST_PLAN[:-1]  # the prefix executed when pushing A fails
 
 
 def corridor():
@@ -126,7 +117,7 @@ def test_the_flagship_replans_with_the_declared_facts(worker) -> None:
     problem = shipped_problem("push_box", "paper_task")
     first = worker.plan(problem, "pyperplan", 30.0)
     failed = first.plan[-1]
-    assert [str(s) for s in first.plan] == [*FIRST_PLAN, "(push box-a)"]
+    assert [str(s) for s in first.plan] == FIRST_PLAN
     facts = problem.domain.annotation(failed.name).failure_facts(
         "collision", failed.args, blocker="box-b"
     )
@@ -140,7 +131,7 @@ def test_the_flagship_replans_with_the_declared_facts(worker) -> None:
 
 def test_replanning_from_the_failure_state_keeps_the_prefix(worker) -> None:
     problem = shipped_problem("push_box", "paper_task")
-    prefix = [GroundAction.parse(s) for s in FIRST_PLAN]
+    prefix = [GroundAction.parse(s) for s in BEFORE_THE_PUSH]
     at_failure = problem.state_after(prefix)
     assert Atom("ready-to-push", ("box-a",)) in at_failure
     assert Atom("in-trash", ("thing",)) in at_failure
@@ -164,7 +155,7 @@ def test_replanning_from_the_failure_state_keeps_the_prefix(worker) -> None:
         ]
     # the executed prefix and the new plan together reach the goal (with B in the way)
     whole = problem.with_facts(facts)
-    assert whole.is_goal(whole.state_after([*FIRST_PLAN, *rest]))
+    assert whole.is_goal(whole.state_after([*BEFORE_THE_PUSH, *rest]))
 
 
 def test_from_state_replaces_the_initial_state() -> None:

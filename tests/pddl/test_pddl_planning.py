@@ -19,7 +19,7 @@ from a2ml_tamp.pddl import (
     plan,
 )
 
-from .helpers import PLAIN_DOMAIN, PLAIN_PROBLEM, SHIPPED, shipped_problem
+from .helpers import FIRST_PLAN, PLAIN_DOMAIN, PLAIN_PROBLEM, SHIPPED, shipped_problem
 
 # the plan lengths both planners find (satisficing, but these problems leave no slack)
 LENGTHS = {
@@ -57,13 +57,7 @@ def test_the_flagship_first_plan_pushes_a_directly(worker) -> None:
     problem = shipped_problem("push_box", "paper_task")
     for planner in PLANNERS:
         steps = [str(s) for s in worker.plan(problem, planner, 30.0).plan]
-        assert steps == [
-            "(drop thing)",
-            "(retract)",
-            "(raise-hand)",
-            "(approach-to-push box-a)",
-            "(push box-a)",
-        ]
+        assert steps == FIRST_PLAN
 
 
 def test_a_plain_domain_plans_without_compilations(worker) -> None:

@@ -4,7 +4,7 @@ The problem does not tell the planner that box B is in A's way (README.md of the
 the first plan pushes A directly; the push's goal configuration puts A 1.5 cm (Centauro:
 scaled gap 13.5 cm < the 15 cm push) to 6 cm (COMAN: gap 9 cm) into B, the failure rule adds
 (obstructs box-b box-a) (path-blocked box-a), and the next plan is the paper's A1-A7: B moved
-away first. Each solve takes about 5 s (COMAN) to 8 s (Centauro) here; each runs once.
+away first. Each solve takes seconds, so each runs once (a module-scoped fixture).
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from a2ml_tamp.facade import solve
+from tests.pddl.helpers import PAPER_A1_A7
 
 pytestmark = pytest.mark.slow  # every test here takes seconds (a full solve or a server)
 
@@ -46,15 +47,7 @@ def test_it_is_solved_after_a_replan_that_names_box_b(flagship) -> None:
 
 def test_the_final_plan_moves_b_before_pushing_a(flagship) -> None:
     actions = [str(step.action) for step in flagship.steps]
-    assert actions == [
-        "(drop thing)",
-        "(retract)",
-        "(raise-hand)",
-        "(approach-to-move box-b)",
-        "(move-away box-b box-a)",
-        "(approach-to-push box-a)",
-        "(push box-a)",
-    ]
+    assert actions == PAPER_A1_A7
     types = [step.result.decomposition.type.value for step in flagship.steps]
     assert types == ["III", "IV", "V", "II", "I", "V", "I"]  # the paper's A1-A7
 
