@@ -1,4 +1,5 @@
-"""Shared fixtures: the shipped arms, built once per session."""
+"""Shared fixtures: the shipped arms, built once per session; the tests that start the HTTP
+service are marked slow."""
 
 from __future__ import annotations
 
@@ -8,6 +9,15 @@ import pytest
 from a2ml_tamp import load_arm, robot_names
 
 ROBOTS = robot_names()
+SERVICE_FIXTURES = {"service", "bounded_service", "client"}  # tests/api/conftest.py
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """A test against the running service (server processes, their planning workers) takes
+    seconds of CPU: it is `slow`, and `pytest -m "not slow"` leaves it out."""
+    for item in items:
+        if SERVICE_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.slow)
 
 
 @pytest.fixture(scope="session", params=ROBOTS)

@@ -19,6 +19,7 @@ def run(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([EXE, *args], capture_output=True, text=True, timeout=60)
 
 
+@pytest.mark.slow
 def test_robots_lists_the_shipped_arms_with_limits():
     result = run("robots", "--json")
     assert result.returncode == 0, result.stderr
@@ -31,6 +32,7 @@ def test_robots_lists_the_shipped_arms_with_limits():
     assert "RWrj2" in text and "rad/s" in text
 
 
+@pytest.mark.slow
 def test_inspect_prints_both_states():
     q = "0.1,-0.3,0.2,-1.2,0.3,0.1,-0.2"
     result = run("inspect", "coman_right_arm", "--q", q, "--json")

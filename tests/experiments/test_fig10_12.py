@@ -18,6 +18,8 @@ from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from experiments import fig10_12
 from experiments.common import AXES, G1_O_W, G1_P_W, fig9_action
 
+pytestmark = pytest.mark.slow  # the paper's experiments, each a planned motion
+
 
 @pytest.fixture(scope="module")
 def outcome() -> fig10_12.Fig10Result:

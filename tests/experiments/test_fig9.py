@@ -13,6 +13,8 @@ from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from experiments import fig9, fig9_two_arms
 from experiments.common import G1_O_W, G1_P_W
 
+pytestmark = pytest.mark.slow  # the paper's experiments, each a planned motion
+
 
 def _rotation_angle(a: np.ndarray, b: np.ndarray) -> float:
     return math.acos(min(1.0, max(-1.0, (float(np.trace(a @ b.T)) - 1.0) / 2.0)))
