@@ -1,0 +1,279 @@
+"""Retargeting (sec. 6.4 and 7): a described motion replayed on another arm.
+
+A²ML describes a motion by the arm's state variables, not its joints, so the same text can
+be executed by any anthropomorphic arm. Lengths differ between arms: every position is
+scaled about the shoulder centre by k = (l_u + l_f)_target / (l_u + l_f)_source — P_w goals
+and the S of linear wrist paths (P_w is already relative to the shoulder centre); the
+directions d, orientations (O_s, O_w and their rotation axes, in the base frame: every
+shipped arm's base frame has x forward, y left, z up), angles (θ_sw, θ_e) and the durations
+T are kept. r and l of a rotation path are those of the target arm's own initial state.
+
+The target starts at the recording's first state, scaled: IK of the CPSA state (P_w·k,
+O_w, θ_sw) nearest the target's home, or of the HAT state (O_s, θ_e, O_w) when that fails.
+Each action is then planned as explicit segments by `plan_action` (the QP of eq. 7 for every
+segment: goal-directed primitives follow their shortest path; "auto" when the QP cannot),
+with the target arm's limits and the scene. An action that cannot be reproduced is reported
+with why (its cause: a limit, a collision, unreachable) and skipped: the next one starts
+where the last reproduced one ended. Everything returned as reproduced is validated.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+from scipy.spatial.distance import directed_hausdorff
+
+from a2ml_tamp.arm import Arm, CpsaState, HatState
+from a2ml_tamp.errors import A2mlError, InputError, Location
+from a2ml_tamp.execution import ActionResult
+from a2ml_tamp.facade import plan_action
+from a2ml_tamp.language import (
+    Action,
+    BasicPrimitive,
+    Kind,
+    Linear,
+    Position,
+    Primitive,
+    Segment,
+    StateVariable,
+    Task,
+    to_text,
+)
+from a2ml_tamp.pddl import GroundAction
+from a2ml_tamp.scene import CollisionWorld, Scene, validate_trajectory
+from a2ml_tamp.tamp import TaskResult
+from a2ml_tamp.tamp.loop import StepRecord
+from a2ml_tamp.trajectory import JointTrajectory
+from a2ml_tamp.transfer.description import Description
+
+ACTION_BUDGET = 30.0  # [s] planning time per action
+
+
+def length_ratio(source: Arm, target: Arm) -> float:
+    """k = (l_u + l_f) of the target over that of the source."""
+    return (target.l_u + target.l_f) / (source.l_u + source.l_f)
+
+
+def _scaled_basic(basic: BasicPrimitive, k: float) -> BasicPrimitive:
+    if basic.variable is not StateVariable.P_W:
+        return basic
+    if basic.kind is Kind.GOAL and isinstance(basic.goal, Position):
+        return replace(basic, goal=Position(tuple(float(v) * k for v in basic.goal.array)))
+    if isinstance(basic.feature, Linear) and isinstance(basic.size, float):
+        return replace(basic, size=basic.size * k)
+    return basic
+
+
+def _scaled_primitive(primitive: Primitive | None, k: float) -> Primitive | None:
+    if primitive is None:
+        return None
+    return Primitive(tuple(_scaled_basic(b, k) for b in primitive.basics))
+
+
+def scaled_task(task: Task, k: float) -> Task:
+    """The task with its positions scaled by k about the shoulder (module docstring)."""
+    actions = []
+    for action in task.actions:
+        segments = tuple(
+            Segment(_scaled_primitive(s.primitive, k), _scaled_primitive(s.complement, k))  # type: ignore[arg-type]
+            for s in action.segments
+        )
+        actions.append(Action(segments, action.overlaps))
+    return Task(tuple(actions))
+
+
+@dataclass(frozen=True, eq=False)
+class ActionReplay:
+    """One action replayed: its text on the target, the planner's result, the backends
+    tried, and why it could not be reproduced (None when it was)."""
+
+    index: int
+    text: str
+    result: ActionResult
+    backends: str
+    problem: str | None
+
+
+@dataclass(frozen=True, eq=False)
+class Transfer:
+    """A description replayed on `target`: the scaled task, the start configuration and how
+    it was found, each action's replay, and the joined, validated trajectory of the
+    reproduced actions (`task_result`: the same as a plan result for `result_to_json`)."""
+
+    description: Description
+    target: Arm
+    ratio: float
+    task: Task
+    q_start: np.ndarray
+    start_from: str
+    replays: tuple[ActionReplay, ...]
+    task_result: TaskResult
+    problems: tuple[str, ...] = field(default=())
+
+    @property
+    def ok(self) -> bool:
+        return self.task_result.status == "solved"
+
+    def wrist_errors(self) -> dict[str, float]:
+        """How far the replayed wrist path is from the recorded one scaled by k [m]:
+        `hausdorff` (symmetric Hausdorff distance of the two paths as point sets),
+        `end` (of the last wrist positions), and `goal_max` (the largest distance between a
+        segment's recorded end, scaled, and the replayed segment's end)."""
+        recorded = self.description.series.P_w * self.ratio
+        replayed = _wrist_path(self.target, self.task_result.trajectory)
+        hausdorff = max(
+            directed_hausdorff(recorded, replayed)[0], directed_hausdorff(replayed, recorded)[0]
+        )
+        ends = []
+        fits = self.description.actions
+        for replay in self.replays:
+            if replay.problem is not None:
+                continue
+            for fit, record in zip(fits[replay.index], replay.result.segments, strict=False):
+                end = self.target.cpsa(record.result.q_final).P_w
+                ends.append(float(np.linalg.norm(end - recorded[fit.window.stop])))
+        return {
+            "hausdorff": float(hausdorff),
+            "end": float(np.linalg.norm(replayed[-1] - recorded[-1])),
+            "goal_max": max(ends) if ends else float("nan"),
+        }
+
+
+def _wrist_path(arm: Arm, trajectory: JointTrajectory) -> np.ndarray:
+    return np.array([arm.cpsa(q).P_w for q in trajectory.q])
+
+
+def start_configuration(
+    description: Description, target: Arm, ratio: float, world: CollisionWorld
+) -> tuple[np.ndarray, str]:
+    """The target's start: the recording's first state scaled, by CPSA IK or else HAT IK
+    (module docstring); raises InputError when neither gives a free configuration."""
+    cpsa, hat = description.start_states
+    tried = []
+    for name, solve in (
+        ("CPSA", lambda: target.ik_cpsa(CpsaState.trusted(cpsa.P_w * ratio, cpsa.O_w, cpsa.theta_sw), target.home)),
+        ("HAT", lambda: target.ik_hat(HatState.trusted_frames(hat.O_s, hat.theta_e, hat.O_w), target.home)),
+    ):
+        try:
+            q = np.asarray(solve(), dtype=float)
+        except A2mlError as exc:
+            tried.append(f"{name}: {exc}")
+            continue
+        if world.in_collision(q):
+            tried.append(f"{name}: the start configuration collides")
+            continue
+        return q, name
+    raise InputError(
+        f"{target.name} cannot take the recording's start state ({'; '.join(tried)})",
+        Location(description.recording.source),
+    )
+
+
+def _problem(result: ActionResult) -> str:
+    """Why an action was not reproduced, in a few words, then the planner's message."""
+    cause = result.cause or result.status
+    if result.blocking or cause == "collision":
+        what = f"a collision (with {', '.join(result.blocking) or 'the arm itself'})"
+    elif cause == "limits" or "limit" in result.message:
+        what = "a joint limit"
+    else:
+        what = {"unsafe": "a limit or a collision on the way", "unreachable": "out of reach"}.get(
+            cause, cause
+        )
+    return f"{what}: {result.message}"
+
+
+def _replay_action(
+    target: Arm, world: CollisionWorld, q: np.ndarray, action: Action, seed: int
+) -> tuple[ActionResult, str]:
+    qp_only = ["qp"] * len(action.segments)
+    result = plan_action(
+        target, world, q, action, backend=qp_only, time_budget=ACTION_BUDGET, seed=seed
+    )
+    if result.ok:
+        return result, "qp"
+    retry = plan_action(target, world, q, action, backend="auto", time_budget=ACTION_BUDGET, seed=seed)
+    return (retry, "qp, then auto") if retry.ok else (result, "qp; auto failed too")
+
+
+def replay(
+    description: Description,
+    target: Arm,
+    scene: Scene | None = None,
+    *,
+    seed: int = 0,
+) -> Transfer:
+    """Replay `description` on `target` in `scene` (base frame of the target; default none).
+    Returns a Transfer; actions that cannot be reproduced are reported in it."""
+    based = scene if scene is not None else Scene()
+    world = CollisionWorld(target, based)
+    ratio = length_ratio(description.arm, target)
+    task = scaled_task(description.task, ratio)
+    q_start, start_from = start_configuration(description, target, ratio, world)
+    q = q_start
+    replays: list[ActionReplay] = []
+    steps: list[StepRecord] = []
+    pieces: list[JointTrajectory] = []
+    clock = 0.0
+    problems = []
+    objects = {body.name: body.pose for body in based.objects}
+    for index, action in enumerate(task.actions):
+        result, backends = _replay_action(target, world, q, action, seed + index)
+        problem = None if result.ok else _problem(result)
+        replays.append(ActionReplay(index, to_text(action), result, backends, problem))
+        if problem is not None:
+            problems.append(f"action {index + 1}: {problem}")
+            continue
+        trajectory = result.trajectory.shifted(clock - result.trajectory.t_start)
+        pieces.append(trajectory)
+        steps.append(
+            StepRecord(
+                index=len(steps),
+                action=GroundAction(f"transferred-action-{index + 1}"),
+                annotation=None,
+                result=result,
+                t_start=clock,
+                t_end=clock + trajectory.duration,
+                carried={},
+                objects_after=objects,
+                held_after=(),
+            )
+        )
+        clock += trajectory.duration
+        q = result.q_final
+    joined = pieces[0] if pieces else JointTrajectory.stationary(q_start)
+    for piece in pieces[1:]:
+        joined = joined.then(piece)
+    report = validate_trajectory(target, world, joined)
+    status = "solved" if not problems and report.ok else "geometric_failure"
+    message = "; ".join(problems) if problems else ""
+    if not report.ok:
+        message = f"{message}; the joined trajectory fails validation: {report.first_violation}"
+    verification: dict[str, Any] = {
+        "ok": report.ok,
+        "max_limit_violation": report.max_limit_violation,
+        "max_velocity_ratio": report.max_velocity_ratio,
+        "min_clearance": report.min_clearance if np.isfinite(report.min_clearance) else None,
+        "checks": report.checks,
+    }
+    task_result = TaskResult(
+        status=status,
+        arm=target,
+        scene=based,
+        q_start=q_start,
+        steps=tuple(steps),
+        trajectory=joined,
+        replans=(),
+        verification=verification,
+        timings={"total_s": sum(r.result.timings.get("total_s", 0.0) for r in replays)},
+        message=message,
+        backend="qp",
+        domain="transfer",
+        problem=description.recording.source,
+    )
+    return Transfer(
+        description, target, ratio, task, q_start, start_from, tuple(replays), task_result,
+        tuple(problems),
+    )
