@@ -266,6 +266,10 @@ def build_parser() -> argparse.ArgumentParser:
     parse = sub.add_parser("parse", help="check an A²ML text or file; print its normal form")
     parse.add_argument("text", metavar="TEXT|FILE")
     parse.set_defaults(handler=_command_parse)
+
+    from a2ml_tamp.transfer.command import add_commands as add_transfer_commands
+
+    add_transfer_commands(sub)
     return parser
 
 

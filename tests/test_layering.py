@@ -26,6 +26,7 @@ LAYERS = {
     "pddl": 7,
     "tamp": 7,
     "outputs": 8,
+    "transfer": 8,
     "facade": 8,
     "cli": 9,
     "api": 9,

@@ -10,33 +10,38 @@ arm through `plan_action`, positions scaled by the ratio of the arms' lengths.
     transfer.ok, transfer.problems, transfer.wrist_errors()
 """
 
-from a2ml_tamp.transfer.description import Description, describe, parse_description
-from a2ml_tamp.transfer.recognition import PrimitiveFit, SegmentFit, recognise_segment
-from a2ml_tamp.transfer.recording import Recording, read_recording, recording_from_data
-from a2ml_tamp.transfer.retargeting import Transfer, length_ratio, replay, scaled_task
-from a2ml_tamp.transfer.segmentation import Window, segment_series
-from a2ml_tamp.transfer.series import StateSeries, state_series
-from a2ml_tamp.transfer.synthetic import WristPose, minimum_jerk, minimum_jerk_recording
+from importlib import import_module
+from typing import Any
 
-__all__ = [
-    "Description",
-    "PrimitiveFit",
-    "Recording",
-    "SegmentFit",
-    "StateSeries",
-    "Transfer",
-    "Window",
-    "WristPose",
-    "describe",
-    "length_ratio",
-    "minimum_jerk",
-    "minimum_jerk_recording",
-    "parse_description",
-    "read_recording",
-    "recognise_segment",
-    "recording_from_data",
-    "replay",
-    "scaled_task",
-    "segment_series",
-    "state_series",
-]
+_EXPORTS = {
+    "Description": "description",
+    "describe": "description",
+    "parse_description": "description",
+    "PrimitiveFit": "recognition",
+    "SegmentFit": "recognition",
+    "recognise_segment": "recognition",
+    "Recording": "recording",
+    "read_recording": "recording",
+    "recording_from_data": "recording",
+    "Transfer": "retargeting",
+    "length_ratio": "retargeting",
+    "replay": "retargeting",
+    "scaled_task": "retargeting",
+    "Window": "segmentation",
+    "segment_series": "segmentation",
+    "StateSeries": "series",
+    "state_series": "series",
+    "WristPose": "synthetic",
+    "minimum_jerk": "synthetic",
+    "minimum_jerk_recording": "synthetic",
+}
+"""Public name → its module. Imported on first use (PEP 562), so that the CLI can register
+its subcommands (`a2ml_tamp.transfer.command`) without loading pinocchio for `--help`."""
+
+__all__ = sorted(_EXPORTS)
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _EXPORTS:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(import_module(f"a2ml_tamp.transfer.{_EXPORTS[name]}"), name)

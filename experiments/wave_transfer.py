@@ -5,10 +5,10 @@ The "recording" is not a plan of ours: minimum-jerk wrist strokes (raise the han
 the head, wave three times across, lower it) through the human arm's IK, sampled at 100 Hz
 with 2 mrad of joint noise. Run from the repository root:
 
-    .venv/bin/python experiments/motion_transfer/wave_transfer.py [--out DIR]
+    .venv/bin/python experiments/wave_transfer.py [--out DIR]
 
-It writes DIR/wave_human.csv (the recording, in the CSV export format), DIR/wave.a2ml (its
-description), DIR/wave_<robot>.json (each replay as a plan result), DIR/wrist_paths.png
+It writes (to DIR, else $A2ML_EXPERIMENTS_OUT, else /tmp/a2ml-experiments) wave_human.csv (the recording, in the CSV export format), wave.a2ml (its
+description), wave_<robot>.json (each replay as a plan result), wrist_paths.png
 (the three wrist paths side by side) and prints the fit errors per primitive and the
 retargeting errors per arm.
 """
@@ -17,9 +17,16 @@ from __future__ import annotations
 
 import argparse
 import csv
+import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+
+if __package__ in (None, ""):  # run as a script: python experiments/wave_transfer.py
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from experiments.common import output_dir, pyplot
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.outputs.exports import write_export
@@ -72,11 +79,7 @@ def write_csv(recording, path: Path) -> None:  # type: ignore[no-untyped-def]
 
 
 def plot_wrist_paths(paths: dict[str, np.ndarray], path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     figure, axes = plt.subplots(1, len(paths), figsize=(4.2 * len(paths), 4.2))
     for axis, (name, points) in zip(axes, paths.items(), strict=True):
         axis.plot(points[:, 1], points[:, 2], lw=1.5)
@@ -94,12 +97,8 @@ def plot_wrist_paths(paths: dict[str, np.ndarray], path: Path) -> None:
     plt.close(figure)
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--out", default="experiments/motion_transfer/output")
-    args = parser.parse_args()
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+def run(out: Path, echo: Any = print) -> dict[str, Any]:
+    """The whole example into `out`; returns the description and each arm's transfer."""
     csv_path = out / "wave_human.csv"
     write_csv(wave_recording(), csv_path)
     recording = read_recording(csv_path)
@@ -107,32 +106,45 @@ def main() -> int:
     description = describe(source, recording)
     text = description.text()
     (out / "wave.a2ml").write_text(text, encoding="utf-8")
-    print(text)
-    print("fit errors per primitive (recorded wave on the human arm):")
+    echo(text)
+    echo("fit errors per primitive (recorded wave on the human arm):")
     for number, fit in enumerate(description.segments, start=1):
         errors = ", ".join(f.describe() for f in fit.fits)
-        print(f"  MS{number} ({fit.space.value}): {errors}")
+        echo(f"  MS{number} ({fit.space.value}): {errors}")
     paths = {f"{SOURCE} (recorded)": description.series.P_w}
-    print("\nretargeting errors per arm (wrist path vs the recorded one scaled by k):")
+    transfers = {}
+    echo("\nretargeting errors per arm (wrist path vs the recorded one scaled by k):")
     for name in TARGETS:
         transfer = replay(description, load_arm(name))
+        transfers[name] = transfer
         errors = transfer.wrist_errors()
         reach = transfer.target.l_u + transfer.target.l_f
-        status = "reproduced" if transfer.ok else "NOT fully reproduced: " + "; ".join(transfer.problems)
-        print(
+        status = (
+            "reproduced"
+            if transfer.ok
+            else "NOT fully reproduced: " + "; ".join(transfer.problems)
+        )
+        echo(
             f"  {name}: k = {transfer.ratio:.3f}, {status}; Hausdorff "
             f"{errors['hausdorff'] * 1000:.1f} mm ({100 * errors['hausdorff'] / reach:.1f} % of "
             f"the reach), worst segment end {errors['goal_max'] * 1000:.1f} mm, validated: "
             f"{transfer.task_result.verification['ok']}"
         )
-        data = result_to_json(transfer.task_result)
-        write_export(data, out / f"wave_{name}.json")
+        write_export(result_to_json(transfer.task_result), out / f"wave_{name}.json")
         trajectory = transfer.task_result.trajectory
         paths[f"{name} (replayed, k = {transfer.ratio:.2f})"] = np.array(
             [transfer.target.cpsa(q).P_w for q in trajectory.q]
         )
     plot_wrist_paths(paths, out / "wrist_paths.png")
-    print(f"\nwrote {out}/wave_human.csv, wave.a2ml, wave_<robot>.json, wrist_paths.png")
+    echo(f"\nwrote {out}/wave_human.csv, wave.a2ml, wave_<robot>.json, wrist_paths.png")
+    return {"description": description, "transfers": transfers}
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", help="output directory")
+    args = parser.parse_args()
+    run(output_dir(args.out))
     return 0
 
 
