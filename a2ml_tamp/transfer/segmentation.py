@@ -18,7 +18,7 @@ peak speed, so they do not depend on how fast it was made; the smoothing of the 
 (`a2ml_tamp.transfer.series`) keeps sampling noise from making minima.
 
 Each segment's duration T and the +Tr overlaps come from eq. 9: a cosine bell of peak
-speed v travelling D lasts T = 2D/v. The bell is centred on the segment's speed peak; the
+speed v travelling D lasts T = 2D/v. The bell is centred on the centroid of the speed; the
 overlap of two neighbours is how far the first bell reaches past the start of the second;
 an overlap under `MIN_OVERLAP_FRACTION` of the shorter T counts as a stop (+Se): sampling
 noise can lift a stop's minimum above `STOP_FRACTION`, never its bells apart.
@@ -45,14 +45,14 @@ MIN_OVERLAP_FRACTION = 0.1  # a transition overlapping less than this of the sho
 @dataclass(frozen=True)
 class Window:
     """One movement segment of a recording: samples start..stop (inclusive) of the series;
-    `duration` T [s] and `peak_time` [s] of its eq. 9 bell; `after`: how it connects to the
+    `duration` T [s] and `centre` [s] (time) of its eq. 9 bell; `after`: how it connects to the
     next window ("rest": +Se, "transition": +Tr), None for the last; `overlap` [s] with the
     next (0 after a rest)."""
 
     start: int
     stop: int
     duration: float
-    peak_time: float
+    centre: float
     after: str | None = None
     overlap: float = 0.0
 
@@ -138,12 +138,16 @@ def _extend_to_rest(
 def _bell(
     t: np.ndarray, speed: np.ndarray, a: int, b: int, after: str | None
 ) -> Window:
-    """Eq. 9's bell of a window: T = 2D/v (D the travel, v the peak), centred on the peak."""
+    """Eq. 9's bell of a window: T = 2D/v (D the travel, v the peak speed), centred on the
+    speed's centroid (a bell is symmetric; the centroid, unlike the peak, is not moved by
+    noise on the bell's flat top)."""
     part = speed[a : b + 1]
-    travel = float(np.trapezoid(part, t[a : b + 1]))
-    top = int(np.argmax(part))
-    duration = 2.0 * travel / float(part[top]) if part[top] > 0 else float(t[b] - t[a])
-    return Window(a, b, duration, float(t[a + top]), after)
+    times = t[a : b + 1]
+    travel = float(np.trapezoid(part, times))
+    top = float(part.max())
+    duration = 2.0 * travel / top if top > 0 else float(t[b] - t[a])
+    centre = float(np.trapezoid(part * times, times) / travel) if travel > 0 else float(t[a])
+    return Window(a, b, duration, centre, after)
 
 
 def _with_overlaps(windows: list[Window]) -> tuple[Window, ...]:
@@ -152,18 +156,18 @@ def _with_overlaps(windows: list[Window]) -> tuple[Window, ...]:
     out = []
     for i, window in enumerate(windows):
         if i == len(windows) - 1:
-            out.append(Window(window.start, window.stop, window.duration, window.peak_time))
+            out.append(Window(window.start, window.stop, window.duration, window.centre))
             continue
         following = windows[i + 1]
         overlap, after = 0.0, window.after
         if after == "transition":
-            end = window.peak_time + window.duration / 2.0
-            begin = following.peak_time - following.duration / 2.0
+            end = window.centre + window.duration / 2.0
+            begin = following.centre - following.duration / 2.0
             shorter = min(window.duration, following.duration)
             overlap = float(np.clip(end - begin, 0.0, MAX_OVERLAP_FRACTION * shorter))
             if overlap < MIN_OVERLAP_FRACTION * shorter:
                 overlap, after = 0.0, "rest"
         out.append(
-            Window(window.start, window.stop, window.duration, window.peak_time, after, overlap)
+            Window(window.start, window.stop, window.duration, window.centre, after, overlap)
         )
     return tuple(out)

@@ -55,7 +55,7 @@ def test_a_turn_about_r_is_named_and_a_fitted_axis_is_kept():
     axis = np.array([1.0, 2.0, 2.0]) / 3.0
     other = Rotation.from_rotvec(-angles[:, None] * axis)
     fit = fit_orientation(other.as_matrix(), StateVariable.O_W, shoulder, 1.0)
-    assert np.allclose(fit.basic.feature.axis, axis, atol=1e-4)
+    assert np.allclose(fit.basic.feature.axis, -axis, atol=1e-4)  # turned about −axis
     assert fit.basic.size == pytest.approx(0.6, abs=1e-4)  # S ≥ 0 about the fitted axis
 
 

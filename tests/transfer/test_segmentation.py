@@ -30,7 +30,7 @@ def test_each_stroke_is_one_segment_even_with_noise(coman, strokes_recording, no
     for window, start, duration in zip(windows, starts, [1.0, 0.9, 1.1], strict=True):
         # eq. 9's bell fitted to a minimum-jerk stroke: T within 15 % (its peak is 1.875 D/T)
         assert window.duration == pytest.approx(duration, rel=0.15)
-        assert abs(window.peak_time - (start + duration / 2)) < 0.05
+        assert abs(window.centre - (start + duration / 2)) < 0.05
     assert [w.after for w in windows] == ["rest", "rest", None]  # strokes meet at rest
 
 

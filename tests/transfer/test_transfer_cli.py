@@ -1,0 +1,68 @@
+"""`a2ml-tamp describe` and `a2ml-tamp transfer`, run for real."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from a2ml_tamp.cli import main
+from a2ml_tamp.outputs.result import load_result
+
+
+def _write_csv(path, recording):
+    rows = ["t," + ",".join(f"q{i + 1}" for i in range(7))]
+    rows += [",".join(repr(float(v)) for v in (t, *q)) for t, q in zip(recording.t, recording.q, strict=True)]
+    path.write_text("\n".join(rows) + "\n")
+
+
+def test_describe_prints_a2ml_that_parses(tmp_path, strokes_recording, capsys):
+    path = tmp_path / "strokes.csv"
+    _write_csv(path, strokes_recording)
+    assert main(["describe", str(path), "--robot", "coman_right_arm"]) == 0
+    text = capsys.readouterr().out
+    (tmp_path / "strokes.a2ml").write_text(text)
+    assert main(["parse", str(tmp_path / "strokes.a2ml")]) == 0
+    assert text.count("Pw=(linear") == 3
+
+
+@pytest.mark.slow
+def test_transfer_writes_a_valid_plan_result(tmp_path, strokes_recording):
+    path = tmp_path / "strokes.csv"
+    _write_csv(path, strokes_recording)
+    out = tmp_path / "plan.json"
+    done = subprocess.run(
+        [sys.executable, "-m", "a2ml_tamp.cli", "transfer", str(path), "--from",
+         "coman_right_arm", "--to", "human_right_arm", "--out", str(out)],
+        capture_output=True, text=True, timeout=300,
+    )
+    assert done.returncode == 0, done.stderr
+    assert "reproduced" in done.stdout and "validated: True" in done.stdout
+    data = load_result(out)  # checked against the plan result schema
+    assert data["status"] == "solved" and data["robot"]["name"] == "human_right_arm"
+    assert data["verification"]["ok"] and len(data["plan"]) == 3
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["describe", "{dir}/strokes.csv"], "give --robot ROBOT"),
+        (["describe", "{dir}/missing.csv", "--robot", "coman_right_arm"], "file not found"),
+        (["describe", "{dir}/strokes.csv", "--robot", "nobody"], "nobody"),
+        (["transfer", "{dir}/bad.json", "--to", "coman_right_arm"], "bad.json:1:"),
+        (["describe", "{dir}/plan.json", "--robot", "human_right_arm"], "[robot.name]"),
+    ],
+)
+def test_bad_input_exits_2_with_a_located_message(tmp_path, strokes_recording, capsys, argv, message):
+    _write_csv(tmp_path / "strokes.csv", strokes_recording)
+    (tmp_path / "bad.json").write_text("{ nope")
+    plan = {
+        "robot": {"name": "coman_right_arm"},
+        "trajectory": {"t": strokes_recording.t.tolist(), "q": strokes_recording.q.tolist()},
+    }
+    (tmp_path / "plan.json").write_text(json.dumps(plan))
+    code = main([a.format(dir=tmp_path) for a in argv])
+    assert code == 2
+    assert message in capsys.readouterr().err
