@@ -7,8 +7,9 @@ with 2 mrad of joint noise. Run from the repository root:
 
     .venv/bin/python experiments/wave_transfer.py [--out DIR]
 
-It writes (to DIR, else $A2ML_EXPERIMENTS_OUT, else /tmp/a2ml-experiments) wave_human.csv (the recording, in the CSV export format), wave.a2ml (its
-description), wave_<robot>.json (each replay as a plan result), wrist_paths.png
+It writes (to DIR, else $A2ML_EXPERIMENTS_OUT, else /tmp/a2ml-experiments) wave_human.csv
+(the recording, in the CSV export format), wave.a2ml (its description),
+wave_<robot>.json (each replay as a plan result), wrist_paths.png
 (the three wrist paths side by side) and prints the fit errors per primitive and the
 retargeting errors per arm.
 """
@@ -26,8 +27,6 @@ import numpy as np
 if __package__ in (None, ""):  # run as a script: python experiments/wave_transfer.py
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from experiments.common import output_dir, pyplot
-
 from a2ml_tamp import load_arm
 from a2ml_tamp.outputs.exports import write_export
 from a2ml_tamp.outputs.result import result_to_json
@@ -38,6 +37,7 @@ from a2ml_tamp.transfer import (
     read_recording,
     replay,
 )
+from experiments.common import output_dir, pyplot
 
 SOURCE = "human_right_arm"
 TARGETS = ("coman_right_arm", "centauro_right_arm")
@@ -120,9 +120,7 @@ def run(out: Path, echo: Any = print) -> dict[str, Any]:
         errors = transfer.wrist_errors()
         reach = transfer.target.l_u + transfer.target.l_f
         status = (
-            "reproduced"
-            if transfer.ok
-            else "NOT fully reproduced: " + "; ".join(transfer.problems)
+            "reproduced" if transfer.ok else "NOT fully reproduced: " + "; ".join(transfer.problems)
         )
         echo(
             f"  {name}: k = {transfer.ratio:.3f}, {status}; Hausdorff "

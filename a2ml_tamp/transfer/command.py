@@ -67,7 +67,9 @@ def run_transfer(args: argparse.Namespace, out: TextIO) -> int:
         f"by {transfer.start_from} IK\n"
     )
     for replayed in transfer.replays:
-        verdict = "reproduced" if replayed.problem is None else f"NOT reproduced: {replayed.problem}"
+        verdict = (
+            "reproduced" if replayed.problem is None else f"NOT reproduced: {replayed.problem}"
+        )
         out.write(f"  A{replayed.index + 1} ({replayed.backends}): {verdict}\n")
     out.write(
         f"wrist path vs the recorded one scaled: Hausdorff {errors['hausdorff'] * 1000:.1f} mm, "

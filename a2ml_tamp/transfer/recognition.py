@@ -21,8 +21,9 @@ extreme for a monotonic angle (how far the angle goes back, over or short).
 
 The segment's space (CPSA or HAT, eq. 4 lines 12-16) is the one that describes it with the
 fewest goal-directed primitives, then the most held (void) ones, then the fewest turns
-about a fitted (unnamed) axis, then the smallest sum of fit errors over tolerances: the simplest description of the same motion. The primitives
-are MP (the path-constrained ones) +Pa MP^- (the goal-directed ones).
+about a fitted (unnamed) axis, then the smallest sum of fit errors over tolerances: the
+simplest description of the same motion. The primitives are MP (the path-constrained
+ones) +Pa MP^- (the goal-directed ones).
 """
 
 from __future__ import annotations
@@ -39,6 +40,7 @@ from a2ml_tamp.language import (
     Linear,
     Monotonic,
     Orientation,
+    Position,
     Primitive,
     Rotation,
     Segment,
@@ -133,7 +135,7 @@ def fit_position(P: np.ndarray, duration: float) -> PrimitiveFit:
             variable, Linear(_vector(direction)), _round(length), duration
         )
         return PrimitiveFit(basic, error, tolerance, "linear")
-    basic = BasicPrimitive.goal_directed(variable, _vector(P[-1]), duration)
+    basic = BasicPrimitive.goal_directed(variable, Position(_vector(P[-1])), duration)
     return PrimitiveFit(basic, error, tolerance, "goal")
 
 
@@ -173,12 +175,12 @@ def fit_orientation(
         error = _turn_error(relative, fitted, angle)
         axis, size, feature = _vector(fitted), angle, "rotation about a fitted axis"
     if error <= tolerance:
-        basic = BasicPrimitive.path_constrained(
-            variable, Rotation(axis), _round(size), duration
-        )
+        basic = BasicPrimitive.path_constrained(variable, Rotation(axis), _round(size), duration)
         return PrimitiveFit(basic, error, tolerance, feature)
     goal = Orientation.from_matrix(R[-1])
-    return PrimitiveFit(BasicPrimitive.goal_directed(variable, goal, duration), error, tolerance, "goal")
+    return PrimitiveFit(
+        BasicPrimitive.goal_directed(variable, goal, duration), error, tolerance, "goal"
+    )
 
 
 def fit_angle(theta: np.ndarray, variable: StateVariable, duration: float) -> PrimitiveFit:
@@ -189,9 +191,7 @@ def fit_angle(theta: np.ndarray, variable: StateVariable, duration: float) -> Pr
         return PrimitiveFit(BasicPrimitive.held(variable, duration), wander, VOID_ANGLE, "void")
     size = float(change[-1])
     y = np.sign(size) * change if size != 0 else change
-    error = float(
-        max(np.max(np.maximum.accumulate(y) - y), np.max(y) - abs(size), -np.min(y), 0.0)
-    )
+    error = float(max(np.max(np.maximum.accumulate(y) - y), np.max(y) - abs(size), -np.min(y), 0.0))
     tolerance = _tolerance(ANGLE_TOLERANCE, size)
     if error <= tolerance and size != 0:
         basic = BasicPrimitive.path_constrained(variable, Monotonic(), _round(size), duration)

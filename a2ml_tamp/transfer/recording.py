@@ -120,7 +120,9 @@ def recording_from_data(data: Any, source: str = "<recording>") -> Recording:
 
 def _numbers(value: Any, length: int, source: str, field: str) -> list[float]:
     if not isinstance(value, list) or len(value) != length:
-        raise InputError(f"expected a list of {length} numbers, got {value!r:.60}", _at(source, field))
+        raise InputError(
+            f"expected a list of {length} numbers, got {value!r:.60}", _at(source, field)
+        )
     out = []
     for item in value:
         if isinstance(item, bool) or not isinstance(item, (int, float)):
@@ -148,7 +150,10 @@ def _from_plan_result(data: dict[str, Any], source: str) -> Recording:
     name = robot.get("name") if isinstance(robot, dict) else None
     joints = robot.get("joint_names", ()) if isinstance(robot, dict) else ()
     return Recording(
-        np.array(t), np.array(q).reshape(-1, DOF), source, name if isinstance(name, str) else None,
+        np.array(t),
+        np.array(q).reshape(-1, DOF),
+        source,
+        name if isinstance(name, str) else None,
         tuple(str(j) for j in joints),
     )
 
@@ -157,7 +162,12 @@ def _seconds(value: Any, source: str, field: str) -> float:
     if isinstance(value, dict):
         secs = value.get("secs", value.get("sec"))
         nsecs = value.get("nsecs", value.get("nanosec", 0))
-        if not all(isinstance(v, int) and not isinstance(v, bool) for v in (secs, nsecs)):
+        if not (
+            isinstance(secs, int)
+            and isinstance(nsecs, int)
+            and not isinstance(secs, bool)
+            and not isinstance(nsecs, bool)
+        ):
             raise InputError(
                 "time_from_start needs integer secs and nsecs (or sec and nanosec)",
                 _at(source, field),

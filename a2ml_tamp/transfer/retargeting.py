@@ -60,7 +60,8 @@ def _scaled_basic(basic: BasicPrimitive, k: float) -> BasicPrimitive:
     if basic.variable is not StateVariable.P_W:
         return basic
     if basic.kind is Kind.GOAL and isinstance(basic.goal, Position):
-        return replace(basic, goal=Position(tuple(float(v) * k for v in basic.goal.array)))
+        x, y, z = (float(v) * k for v in basic.goal.array)
+        return replace(basic, goal=Position((x, y, z)))
     if isinstance(basic.feature, Linear) and isinstance(basic.size, float):
         return replace(basic, size=basic.size * k)
     return basic
@@ -153,8 +154,18 @@ def start_configuration(
     cpsa, hat = description.start_states
     tried = []
     for name, solve in (
-        ("CPSA", lambda: target.ik_cpsa(CpsaState.trusted(cpsa.P_w * ratio, cpsa.O_w, cpsa.theta_sw), target.home)),
-        ("HAT", lambda: target.ik_hat(HatState.trusted_frames(hat.O_s, hat.theta_e, hat.O_w), target.home)),
+        (
+            "CPSA",
+            lambda: target.ik_cpsa(
+                CpsaState.trusted(cpsa.P_w * ratio, cpsa.O_w, cpsa.theta_sw), target.home
+            ),
+        ),
+        (
+            "HAT",
+            lambda: target.ik_hat(
+                HatState.trusted_frames(hat.O_s, hat.theta_e, hat.O_w), target.home
+            ),
+        ),
     ):
         try:
             q = np.asarray(solve(), dtype=float)
@@ -194,7 +205,9 @@ def _replay_action(
     )
     if result.ok:
         return result, "qp"
-    retry = plan_action(target, world, q, action, backend="auto", time_budget=ACTION_BUDGET, seed=seed)
+    retry = plan_action(
+        target, world, q, action, backend="auto", time_budget=ACTION_BUDGET, seed=seed
+    )
     return (retry, "qp, then auto") if retry.ok else (result, "qp; auto failed too")
 
 
@@ -274,6 +287,13 @@ def replay(
         problem=description.recording.source,
     )
     return Transfer(
-        description, target, ratio, task, q_start, start_from, tuple(replays), task_result,
+        description,
+        target,
+        ratio,
+        task,
+        q_start,
+        start_from,
+        tuple(replays),
+        task_result,
         tuple(problems),
     )

@@ -67,7 +67,7 @@ def segment_series(series: StateSeries) -> tuple[Window, ...]:
         return ()
     moving = speed >= REST_FRACTION * peak
     runs = _runs(moving)
-    minimum_samples = max(1, int(round(MIN_SEGMENT_DURATION / dt)))
+    minimum_samples = max(1, round(MIN_SEGMENT_DURATION / dt))
     pieces: list[tuple[int, int, str | None]] = []  # start, stop, connection to the next
     for run_start, run_stop in runs:
         cuts = _minima(speed, run_start, run_stop, minimum_samples)
@@ -135,9 +135,7 @@ def _extend_to_rest(
     return out
 
 
-def _bell(
-    t: np.ndarray, speed: np.ndarray, a: int, b: int, after: str | None
-) -> Window:
+def _bell(t: np.ndarray, speed: np.ndarray, a: int, b: int, after: str | None) -> Window:
     """Eq. 9's bell of a window: T = 2D/v (D the travel, v the peak speed), centred on the
     speed's centroid (a bell is symmetric; the centroid, unlike the peak, is not moved by
     noise on the bell's flat top)."""

@@ -72,7 +72,7 @@ class StateSeries:
 
 
 def _window_samples(count: int) -> int:
-    window = int(round(SMOOTHING_WINDOW / SAMPLE_STEP)) | 1  # odd
+    window = round(SMOOTHING_WINDOW / SAMPLE_STEP) | 1  # odd
     if count <= SMOOTHING_ORDER + 1:
         return 0
     return min(window, count if count % 2 == 1 else count - 1)

@@ -53,7 +53,7 @@ def minimum_jerk_recording(
     rows: list[np.ndarray] = []
     clock = 0.0
     for index, (start, end, duration) in enumerate(zip(poses, poses[1:], durations, strict=False)):
-        count = max(2, int(round(duration / SAMPLE_STEP)) + 1)
+        count = max(2, round(duration / SAMPLE_STEP) + 1)
         tau = np.linspace(0.0, 1.0, count)
         if index > 0:
             tau = tau[1:]

@@ -47,7 +47,9 @@ def test_the_text_is_a2ml_the_parser_accepts(tmp_path, coman, strokes_recording,
 def test_a_turn_about_r_is_named_and_a_fitted_axis_is_kept():
     shoulder = Rotation.from_euler("xyz", [0.3, -0.2, 0.5]).as_matrix()
     angles = np.linspace(0.0, 0.6, 50)
-    about_r = Rotation.from_rotvec(angles[:, None] * shoulder[:, 0]) * Rotation.from_matrix(shoulder)
+    about_r = Rotation.from_rotvec(angles[:, None] * shoulder[:, 0]) * Rotation.from_matrix(
+        shoulder
+    )
     fit = fit_orientation(about_r.as_matrix(), StateVariable.O_S, shoulder, 1.0)
     assert fit.basic.feature.axis is Axis.R
     assert fit.basic.size == pytest.approx(0.6, abs=1e-4)

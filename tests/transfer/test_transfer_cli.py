@@ -14,7 +14,10 @@ from a2ml_tamp.outputs.result import load_result
 
 def _write_csv(path, recording):
     rows = ["t," + ",".join(f"q{i + 1}" for i in range(7))]
-    rows += [",".join(repr(float(v)) for v in (t, *q)) for t, q in zip(recording.t, recording.q, strict=True)]
+    rows += [
+        ",".join(repr(float(v)) for v in (t, *q))
+        for t, q in zip(recording.t, recording.q, strict=True)
+    ]
     path.write_text("\n".join(rows) + "\n")
 
 
@@ -34,9 +37,22 @@ def test_transfer_writes_a_valid_plan_result(tmp_path, strokes_recording):
     _write_csv(path, strokes_recording)
     out = tmp_path / "plan.json"
     done = subprocess.run(
-        [sys.executable, "-m", "a2ml_tamp.cli", "transfer", str(path), "--from",
-         "coman_right_arm", "--to", "human_right_arm", "--out", str(out)],
-        capture_output=True, text=True, timeout=300,
+        [
+            sys.executable,
+            "-m",
+            "a2ml_tamp.cli",
+            "transfer",
+            str(path),
+            "--from",
+            "coman_right_arm",
+            "--to",
+            "human_right_arm",
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
     )
     assert done.returncode == 0, done.stderr
     assert "reproduced" in done.stdout and "validated: True" in done.stdout
@@ -55,7 +71,9 @@ def test_transfer_writes_a_valid_plan_result(tmp_path, strokes_recording):
         (["describe", "{dir}/plan.json", "--robot", "human_right_arm"], "[robot.name]"),
     ],
 )
-def test_bad_input_exits_2_with_a_located_message(tmp_path, strokes_recording, capsys, argv, message):
+def test_bad_input_exits_2_with_a_located_message(
+    tmp_path, strokes_recording, capsys, argv, message
+):
     _write_csv(tmp_path / "strokes.csv", strokes_recording)
     (tmp_path / "bad.json").write_text("{ nope")
     plan = {
