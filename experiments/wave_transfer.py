@@ -125,7 +125,8 @@ def run(out: Path, echo: Any = print) -> dict[str, Any]:
         echo(
             f"  {name}: k = {transfer.ratio:.3f}, {status}; Hausdorff "
             f"{errors['hausdorff'] * 1000:.1f} mm ({100 * errors['hausdorff'] / reach:.1f} % of "
-            f"the reach), worst segment end {errors['goal_max'] * 1000:.1f} mm, validated: "
+            f"the reach), worst segment end {errors['goal_max'] * 1000:.1f} mm and "
+            f"{np.degrees(errors['orientation_max']):.2f} deg (O_w), validated: "
             f"{transfer.task_result.verification['ok']}"
         )
         write_export(result_to_json(transfer.task_result), out / f"wave_{name}.json")

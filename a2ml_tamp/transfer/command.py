@@ -4,6 +4,7 @@ registers them). Bad input raises A2mlError, which the CLI prints with its locat
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
 
@@ -73,7 +74,8 @@ def run_transfer(args: argparse.Namespace, out: TextIO) -> int:
         out.write(f"  A{replayed.index + 1} ({replayed.backends}): {verdict}\n")
     out.write(
         f"wrist path vs the recorded one scaled: Hausdorff {errors['hausdorff'] * 1000:.1f} mm, "
-        f"worst segment end {errors['goal_max'] * 1000:.1f} mm; validated: "
+        f"worst segment end {errors['goal_max'] * 1000:.1f} mm and "
+        f"{math.degrees(errors['orientation_max']):.2f} deg (O_w); validated: "
         f"{transfer.task_result.verification['ok']}\n"
     )
     if args.out:

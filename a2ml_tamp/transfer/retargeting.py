@@ -118,27 +118,34 @@ class Transfer:
         return self.task_result.status == "solved"
 
     def wrist_errors(self) -> dict[str, float]:
-        """How far the replayed wrist path is from the recorded one scaled by k [m]:
-        `hausdorff` (symmetric Hausdorff distance of the two paths as point sets),
-        `end` (of the last wrist positions), and `goal_max` (the largest distance between a
-        segment's recorded end, scaled, and the replayed segment's end)."""
+        """How far the replay is from the recording, its positions scaled by k:
+        `hausdorff` [m] (symmetric Hausdorff distance of the two wrist-centre paths as point
+        sets), `end` [m] (of the last wrist positions), `goal_max` [m] (the largest distance
+        between a segment's recorded end wrist position, scaled, and the replayed
+        segment's end), `orientation_max` [rad] (the same for O_w: the largest angle of
+        R_replayed R_recordedᵀ at segment ends). Segments of actions not reproduced are
+        left out of the last two."""
         recorded = self.description.series.P_w * self.ratio
         replayed = _wrist_path(self.target, self.task_result.trajectory)
         hausdorff = max(
             directed_hausdorff(recorded, replayed)[0], directed_hausdorff(replayed, recorded)[0]
         )
-        ends = []
+        ends, turns = [], []
         fits = self.description.actions
         for replay in self.replays:
             if replay.problem is not None:
                 continue
             for fit, record in zip(fits[replay.index], replay.result.segments, strict=False):
-                end = self.target.cpsa(record.result.q_final).P_w
-                ends.append(float(np.linalg.norm(end - recorded[fit.window.stop])))
+                end = self.target.cpsa(record.result.q_final)
+                index = fit.window.stop
+                ends.append(float(np.linalg.norm(end.P_w - recorded[index])))
+                turn = end.O_w @ self.description.series.O_w[index].T
+                turns.append(float(np.arccos(np.clip((np.trace(turn) - 1.0) / 2.0, -1.0, 1.0))))
         return {
             "hausdorff": float(hausdorff),
             "end": float(np.linalg.norm(replayed[-1] - recorded[-1])),
             "goal_max": max(ends) if ends else float("nan"),
+            "orientation_max": max(turns) if turns else float("nan"),
         }
 
 

@@ -106,3 +106,54 @@ def test_the_shipped_wave_and_point_task_replayed_on_coman(coman):
             if feature != "goal" and feature2 != "goal":  # a goal's path is free
                 assert (feature == "void") == (feature2 == "void")
                 assert feature.startswith("rotation") == feature2.startswith("rotation")
+
+
+def test_what_cannot_be_reproduced_is_reported_with_why(coman, strokes_recording):
+    """A box where the second stroke ends: that action is reported as a collision with it
+    and skipped; the others are replayed, and the joined trajectory is validated."""
+    from a2ml_tamp.scene import scene_from_data
+
+    description = describe(coman, strokes_recording)
+    second_end = description.series.P_w[description.segments[1].window.stop]
+    shoulder = coman.shoulder_centre
+    scene = scene_from_data(
+        {
+            "obstacles": [
+                {
+                    "name": "post",
+                    "shape": "box",
+                    "size": [0.05, 0.05, 0.05],
+                    "pose": {"xyz": (shoulder + second_end).tolist()},
+                }
+            ]
+        },
+        "<scene>",
+    )
+    transfer = replay(description, coman, scene)
+    assert not transfer.ok
+    assert [r.problem is None for r in transfer.replays] == [True, False, True]
+    assert "collision" in transfer.problems[0] and "post" in transfer.problems[0]
+    assert transfer.task_result.verification["ok"]
+    world = CollisionWorld(coman, scene)
+    assert validate_trajectory(coman, world, transfer.task_result.trajectory).ok
+
+
+def test_a_joint_limit_on_the_target_is_reported(coman, planned):
+    """The plan's upper-arm turn about r, made larger than Centauro's shoulder allows."""
+    from dataclasses import replace as copy
+
+    from a2ml_tamp.language import Action, Primitive, Segment, Task
+
+    _, recording = planned
+    description = describe(coman, recording)
+    action = description.task.actions[0]
+    turn = action.segments[1].primitive
+    bigger = Primitive(
+        tuple(copy(b, size=2.5) if b.variable.symbol == "Os" else b for b in turn.basics)
+    )
+    segments = (action.segments[0], Segment(bigger), action.segments[2])
+    task = Task((Action(segments, action.overlaps),))
+    transfer = replay(copy(description, task=task), load_arm("centauro_right_arm"))
+    assert not transfer.ok
+    assert transfer.problems[0].startswith("action 1: a joint limit: segment 2 (qp): stalled")
+    assert "j_arm2_" in transfer.problems[0]  # the joints at their limits are named
