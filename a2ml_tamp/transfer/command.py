@@ -17,9 +17,14 @@ if TYPE_CHECKING:  # the heavy modules load when a command runs, not for `--help
 
 
 def _source_arm(recording: Recording, robot: str | None, option: str) -> Arm:
-    """The arm the recording was made on: `robot`, else the one a plan result names."""
+    """The arm the recording was made on: `robot`, else the one a plan result names (rebuilt
+    from the result's own URDF and descriptor fields when it is not a shipped one)."""
     from a2ml_tamp.arm import load_arm
 
+    if robot is None and recording.robot_data is not None:
+        from a2ml_tamp.outputs.result_arm import arm_of_result
+
+        return arm_of_result({"robot": recording.robot_data})
     name = robot or recording.robot
     if name is None:
         raise InputError(

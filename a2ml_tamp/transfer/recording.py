@@ -32,13 +32,16 @@ MIN_SAMPLES = 5
 @dataclass(frozen=True, eq=False)
 class Recording:
     """Joint positions q [rad] (N×7) at times t [s] (strictly increasing), in the arm's joint
-    order; `robot`: the arm the recording names (plan results do), else None."""
+    order; `robot`: the arm the recording names (plan results do), else None;
+    `robot_data`: a plan result's whole robot section (its URDF, frames, hand axes), from
+    which the arm can be rebuilt (`a2ml_tamp.outputs.result_arm`), else None."""
 
     t: np.ndarray
     q: np.ndarray
     source: str = "<recording>"
     robot: str | None = None
     joint_names: tuple[str, ...] = ()
+    robot_data: dict[str, Any] | None = None
 
     def __post_init__(self) -> None:
         t = np.asarray(self.t, dtype=float)
@@ -75,13 +78,13 @@ class Recording:
         times = np.arange(self.t[0], self.t[-1] + 0.5 * dt, dt)
         times = times[times <= self.t[-1] + 1e-12]
         q = np.column_stack([np.interp(times, self.t, self.q[:, j]) for j in range(DOF)])
-        return Recording(times, q, self.source, self.robot, self.joint_names)
+        return Recording(times, q, self.source, self.robot, self.joint_names, self.robot_data)
 
     def with_noise(self, sigma: float, seed: int = 0) -> Recording:
         """The recording with Gaussian noise of standard deviation sigma [rad] on every q."""
         rng = np.random.default_rng(seed)
         noisy = self.q + rng.normal(0.0, sigma, self.q.shape)
-        return Recording(self.t, noisy, self.source, self.robot, self.joint_names)
+        return Recording(self.t, noisy, self.source, self.robot, self.joint_names, self.robot_data)
 
 
 def read_recording(path: str | Path) -> Recording:
@@ -155,6 +158,7 @@ def _from_plan_result(data: dict[str, Any], source: str) -> Recording:
         source,
         name if isinstance(name, str) else None,
         tuple(str(j) for j in joints),
+        dict(robot) if isinstance(robot, dict) and "urdf" in robot else None,
     )
 
 

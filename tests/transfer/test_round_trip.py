@@ -157,3 +157,18 @@ def test_a_joint_limit_on_the_target_is_reported(coman, planned):
     assert not transfer.ok
     assert transfer.problems[0].startswith("action 1: a joint limit: segment 2 (qp): stalled")
     assert "j_arm2_" in transfer.problems[0]  # the joints at their limits are named
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_noise_on_the_plan_changes_no_primitive(coman, planned, seed):
+    """2 mrad of joint noise (0.7 mm at COMAN's wrist): the same primitives, connections
+    and parameters within the tolerances."""
+    _, recording = planned
+    clean = describe(coman, recording)
+    noisy = describe(coman, recording.with_noise(0.002, seed))
+    assert signature(noisy) == signature(clean)
+    assert [len(a) for a in noisy.actions] == [len(a) for a in clean.actions]
+    for a, b in zip(clean.segments, noisy.segments, strict=True):
+        for fit_a, fit_b in zip(a.fits, b.fits, strict=True):
+            if fit_a.basic.size is not None:
+                assert fit_b.basic.size == pytest.approx(fit_a.basic.size, abs=fit_a.tolerance)

@@ -6,6 +6,7 @@ import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from a2ml_tamp.cli import main
@@ -84,3 +85,24 @@ def test_bad_input_exits_2_with_a_located_message(
     code = main([a.format(dir=tmp_path) for a in argv])
     assert code == 2
     assert message in capsys.readouterr().err
+
+
+def test_describe_rebuilds_an_unshipped_arm_from_its_plan_result(tmp_path, coman, capsys):
+    """A plan result of an arm that is not shipped: the arm comes from the result itself
+    (here: a replay onto COMAN written as a plan result, its robot renamed)."""
+    from a2ml_tamp.outputs.result import dumps, result_to_json
+    from a2ml_tamp.transfer import WristPose, describe, minimum_jerk_recording, replay
+
+    home = coman.cpsa(coman.home)
+    poses = [
+        WristPose(tuple(home.P_w), home.O_w, home.theta_sw),
+        WristPose(tuple(home.P_w + np.array([0.0, 0.0, 0.06])), home.O_w, home.theta_sw),
+    ]
+    transfer = replay(describe(coman, minimum_jerk_recording(coman, poses, [1.0])), coman)
+    data = result_to_json(transfer.task_result)
+    data["robot"]["name"] = "my_arm"
+    path = tmp_path / "mine.json"
+    path.write_text(dumps(data))
+    assert main(["describe", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "on my_arm: 1 segments" in out and "Pw=(linear" in out
