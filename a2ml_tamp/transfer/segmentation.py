@@ -99,7 +99,11 @@ def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
 def _minima(
     speed: np.ndarray, start: int, stop: int, minimum_samples: int
 ) -> list[tuple[int, str]]:
-    """(index, "rest" | "transition") of the deep speed minima strictly inside [start, stop]."""
+    """(index, "rest" | "transition") of the deep speed minima strictly inside [start, stop].
+
+    A minimum is deep by its prominence (scipy: how far it lies below the lower of the
+    highest maxima on either side, up to a deeper minimum); whether the arm stops there is
+    judged against the maxima of its own two neighbouring segments."""
     inside = speed[start : stop + 1]
     if len(inside) < 3:
         return []
@@ -107,14 +111,18 @@ def _minima(
     cuts = []
     for index, depth in zip(found, properties["prominences"], strict=True):
         valley = float(inside[index])
-        neighbour = valley + float(depth)  # the lower of the two neighbouring maxima
+        neighbour = valley + float(depth)
         if neighbour <= 0.0 or depth < MIN_RELATIVE_DEPTH * neighbour:
             continue
         cut = start + int(index)
-        if cut - start < minimum_samples or stop - cut < minimum_samples:
-            continue
-        cuts.append((cut, "rest" if valley < STOP_FRACTION * neighbour else "transition"))
-    return cuts
+        if cut - start >= minimum_samples and stop - cut >= minimum_samples:
+            cuts.append(cut)
+    bounds = [start, *cuts, stop]
+    kinds = []
+    for before, cut, after in zip(bounds, bounds[1:], bounds[2:], strict=False):
+        lower = min(float(speed[before : cut + 1].max()), float(speed[cut : after + 1].max()))
+        kinds.append("rest" if float(speed[cut]) < STOP_FRACTION * lower else "transition")
+    return list(zip(cuts, kinds, strict=True))
 
 
 def _extend_to_rest(

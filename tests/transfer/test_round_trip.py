@@ -80,8 +80,8 @@ def test_noisy_minimum_jerk_strokes_replayed_on_each_arm(coman, strokes_recordin
 @pytest.mark.slow
 def test_the_shipped_wave_and_point_task_replayed_on_coman(coman):
     """The whole shipped receptionist task (RRT and QP segments, five actions): the replay
-    has the same segments with the same held variables and named axes, and reaches every
-    segment's end within 2 mm. Its first segment was an RRT path (its O_w 47° off the
+    has the same segments with the same held variables and turns, the same connections,
+    and reaches every segment's end within 2 mm. Its first segment was an RRT path (its O_w 47° off the
     shortest turn): a goal-directed primitive, replayed along the shortest path (QP), so
     only its end is compared."""
     from a2ml_tamp import solve
@@ -96,7 +96,11 @@ def test_the_shipped_wave_and_point_task_replayed_on_coman(coman):
     assert transfer.ok, transfer.problems
     assert _validated(transfer)
     assert transfer.wrist_errors()["goal_max"] < 0.002
-    replayed = signature(_replayed_description(transfer))
+    again = _replayed_description(transfer)
+    connections = [fit.window.after for fit in description.segments]
+    assert connections == [fit.window.after for fit in again.segments]
+    assert connections.count("transition") == 2  # point-at: MS1 +Tr MS2 +Tr MS3
+    replayed = signature(again)
     recorded = signature(description)
     assert len(replayed) == len(recorded)
     for (space, fits), (space2, fits2) in zip(recorded, replayed, strict=True):
