@@ -81,9 +81,9 @@ def test_noisy_minimum_jerk_strokes_replayed_on_each_arm(coman, strokes_recordin
 def test_the_shipped_wave_and_point_task_replayed_on_coman(coman):
     """The whole shipped receptionist task (RRT and QP segments, five actions): the replay
     has the same segments with the same held variables and turns, the same connections,
-    and reaches every segment's end within 2 mm. Its first segment was an RRT path (its O_w 47° off the
-    shortest turn): a goal-directed primitive, replayed along the shortest path (QP), so
-    only its end is compared."""
+    and reaches every segment's end within 2 mm. Its first segment was an RRT path (its
+    O_w 47° off the shortest turn): a goal-directed primitive, replayed along the shortest
+    path (QP), so only its end is compared."""
     from a2ml_tamp import solve
     from a2ml_tamp.outputs.result import result_to_json
     from a2ml_tamp.transfer import recording_from_data
