@@ -106,3 +106,34 @@ def test_describe_rebuilds_an_unshipped_arm_from_its_plan_result(tmp_path, coman
     assert main(["describe", str(path)]) == 0
     out = capsys.readouterr().out
     assert "on my_arm: 1 segments" in out and "Pw=(linear" in out
+
+
+def test_transfer_with_a_scene_reports_the_collision_and_exits_1(tmp_path, coman, capsys):
+    """A post where the recorded wrist line ends (scene file, frame: shoulder)."""
+    from a2ml_tamp.transfer import WristPose, minimum_jerk_recording
+
+    home = coman.cpsa(coman.home)
+    top = home.P_w + np.array([0.0, 0.0, 0.08])
+    poses = [
+        WristPose(tuple(home.P_w), home.O_w, home.theta_sw),
+        WristPose(tuple(top), home.O_w, home.theta_sw),
+    ]
+    path = tmp_path / "up.csv"
+    _write_csv(path, minimum_jerk_recording(coman, poses, [1.0]))
+    scene = tmp_path / "post.scene.yaml"
+    scene.write_text(
+        "frame: shoulder\nobstacles:\n  - name: post\n    shape: box\n"
+        f"    size: [0.05, 0.05, 0.05]\n    pose: {{xyz: [{top[0]}, {top[1]}, {top[2]}]}}\n"
+    )
+    code = main(
+        [
+            "transfer", str(path), "--from", "coman_right_arm", "--to", "coman_right_arm",
+            "--scene", str(scene), "--out", str(tmp_path / "plan.json"),
+        ]
+    )  # fmt: skip
+    out = capsys.readouterr().out
+    assert code == 1
+    assert "A1 (qp; auto failed too): NOT reproduced: a collision (with post)" in out
+    data = load_result(tmp_path / "plan.json")  # what was reproduced (here: nothing), valid
+    assert data["status"] == "geometric_failure" and data["plan"] == []
+    assert "post" in data["message"] and data["verification"]["ok"]
