@@ -100,11 +100,13 @@ def state_series(arm: Arm, recording: Recording) -> StateSeries:
     cpsa_rate = np.empty((count, 7))
     hat_rate = np.empty((count, 7))
     for i in range(count):
-        cpsa, hat = arm.states(q[i])
+        differential = arm.differential(q[i])  # one pinocchio pass: states and Jacobians
+        cpsa, hat = differential.cpsa, differential.hat
         P_w[i], O_w[i], theta_sw[i] = cpsa.P_w, cpsa.O_w, cpsa.theta_sw
         O_s[i], theta_e[i] = hat.O_s, hat.theta_e
-        cpsa_rate[i] = arm.jacobian_cpsa(q[i]) @ qd[i]
-        hat_rate[i] = arm.jacobian_hat(q[i]) @ qd[i]
+        assert differential.J_cs is not None  # space "both"
+        cpsa_rate[i] = differential.J_cs @ qd[i]
+        hat_rate[i] = differential.J_tr @ qd[i]
     return StateSeries(
         arm=arm,
         t=uniform.t,
