@@ -54,7 +54,9 @@ class Recording:
                 where,
             )
         if len(t) < MIN_SAMPLES:
-            raise InputError(f"a recording needs at least {MIN_SAMPLES} samples, got {len(t)}")
+            raise InputError(
+                f"a recording needs at least {MIN_SAMPLES} samples, got {len(t)}", where
+            )
         if not (np.all(np.isfinite(t)) and np.all(np.isfinite(q))):
             raise InputError("the recording holds a value that is not a finite number", where)
         steps = np.diff(t)

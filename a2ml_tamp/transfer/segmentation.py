@@ -29,6 +29,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.integrate import trapezoid
 from scipy.signal import find_peaks
 
 from a2ml_tamp.transfer.series import StateSeries
@@ -79,7 +80,7 @@ def segment_series(series: StateSeries) -> tuple[Window, ...]:
         piece
         for piece in pieces
         if (piece[1] - piece[0]) * dt >= MIN_SEGMENT_DURATION
-        and float(np.trapezoid(speed[piece[0] : piece[1] + 1], dx=dt)) >= MIN_TRAVEL
+        and float(trapezoid(speed[piece[0] : piece[1] + 1], dx=dt)) >= MIN_TRAVEL
     ]
     if not kept:
         return ()
@@ -149,10 +150,10 @@ def _bell(t: np.ndarray, speed: np.ndarray, a: int, b: int, after: str | None) -
     noise on the bell's flat top)."""
     part = speed[a : b + 1]
     times = t[a : b + 1]
-    travel = float(np.trapezoid(part, times))
+    travel = float(trapezoid(part, times))
     top = float(part.max())
     duration = 2.0 * travel / top if top > 0 else float(t[b] - t[a])
-    centre = float(np.trapezoid(part * times, times) / travel) if travel > 0 else float(t[a])
+    centre = float(trapezoid(part * times, times) / travel) if travel > 0 else float(t[a])
     return Window(a, b, duration, centre, after)
 
 
