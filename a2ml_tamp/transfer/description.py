@@ -82,12 +82,7 @@ def _amount(value: float, unit: str) -> str:
 def describe(arm: Arm, recording: Recording) -> Description:
     """Segment `recording` of `arm` and recognise each segment (`segmentation`,
     `recognition`). Raises InputError when the recording shows no motion."""
-    if recording.joint_names and tuple(recording.joint_names) != tuple(arm.joint_names):
-        raise InputError(
-            f"the recording's joints ({', '.join(recording.joint_names)}) are not those of "
-            f"{arm.name} ({', '.join(arm.joint_names)})",
-            Location(recording.source, field="joint_names"),
-        )
+    recording = recording.in_joint_order(tuple(arm.joint_names))
     series = state_series(arm, recording)
     windows = segment_series(series)
     if not windows:

@@ -82,6 +82,23 @@ class Recording:
         q = np.column_stack([np.interp(times, self.t, self.q[:, j]) for j in range(DOF)])
         return Recording(times, q, self.source, self.robot, self.joint_names, self.robot_data)
 
+    def in_joint_order(self, names: tuple[str, ...]) -> Recording:
+        """The recording with its columns in the order of `names` (an arm's joints): as it
+        is when it names no joints; reordered when it names the same joints in another
+        order (a ROS trajectory may); InputError when it names other joints."""
+        if not self.joint_names or tuple(self.joint_names) == tuple(names):
+            return self
+        if sorted(self.joint_names) != sorted(names):
+            raise InputError(
+                f"the recording's joints ({', '.join(self.joint_names)}) are not the arm's "
+                f"({', '.join(names)})",
+                Location(self.source, field="joint_names"),
+            )
+        order = [self.joint_names.index(name) for name in names]
+        return Recording(
+            self.t, self.q[:, order], self.source, self.robot, tuple(names), self.robot_data
+        )
+
     def with_noise(self, sigma: float, seed: int = 0) -> Recording:
         """The recording with Gaussian noise of standard deviation sigma [rad] on every q."""
         rng = np.random.default_rng(seed)

@@ -289,6 +289,7 @@ def replay(
         verification=verification,
         timings={"total_s": sum(r.result.timings.get("total_s", 0.0) for r in replays)},
         message=message,
+        planner="none",  # no symbolic planning: the actions are the description's
         backend="qp",
         domain="transfer",
         problem=description.recording.source,

@@ -65,3 +65,25 @@ def test_times_must_increase_and_the_file_must_exist(tmp_path):
         Recording(np.array([0.0, 0.1, 0.2, 0.2, 0.4]), np.zeros((5, 7)), "x.csv")
     with pytest.raises(InputError, match="file not found"):
         read_recording(tmp_path / "missing.json")
+
+
+def test_a_ros_trajectory_in_another_joint_order_is_reordered(tmp_path, coman, strokes_recording):
+    from a2ml_tamp.transfer import describe
+
+    names = list(coman.joint_names)
+    order = [6, 0, 5, 1, 4, 2, 3]
+    data = {
+        "joint_names": [names[i] for i in order],
+        "points": [
+            {"positions": q[order].tolist(), "time_from_start": float(t)}
+            for t, q in zip(strokes_recording.t, strokes_recording.q, strict=True)
+        ],
+    }
+    (tmp_path / "ros.json").write_text(json.dumps(data))
+    recording = read_recording(tmp_path / "ros.json").in_joint_order(tuple(names))
+    np.testing.assert_allclose(recording.q, strokes_recording.q)
+    assert len(describe(coman, read_recording(tmp_path / "ros.json")).segments) == 3
+    data["joint_names"][0] = "elsewhere"
+    (tmp_path / "ros.json").write_text(json.dumps(data))
+    with pytest.raises(InputError, match=r"\[joint_names\]"):
+        describe(coman, read_recording(tmp_path / "ros.json"))
