@@ -6,11 +6,11 @@ falls once per segment. So the recording is cut
 
 1. where the arm rests: s below `REST_FRACTION` of the recording's peak speed;
 2. at the deep minima of s in between (scipy's `find_peaks` on −s): a minimum whose depth
-   (prominence) is at least `MIN_RELATIVE_DEPTH` of the lower of its two neighbouring
-   maxima, and at least `MIN_SEGMENT_DURATION` from the next cut. Such a minimum is a rest
-   too (+Se) when s drops below `STOP_FRACTION` of that lower maximum there: the arm
-   (nearly) stops; otherwise the segments connect transitionally (+Tr): eq. A.1's blend of
-   two bells over a 20 % overlap leaves 10–20 % of the peak at the minimum.
+   (prominence) is at least `MIN_RELATIVE_DEPTH` of the lower of the maxima around it,
+   and at least `MIN_SEGMENT_DURATION` from the next cut. Such a minimum is a stop too
+   (+Se) when s drops below `STOP_FRACTION` of the lower of its two segments' maxima: the
+   arm (nearly) stops; otherwise the segments connect transitionally (+Tr): eq. A.1's
+   blend of two bells over a 20 % overlap leaves 7–20 % of the peak at the minimum.
 
 Segments shorter than `MIN_SEGMENT_DURATION` or travelling less than `MIN_TRAVEL` (the
 integral of s) are noise and are dropped. The thresholds are relative to the recording's
