@@ -1,9 +1,12 @@
 """Motion transfer, worked example (the paper's sec. 7): a wave recorded on the
 human-proportioned arm, described in A²ML, replayed on COMAN and on Centauro.
 
-The "recording" is not a plan of ours: minimum-jerk wrist strokes (raise the hand beside
-the head, wave three times across, lower it) through the human arm's IK, sampled at 100 Hz
-with 2 mrad of joint noise. Run from the repository root:
+The "recording" is not a plan of ours: minimum-jerk strokes through the human arm's IK,
+sampled at 100 Hz with 2 mrad of joint noise — the wrist raised beside the head along a line
+(CPSA), the forearm swung four times by turning the upper arm ±20° about its own axis r with
+the hand going along (HAT, the receptionist domain's wave), the wrist lowered along a line.
+Each arm replays it twice: r and l of the turns as its own axes (A²ML's meaning, axes
+"arm") and as the human arm's fixed vectors (axes "base"). Run from the repository root:
 
     .venv/bin/python experiments/wave_transfer.py [--out DIR]
 
@@ -31,6 +34,7 @@ from a2ml_tamp import load_arm
 from a2ml_tamp.outputs.exports import write_export
 from a2ml_tamp.outputs.result import result_to_json
 from a2ml_tamp.transfer import (
+    UpperArmPose,
     WristPose,
     describe,
     minimum_jerk_recording,
@@ -43,21 +47,26 @@ SOURCE = "human_right_arm"
 TARGETS = ("coman_right_arm", "centauro_right_arm")
 NOISE = 0.002  # [rad] joint noise of the recording
 RAISED = (0.279, -0.249, 0.191)  # [m] the wrist beside the head (from the shoulder)
-SWING = 0.06  # [m] half the wave's stroke, along y
+SWING = np.radians(20.0)  # [rad] the upper arm's turn about r either way
 
 
 def wave_recording(noise: float = NOISE, seed: int = 0):  # type: ignore[no-untyped-def]
     """The recorded wave on the human arm (module docstring)."""
+    from scipy.spatial.transform import Rotation
+
     arm = load_arm(SOURCE)
     rest = arm.cpsa(arm.home)
-    up = arm.cpsa(arm.ik_cpsa(_raised(arm), arm.home))
+    q_up = arm.ik_cpsa(_raised(arm), arm.home)
+    up, raised = arm.cpsa(q_up), arm.hat(q_up)
 
-    def at(dy: float) -> WristPose:
-        return WristPose((up.P_w[0], up.P_w[1] + dy, up.P_w[2]), up.O_w, up.theta_sw)
+    def swing(angle: float) -> UpperArmPose:
+        turn = Rotation.from_rotvec(angle * raised.O_s[:, 0]).as_matrix()
+        return UpperArmPose(turn @ raised.O_s, raised.theta_e, turn @ raised.O_w)
 
     down = WristPose(tuple(rest.P_w), rest.O_w, rest.theta_sw)
-    poses = [down, at(0.0), at(SWING), at(-SWING), at(SWING), at(0.0), down]
-    durations = [1.6, 0.6, 1.0, 1.0, 0.6, 1.6]
+    hand_up = WristPose(tuple(up.P_w), up.O_w, up.theta_sw)
+    poses = [down, hand_up, swing(SWING), swing(-SWING), swing(SWING), swing(0.0), down]
+    durations = [1.6, 0.7, 1.0, 1.0, 0.7, 1.6]
     recording = minimum_jerk_recording(arm, poses, durations, source="wave_human.csv")
     return recording.with_noise(noise, seed) if noise > 0 else recording
 
@@ -82,7 +91,7 @@ def plot_wrist_paths(paths: dict[str, np.ndarray], path: Path) -> None:
     plt = pyplot()
     figure, axes = plt.subplots(1, len(paths), figsize=(4.2 * len(paths), 4.2))
     for axis, (name, points) in zip(axes, paths.items(), strict=True):
-        axis.plot(points[:, 1], points[:, 2], lw=1.5)
+        axis.plot(points[:, 1], points[:, 2], lw=1.2)
         axis.plot(points[0, 1], points[0, 2], "o", color="k", ms=4, label="start")
         axis.set_title(name, fontsize=10)
         axis.set_xlabel("y [m] (from the shoulder, left +)")
@@ -113,27 +122,33 @@ def run(out: Path, echo: Any = print) -> dict[str, Any]:
         echo(f"  MS{number} ({fit.space.value}): {errors}")
     paths = {f"{SOURCE} (recorded)": description.series.P_w}
     transfers = {}
-    echo("\nretargeting errors per arm (wrist path vs the recorded one scaled by k):")
+    echo("\nretargeting errors per arm (against the recording, positions scaled by k):")
     for name in TARGETS:
-        transfer = replay(description, load_arm(name))
-        transfers[name] = transfer
-        errors = transfer.wrist_errors()
-        reach = transfer.target.l_u + transfer.target.l_f
-        status = (
-            "reproduced" if transfer.ok else "NOT fully reproduced: " + "; ".join(transfer.problems)
-        )
-        echo(
-            f"  {name}: k = {transfer.ratio:.3f}, {status}; Hausdorff "
-            f"{errors['hausdorff'] * 1000:.1f} mm ({100 * errors['hausdorff'] / reach:.1f} % of "
-            f"the reach), worst segment end {errors['goal_max'] * 1000:.1f} mm and "
-            f"{np.degrees(errors['orientation_max']):.2f} deg (O_w), validated: "
-            f"{transfer.task_result.verification['ok']}"
-        )
-        write_export(result_to_json(transfer.task_result), out / f"wave_{name}.json")
-        trajectory = transfer.task_result.trajectory
-        paths[f"{name} (replayed, k = {transfer.ratio:.2f})"] = np.array(
-            [transfer.target.cpsa(q).P_w for q in trajectory.q]
-        )
+        for axes in ("arm", "base"):
+            transfer = replay(description, load_arm(name), axes=axes)
+            transfers[(name, axes)] = transfer
+            errors = transfer.wrist_errors()
+            turn = np.degrees(errors["orientation_max"])
+            valid = transfer.task_result.verification["ok"]
+            reach = transfer.target.l_u + transfer.target.l_f
+            status = (
+                "reproduced"
+                if transfer.ok
+                else "NOT fully reproduced: " + "; ".join(transfer.problems)
+            )
+            echo(
+                f"  {name}, axes {axes}: k = {transfer.ratio:.3f}, {status}; wrist path "
+                f"Hausdorff {errors['hausdorff'] * 1000:.1f} mm "
+                f"({100 * errors['hausdorff'] / reach:.1f} % of the reach); worst segment end "
+                f"{errors['goal_max'] * 1000:.1f} mm, O_w {turn:.2f} deg; validated: {valid}"
+            )
+            if axes != "arm":
+                continue
+            write_export(result_to_json(transfer.task_result), out / f"wave_{name}.json")
+            trajectory = transfer.task_result.trajectory
+            paths[f"{name} (replayed, k = {transfer.ratio:.2f})"] = np.array(
+                [transfer.target.cpsa(q).P_w for q in trajectory.q]
+            )
     plot_wrist_paths(paths, out / "wrist_paths.png")
     echo(f"\nwrote {out}/wave_human.csv, wave.a2ml, wave_<robot>.json, wrist_paths.png")
     return {"description": description, "transfers": transfers}

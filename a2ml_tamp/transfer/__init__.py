@@ -31,6 +31,7 @@ _EXPORTS = {
     "segment_series": "segmentation",
     "StateSeries": "series",
     "state_series": "series",
+    "UpperArmPose": "synthetic",
     "WristPose": "synthetic",
     "minimum_jerk": "synthetic",
     "minimum_jerk_recording": "synthetic",

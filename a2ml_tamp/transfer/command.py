@@ -65,7 +65,7 @@ def run_transfer(args: argparse.Namespace, out: TextIO) -> int:
     description = _description(args.recording, args.source, "--from")
     target = load_arm(args.target)
     scene = resolve_scene(args.scene, None).in_base_frame(target.shoulder_centre, target.name)
-    transfer = replay(description, target, scene, seed=args.seed)
+    transfer = replay(description, target, scene, axes=args.axes, seed=args.seed)
     errors = transfer.wrist_errors()
     out.write(
         f"{description.arm.name} → {target.name}: k = {transfer.ratio:.4f}; "
@@ -109,6 +109,13 @@ def add_commands(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-
     )
     transfer.add_argument("--to", dest="target", required=True, help="the arm to replay it on")
     transfer.add_argument("--scene", help="a scene file for the target arm (default: none)")
+    transfer.add_argument(
+        "--axes",
+        default="arm",
+        choices=("arm", "base"),
+        help="r and l of rotations: the target's own (arm) or the recorded arm's as fixed "
+        "vectors (base: keeps the recorded orientations)",
+    )
     transfer.add_argument("--seed", type=int, default=0)
     transfer.add_argument("--out", help="write the replay as a plan result here")
     transfer.add_argument("--format", default="json", choices=("json", "csv", "ros"))

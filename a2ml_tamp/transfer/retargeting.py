@@ -6,7 +6,11 @@ scaled about the shoulder centre by k = (l_u + l_f)_target / (l_u + l_f)_source 
 and the S of linear wrist paths (P_w is already relative to the shoulder centre); the
 directions d, orientations (O_s, O_w and their rotation axes, in the base frame: every
 shipped arm's base frame has x forward, y left, z up), angles (θ_sw, θ_e) and the durations
-T are kept. r and l of a rotation path are those of the target arm's own initial state.
+T are kept. r and l of a rotation path are, by default (axes "arm"), those of the target
+arm's own state at the segment's start — the A²ML meaning, so the upper arm turns about its
+own axis; as the arms' proportions differ, their r for one wrist position differ, and a
+hand turned about r ends in another orientation. With axes "base" they are the source's r
+and l as base-frame vectors, and the recorded orientations are kept exactly.
 
 The target starts at the recording's first state, scaled: IK of the CPSA state (P_w·k,
 O_w, θ_sw) nearest the target's home, or of the HAT state (O_s, θ_e, O_w) when that fails.
@@ -19,6 +23,7 @@ where the last reproduced one ended. Everything returned as reproduced is valida
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -26,16 +31,18 @@ import numpy as np
 from scipy.spatial.distance import directed_hausdorff
 
 from a2ml_tamp.arm import Arm, CpsaState, HatState
-from a2ml_tamp.errors import A2mlError, InputError, Location
+from a2ml_tamp.errors import A2mlError, InputError, Location, UnknownNameError
 from a2ml_tamp.execution import ActionResult
 from a2ml_tamp.facade import plan_action
 from a2ml_tamp.language import (
     Action,
+    Axis,
     BasicPrimitive,
     Kind,
     Linear,
     Position,
     Primitive,
+    Rotation,
     Segment,
     StateVariable,
     Task,
@@ -56,7 +63,18 @@ def length_ratio(source: Arm, target: Arm) -> float:
     return (target.l_u + target.l_f) / (source.l_u + source.l_f)
 
 
-def _scaled_basic(basic: BasicPrimitive, k: float) -> BasicPrimitive:
+AXES = ("arm", "base")
+"""How r and l of rotation paths transfer: "arm" — the target's own (the A²ML meaning: the
+upper arm's axis, the arm plane's normal); "base" — the source's r and l at the segment's
+start, as base-frame vectors (the orientations then follow the recorded ones exactly)."""
+
+
+def _scaled_basic(basic: BasicPrimitive, k: float, shoulder: np.ndarray | None) -> BasicPrimitive:
+    if shoulder is not None and isinstance(basic.feature, Rotation):
+        axis = basic.feature.axis
+        if axis is Axis.R or axis is Axis.L:
+            x, y, z = (float(v) for v in axis.vector(shoulder))
+            return replace(basic, feature=Rotation((x, y, z)))
     if basic.variable is not StateVariable.P_W:
         return basic
     if basic.kind is Kind.GOAL and isinstance(basic.goal, Position):
@@ -67,21 +85,29 @@ def _scaled_basic(basic: BasicPrimitive, k: float) -> BasicPrimitive:
     return basic
 
 
-def _scaled_primitive(primitive: Primitive | None, k: float) -> Primitive | None:
+def _scaled_primitive(
+    primitive: Primitive | None, k: float, shoulder: np.ndarray | None
+) -> Primitive | None:
     if primitive is None:
         return None
-    return Primitive(tuple(_scaled_basic(b, k) for b in primitive.basics))
+    return Primitive(tuple(_scaled_basic(b, k, shoulder) for b in primitive.basics))
 
 
-def scaled_task(task: Task, k: float) -> Task:
-    """The task with its positions scaled by k about the shoulder (module docstring)."""
+def scaled_task(
+    task: Task, k: float, shoulders: Sequence[Sequence[np.ndarray]] | None = None
+) -> Task:
+    """The task with its positions scaled by k about the shoulder (module docstring). With
+    `shoulders` (the source's O_s at the start of each segment, per action), rotations
+    about r and l become rotations about those base-frame vectors (axes "base")."""
     actions = []
-    for action in task.actions:
-        segments = tuple(
-            Segment(_scaled_primitive(s.primitive, k), _scaled_primitive(s.complement, k))  # type: ignore[arg-type]
-            for s in action.segments
-        )
-        actions.append(Action(segments, action.overlaps))
+    for a, action in enumerate(task.actions):
+        segments = []
+        for i, s in enumerate(action.segments):
+            shoulder = shoulders[a][i] if shoulders is not None else None
+            primitive = _scaled_primitive(s.primitive, k, shoulder)
+            assert primitive is not None
+            segments.append(Segment(primitive, _scaled_primitive(s.complement, k, shoulder)))
+        actions.append(Action(tuple(segments), action.overlaps))
     return Task(tuple(actions))
 
 
@@ -223,14 +249,24 @@ def replay(
     target: Arm,
     scene: Scene | None = None,
     *,
+    axes: str = "arm",
     seed: int = 0,
 ) -> Transfer:
-    """Replay `description` on `target` in `scene` (base frame of the target; default none).
-    Returns a Transfer; actions that cannot be reproduced are reported in it."""
+    """Replay `description` on `target` in `scene` (base frame of the target; default none),
+    r and l of rotations taken as `axes` says (`AXES`). Returns a Transfer; actions that
+    cannot be reproduced are reported in it."""
+    if axes not in AXES:
+        raise UnknownNameError("axes", axes, AXES)
     based = scene if scene is not None else Scene()
     world = CollisionWorld(target, based)
     ratio = length_ratio(description.arm, target)
-    task = scaled_task(description.task, ratio)
+    shoulders = None
+    if axes == "base":
+        series = description.series
+        shoulders = [
+            [series.O_s[fit.window.start] for fit in action] for action in description.actions
+        ]
+    task = scaled_task(description.task, ratio, shoulders)
     q_start, start_from = start_configuration(description, target, ratio, world)
     q = q_start
     replays: list[ActionReplay] = []

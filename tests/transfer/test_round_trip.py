@@ -176,3 +176,20 @@ def test_noise_on_the_plan_changes_no_primitive(coman, planned, seed):
         for fit_a, fit_b in zip(a.fits, b.fits, strict=True):
             if fit_a.basic.size is not None:
                 assert fit_b.basic.size == pytest.approx(fit_a.basic.size, abs=fit_a.tolerance)
+
+
+def test_axes_base_keeps_the_recorded_orientations(coman, planned):
+    """r and l of the recording as fixed vectors: O_w at every segment end as recorded
+    (within 0.3°), where the target's own r and l (the default) turn it elsewhere."""
+    from a2ml_tamp.errors import UnknownNameError
+
+    _, recording = planned
+    description = describe(coman, recording)
+    centauro = load_arm("centauro_right_arm")
+    own = replay(description, centauro).wrist_errors()["orientation_max"]
+    fixed = replay(description, centauro, axes="base")
+    assert fixed.ok and _validated(fixed)
+    assert fixed.wrist_errors()["orientation_max"] < min(own, 0.005)
+    assert "axis=r" not in fixed.replays[0].text and "axis=l" not in fixed.replays[0].text
+    with pytest.raises(UnknownNameError):
+        replay(description, centauro, axes="tool")
