@@ -79,10 +79,32 @@ def _amount(value: float, unit: str) -> str:
     return f"{value * 1000:.1f} mm" if unit == "m" else f"{np.degrees(value):.2f} deg"
 
 
+LIMIT_SLACK = 0.05  # [rad] a recording may pass a joint limit by this much (noise, grazing)
+
+
+def _check_limits(arm: Arm, recording: Recording) -> None:
+    """InputError naming the first sample and joint beyond the arm's limits by more than
+    LIMIT_SLACK: the recording is then not one of this arm (a wrong --robot, say)."""
+    below = recording.q < arm.lower - LIMIT_SLACK
+    above = recording.q > arm.upper + LIMIT_SLACK
+    outside = below | above
+    if not outside.any():
+        return
+    sample, joint = (int(v) for v in np.argwhere(outside)[0])
+    raise InputError(
+        f"sample {sample} (t = {recording.t[sample]:.3f} s) puts {arm.joint_names[joint]} at "
+        f"{recording.q[sample, joint]:.4f} rad, outside [{arm.lower[joint]:.4f}, "
+        f"{arm.upper[joint]:.4f}]: is this a recording of {arm.name}?",
+        Location(recording.source, field=f"q[{sample}][{joint}]"),
+    )
+
+
 def describe(arm: Arm, recording: Recording) -> Description:
     """Segment `recording` of `arm` and recognise each segment (`segmentation`,
-    `recognition`). Raises InputError when the recording shows no motion."""
+    `recognition`). Raises InputError when the recording shows no motion or leaves the
+    arm's joint limits (by more than LIMIT_SLACK)."""
     recording = recording.in_joint_order(tuple(arm.joint_names))
+    _check_limits(arm, recording)
     series = state_series(arm, recording)
     windows = segment_series(series)
     if not windows:

@@ -137,3 +137,16 @@ def test_transfer_with_a_scene_reports_the_collision_and_exits_1(tmp_path, coman
     data = load_result(tmp_path / "plan.json")  # what was reproduced (here: nothing), valid
     assert data["status"] == "geometric_failure" and data["plan"] == []
     assert "post" in data["message"] and data["verification"]["ok"]
+
+
+def test_a_recording_beyond_the_arms_limits_is_refused(tmp_path, strokes_recording, capsys):
+    """A recording whose shoulder joint goes 3 rad past COMAN's limit is not COMAN's."""
+    from a2ml_tamp.transfer import Recording
+
+    q = strokes_recording.q.copy()
+    q[:, 1] -= 3.0
+    path = tmp_path / "strokes.csv"
+    _write_csv(path, Recording(strokes_recording.t, q))
+    assert main(["describe", str(path), "--robot", "coman_right_arm"]) == 2
+    error = capsys.readouterr().err
+    assert "is this a recording of coman_right_arm?" in error and "strokes.csv [q[0][1]]" in error
