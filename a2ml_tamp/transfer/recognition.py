@@ -14,6 +14,10 @@ features of eq. 3 / sec. 4.2, in this order:
   error" is the largest distance of the recorded path from the shortest path to G (what a
   goal-directed primitive is executed as, sec. 5.3.1): how much the path is left free.
 
+A goal-directed primitive executed along its shortest path (a straight line, a turn about
+one axis: what the QP does with a goal) leaves the same record as a path-constrained one,
+and is described as the path.
+
 The fit error of a feature is the largest distance (m, or rad of the relative rotation)
 of a recorded sample from the feature's model path between the start and end values: the
 segment [P0, P1] for a line, exp(φ a) R0 with φ between 0 and S for a turn, the running
