@@ -50,8 +50,7 @@ from a2ml_tamp.language import (
 )
 from a2ml_tamp.pddl import GroundAction
 from a2ml_tamp.scene import CollisionWorld, Scene, validate_trajectory
-from a2ml_tamp.tamp import TaskResult
-from a2ml_tamp.tamp.loop import StepRecord
+from a2ml_tamp.tamp import StepRecord, TaskResult
 from a2ml_tamp.trajectory import JointTrajectory
 from a2ml_tamp.transfer.description import Description
 
