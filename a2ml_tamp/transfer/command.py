@@ -89,7 +89,7 @@ def run_transfer(args: argparse.Namespace, out: TextIO) -> int:
     return 0 if transfer.ok else 1
 
 
-def add_commands(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_commands(sub: argparse._SubParsersAction) -> None:
     """Register `describe` and `transfer` on the CLI's subparsers."""
     describe_parser = sub.add_parser(
         "describe", help="print a recorded arm motion (plan JSON, CSV, ROS JSON) as A²ML"
