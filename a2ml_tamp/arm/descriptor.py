@@ -18,10 +18,18 @@ Format (YAML or JSON; documented in the README, "Robot descriptors"):
     axis_tolerance: 1.0e-5            # optional [m]: how far shoulder / wrist axes may miss
     locked_joints: {waist: 0.1}       # optional: values [rad or m] of URDF joints that are not
                                       # among the 7 (all such joints are locked; default 0)
-    collision:                        # optional
+    package_dirs: [../share]          # optional: folders holding the packages of the URDF's
+                                      # package:// names (searched first; see urdf_resolution)
+    srdf: robot.srdf                  # optional: its disabled collisions are excluded too
+    collision:                        # optional (see collision_options)
+      mesh: convex                    # convex (default) | exact
+      static_links: [torso, head]     # self-obstacles (default: the mount link's subtree)
       exclude: [[forearm, hand]]      # link pairs never checked against each other (as an
                                       # SRDF's disabled collisions: e.g. links that meet at the
                                       # wrist's spherical joint, which capsules cannot model)
+
+`urdf:` and `srdf:` may be `package://` names, `file://` URIs or paths relative to the
+descriptor's folder.
 """
 
 from __future__ import annotations
@@ -31,7 +39,10 @@ from pathlib import Path
 
 import numpy as np
 
+from a2ml_tamp.arm.collision_options import CollisionOptions, read_collision_options
+from a2ml_tamp.arm.urdf_resolution import resolve_urdf_path
 from a2ml_tamp.config_file import ConfigDocument, FieldReader, load_config_file
+from a2ml_tamp.errors import RobotModelError
 
 DEFAULT_AXIS_TOLERANCE = 1.0e-5  # [m]
 _FIELDS = frozenset(
@@ -46,6 +57,8 @@ _FIELDS = frozenset(
         "axis_tolerance",
         "locked_joints",
         "collision",
+        "package_dirs",
+        "srdf",
     }
 )
 
@@ -70,6 +83,10 @@ class ArmDescriptor:
     locked_joints: dict[str, float]
     collision_exclude: tuple[tuple[str, str], ...]
     source: str
+    package_dirs: tuple[Path, ...] = ()
+    srdf_path: Path | None = None
+    collision: CollisionOptions = CollisionOptions()
+    hand_axes_guessed: bool = False
 
 
 def read_descriptor(path: str | Path) -> ArmDescriptor:
@@ -82,8 +99,19 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
     fields = FieldReader(document)
     fields.reject_unknown(_FIELDS)
     name = fields.string("name")
-    urdf_rel = fields.string("urdf")
-    urdf_path = (folder / urdf_rel).resolve()
+    package_dirs: tuple[Path, ...] = ()
+    if fields.has("package_dirs"):
+        package_dirs = tuple((folder / p).resolve() for p in fields.string_list("package_dirs"))
+    paths: dict[str, Path] = {}
+    for key in ("urdf", "srdf"):
+        if key == "urdf" or fields.has(key):
+            try:
+                paths[key] = resolve_urdf_path(
+                    fields.string(key), folder, package_dirs, key.upper()
+                )
+            except RobotModelError as exc:
+                raise fields.error(key, exc.message) from None
+    urdf_path, srdf_path = paths["urdf"], paths.get("srdf")
     try:
         urdf_text = urdf_path.read_text(encoding="utf-8")
     except OSError as exc:
@@ -97,7 +125,9 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
     if len(set(joints)) != 7:
         raise fields.error("joints", "joint names repeat")
     hand = fields.child("hand")
-    hand.reject_unknown(frozenset({"frame", "finger_axis", "palm_axis", "length", "depth"}))
+    hand.reject_unknown(
+        frozenset({"frame", "finger_axis", "palm_axis", "length", "depth", "axes_guessed"})
+    )
     hand_length = hand.number("length", minimum=0.0) if hand.has("length") else None
     hand_depth = hand.number("depth", 0.03, minimum=0.0)
     finger = hand.vector("finger_axis", 3)
@@ -116,20 +146,10 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
         locked_fields = fields.child("locked_joints")
         for key in list(locked_fields.keys()):
             locked[key] = locked_fields.number(key)
-    exclude: list[tuple[str, str]] = []
-    if fields.has("collision"):
-        collision = fields.child("collision")
-        collision.reject_unknown(frozenset({"exclude"}))
-        pairs = collision.get("exclude", [])
-        if not isinstance(pairs, list):
-            raise collision.error("exclude", "must be a list of [link, link] pairs")
-        for index, pair in enumerate(pairs):
-            ok = isinstance(pair, list) and len(pair) == 2 and all(isinstance(n, str) for n in pair)
-            if not ok or pair[0] == pair[1]:
-                raise document.error(
-                    ("collision", "exclude", index), "must be two different link names"
-                )
-            exclude.append((pair[0], pair[1]))
+    collision = read_collision_options(fields)
+    guessed = hand.get("axes_guessed", False)
+    if not isinstance(guessed, bool):
+        raise hand.error("axes_guessed", f"must be true or false, got {guessed!r}")
     return ArmDescriptor(
         name=name,
         urdf_path=urdf_path,
@@ -145,6 +165,10 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
         description=str(fields.get("description", "")),
         axis_tolerance=tolerance,
         locked_joints=locked,
-        collision_exclude=tuple(exclude),
+        collision_exclude=tuple((a, b) for a, b, _ in collision.exclude),
         source=document.source,
+        package_dirs=package_dirs,
+        srdf_path=srdf_path,
+        collision=collision,
+        hand_axes_guessed=guessed,
     )

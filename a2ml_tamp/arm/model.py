@@ -15,6 +15,8 @@ import numpy as np
 import pinocchio as pin
 
 from a2ml_tamp.arm.chain import ArmGeometry, analyse_chain
+from a2ml_tamp.arm.collision_bodies import build_collision_model
+from a2ml_tamp.arm.collision_exclusions import arm_exclusions
 from a2ml_tamp.arm.descriptor import ArmDescriptor
 from a2ml_tamp.arm.evaluator import SpaceEvaluator
 from a2ml_tamp.arm.ik import AnalyticIk, IkCandidate, hand_rotation_of
@@ -136,7 +138,17 @@ class Arm:
         self.name = descriptor.name
         self.description = descriptor.description
         self.urdf_text = descriptor.urdf_text
-        self.model, self.collision_model = _build_models(descriptor)
+        warnings: list[str] = []
+        self.model, self.collision_model = _build_models(descriptor, warnings)
+        self.collision_exclude = arm_exclusions(descriptor, self.model, warnings)
+        """(link, link) pairs never checked: the descriptor's and its SRDF's."""
+        if descriptor.hand_axes_guessed:
+            warnings.append(
+                f"the hand axes of {descriptor.hand_frame!r} were guessed by `a2ml-tamp setup`: "
+                "check finger_axis and palm_axis, then remove hand.axes_guessed"
+            )
+        self.warnings: tuple[str, ...] = tuple(warnings)
+        """Notes on the model a user should see (CLI, plan results, GET /robots)."""
         self.data = self.model.createData()
         self.joint_names: tuple[str, ...] = tuple(self.model.names[1:8])
         self.lower = self.model.lowerPositionLimit.copy()
@@ -217,6 +229,7 @@ class Arm:
             "velocity_limit": self.velocity_limit.tolist(),
             "l_u": self.l_u,
             "l_f": self.l_f,
+            "warnings": list(self.warnings),
         }
 
     # ------------------------------------------------------------------ limits
@@ -485,8 +498,11 @@ class Arm:
         return self._solve(self._cpsa_problem, self._cpsa_candidates, state, q_seed)
 
 
-def _build_models(descriptor: ArmDescriptor) -> tuple[pin.Model, pin.GeometryModel]:
-    """The 7-joint pinocchio model and collision model, rooted at the descriptor's base frame."""
+def _build_models(
+    descriptor: ArmDescriptor, warnings: list[str]
+) -> tuple[pin.Model, pin.GeometryModel]:
+    """The 7-joint pinocchio model and collision model, rooted at the descriptor's base frame
+    (collision bodies: `collision_bodies`); notes for the user are appended to `warnings`."""
     where = descriptor.source
     try:
         full = pin.buildModelFromXML(descriptor.urdf_text)
@@ -524,17 +540,7 @@ def _build_models(descriptor: ArmDescriptor) -> tuple[pin.Model, pin.GeometryMod
                 "revolute joints with limits (continuous or prismatic joints are refused)",
                 Location(where),
             )
-    try:
-        geometry = pin.buildGeomFromUrdfString(
-            full,
-            descriptor.urdf_text,
-            pin.GeometryType.COLLISION,
-            package_dirs=[str(descriptor.urdf_path.parent)],
-        )
-    except (RuntimeError, ValueError) as exc:
-        raise RobotModelError(
-            f"cannot read the URDF's collision geometry: {exc}", Location(where)
-        ) from None
+    geometry = build_collision_model(full, descriptor, warnings)
     reference = pin.neutral(full)
     locked = []
     for joint_id in range(1, full.njoints):
@@ -544,6 +550,14 @@ def _build_models(descriptor: ArmDescriptor) -> tuple[pin.Model, pin.GeometryMod
         joint = full.joints[joint_id]
         if name in descriptor.locked_joints:
             reference[joint.idx_q] = descriptor.locked_joints[name]
+        if joint.nq == 1:
+            value = float(reference[joint.idx_q])
+            lo = float(full.lowerPositionLimit[joint.idx_q])
+            hi = float(full.upperPositionLimit[joint.idx_q])
+            if value < lo or value > hi:
+                warnings.append(
+                    f"locked joint {name!r} = {value:.4g} is outside its limits [{lo:.4g}, {hi:.4g}]"
+                )
         locked.append(joint_id)
     if locked:
         model, geometry = pin.buildReducedModel(full, geometry, locked, reference)

@@ -57,7 +57,13 @@ def _robot(result: TaskResult) -> dict[str, Any]:
         "hand_length": arm.hand_length,
         "hand_depth": arm.hand_depth,
         "locked_joints": dict(arm.descriptor.locked_joints),
-        "collision_exclude": [list(pair) for pair in arm.descriptor.collision_exclude],
+        "collision_exclude": [list(pair) for pair in arm.collision_exclude],
+        "collision_mesh": arm.descriptor.collision.mesh,
+        "static_links": (
+            None
+            if arm.descriptor.collision.static_links is None
+            else list(arm.descriptor.collision.static_links)
+        ),
     }
 
 

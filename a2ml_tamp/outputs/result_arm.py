@@ -13,6 +13,7 @@ from typing import Any
 import numpy as np
 
 from a2ml_tamp.arm import Arm, load_arm, robot_names
+from a2ml_tamp.arm.collision_options import CollisionOptions
 from a2ml_tamp.arm.descriptor import DEFAULT_AXIS_TOLERANCE, ArmDescriptor
 from a2ml_tamp.errors import InputError, Location
 
@@ -35,6 +36,8 @@ def arm_of_result(data: dict[str, Any]) -> Arm:
                 "(results written before format version 2 carry it only for shipped robots)",
                 Location(_SOURCE, field=f"robot.{field}"),
             )
+    exclude = robot.get("collision_exclude", ())
+    static = robot.get("static_links")
     descriptor = ArmDescriptor(
         name=name,
         urdf_path=Path(_SOURCE),
@@ -50,7 +53,12 @@ def arm_of_result(data: dict[str, Any]) -> Arm:
         description="",
         axis_tolerance=DEFAULT_AXIS_TOLERANCE,
         locked_joints={k: float(v) for k, v in robot.get("locked_joints", {}).items()},
-        collision_exclude=tuple(tuple(pair) for pair in robot.get("collision_exclude", ())),  # type: ignore[misc]
+        collision_exclude=tuple((str(a), str(b)) for a, b in exclude),
         source=_SOURCE,
+        collision=CollisionOptions(
+            mesh=str(robot.get("collision_mesh", "convex")),
+            static_links=None if static is None else tuple(str(n) for n in static),
+            exclude=tuple((str(a), str(b), "excluded") for a, b in exclude),
+        ),
     )
     return Arm(descriptor)

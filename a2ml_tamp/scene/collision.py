@@ -106,6 +106,7 @@ class _Body:
     name: str
     kind: str  # "arm", "obstacle" or "object"
     joint: int
+    link: str = ""  # the URDF link of an arm body (its name, or that of its geometry)
 
 
 def _alias_results(geometry_data: pin.GeometryData) -> np.ndarray | None:
@@ -178,7 +179,7 @@ class CollisionWorld:
         for index, item in enumerate(self._geometry.geometryObjects):
             link = self._model.frames[item.parentFrame].name
             name = link if link_counts[item.parentFrame] == 1 else item.name
-            self._bodies.append(_Body(index, name, "arm", int(item.parentJoint)))
+            self._bodies.append(_Body(index, name, "arm", int(item.parentJoint), link))
         arm_names = {body.name for body in self._bodies}
         for body in scene.bodies:
             if body.name in arm_names:
@@ -196,9 +197,11 @@ class CollisionWorld:
         )
         self._held: dict[str, tuple[str, Pose]] = {}
         self._radii: np.ndarray | None = None  # motion_radii, kept until the held set changes
-        exclusions = [*getattr(arm.descriptor, "collision_exclude", ()), *exclude]
+        # the arm's own exclusions name URDF links (checked when the arm was loaded); links
+        # without collision geometry simply have no pair
+        self._link_exclude = {frozenset(pair) for pair in arm.collision_exclude}
         self._exclude: set[frozenset[str]] = set()
-        for pair in exclusions:
+        for pair in exclude:
             names = tuple(pair)
             if len(names) != 2 or names[0] == names[1]:
                 raise A2mlError(f"an excluded pair names two bodies, got {pair!r}")
@@ -228,7 +231,10 @@ class CollisionWorld:
                     excluded.append((low.name, high.name, "same body"))
                 elif high.joint - low.joint == 1:
                     excluded.append((low.name, high.name, "adjacent"))
-                elif frozenset((low.name, high.name)) in self._exclude:
+                elif (
+                    frozenset((low.name, high.name)) in self._exclude
+                    or frozenset((low.link, high.link)) in self._link_exclude
+                ):
                     excluded.append((low.name, high.name, "excluded"))
                 else:
                     candidates.append((low, high))
