@@ -45,6 +45,8 @@ def _command_robots(args: argparse.Namespace, out: TextIO) -> int:
         out.write(f"{row['name']}  (upper arm {row['l_u']:.4f} m, forearm {row['l_f']:.4f} m)\n")
         if row["description"]:
             out.write(f"  {row['description']}\n")
+        for warning in row.get("warnings", ()):
+            out.write(f"  warning: {warning}\n")
         for joint, lo, hi, vel in zip(
             row["joint_names"], row["lower"], row["upper"], row["velocity_limit"], strict=True
         ):
@@ -208,6 +210,43 @@ def _command_serve(args: argparse.Namespace, out: TextIO) -> int:
     return run(host=args.host, port=args.port, workers=args.workers)
 
 
+def _command_setup(args: argparse.Namespace, out: TextIO) -> int:
+    from pathlib import Path
+
+    from a2ml_tamp.arm.setup_draft import check_descriptor, draft_descriptor, draft_yaml
+
+    if args.check:
+        lines = check_descriptor(args.urdf)
+        for line in lines:
+            out.write(f"{line}\n")
+        problems = [line for line in lines if ": warning: " not in line]
+        if not problems:
+            out.write(f"{args.urdf}: ok\n")
+        return EXIT_BAD_INPUT if problems else EXIT_OK
+    if not args.base or not args.hand:
+        raise A2mlError("setup needs --base FRAME and --hand FRAME (or --check DESCRIPTOR)")
+    output = Path(args.output) if args.output else None
+    draft = draft_descriptor(
+        args.urdf,
+        args.base,
+        args.hand,
+        name=args.name,
+        output=output,
+        package_dirs=tuple(args.package_dir or ()),
+        samples=args.samples,
+        seed=args.seed,
+    )
+    text = draft_yaml(draft)
+    if output is None:
+        out.write(text)
+        return EXIT_OK
+    output.write_text(text, encoding="utf-8")
+    for note in draft.notes:
+        out.write(f"note: {note}\n")
+    out.write(f"{output}\n")
+    return EXIT_OK
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="a2ml-tamp",
@@ -262,6 +301,25 @@ def build_parser() -> argparse.ArgumentParser:
     serve.add_argument("--port", type=int, default=8000)
     serve.add_argument("--workers", type=int, default=2, help="planning worker processes")
     serve.set_defaults(handler=_command_serve)
+
+    setup = sub.add_parser(
+        "setup",
+        help="draft a descriptor for the arm of a URDF (or --check an existing descriptor)",
+    )
+    setup.add_argument("urdf", metavar="URDF|DESCRIPTOR", help="a URDF path or package:// name")
+    setup.add_argument("--base", metavar="FRAME", help="the base frame (on the arm's mount)")
+    setup.add_argument("--hand", metavar="FRAME", help="the hand frame (moved by joint 7)")
+    setup.add_argument("-o", "--output", metavar="arm.yaml", help="default: print the draft")
+    setup.add_argument("--name", help="the robot's name (default: URDF name and hand frame)")
+    setup.add_argument(
+        "--package-dir", action="append", metavar="DIR", help="a folder of packages (repeat)"
+    )
+    setup.add_argument("--samples", type=int, default=10_000, help="collision-matrix samples")
+    setup.add_argument("--seed", type=int, default=0, help="collision-matrix sampling seed")
+    setup.add_argument(
+        "--check", action="store_true", help="report every problem of descriptor URDF|DESCRIPTOR"
+    )
+    setup.set_defaults(handler=_command_setup)
 
     parse = sub.add_parser("parse", help="check an A²ML text or file; print its normal form")
     parse.add_argument("text", metavar="TEXT|FILE")

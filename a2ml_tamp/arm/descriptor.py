@@ -34,7 +34,7 @@ descriptor's folder.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -85,7 +85,7 @@ class ArmDescriptor:
     source: str
     package_dirs: tuple[Path, ...] = ()
     srdf_path: Path | None = None
-    collision: CollisionOptions = CollisionOptions()
+    collision: CollisionOptions = field(default_factory=CollisionOptions)
     hand_axes_guessed: bool = False
 
 

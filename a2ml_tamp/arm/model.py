@@ -556,7 +556,8 @@ def _build_models(
             hi = float(full.upperPositionLimit[joint.idx_q])
             if value < lo or value > hi:
                 warnings.append(
-                    f"locked joint {name!r} = {value:.4g} is outside its limits [{lo:.4g}, {hi:.4g}]"
+                    f"locked joint {name!r} = {value:.4g} is outside its limits "
+                    f"[{lo:.4g}, {hi:.4g}]"
                 )
         locked.append(joint_id)
     if locked:

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import re
 from functools import lru_cache
 from pathlib import Path
 
 from a2ml_tamp.arm.descriptor import read_descriptor
 from a2ml_tamp.arm.model import Arm
+from a2ml_tamp.arm.urdf_resolution import MeshNotFoundError, PackageResolver
 from a2ml_tamp.errors import UnknownNameError
 from a2ml_tamp.resources import shipped_dir
 
@@ -14,9 +16,28 @@ DESCRIPTOR_NAME = "arm.yaml"
 
 
 def robot_names() -> list[str]:
-    """Names of the shipped robots (folders of robots/ holding an arm.yaml)."""
+    """Names of the shipped robots (folders of robots/ holding an arm.yaml) whose URDF is
+    installed: those of example-robot-data need `pip install a2ml-tamp[robots]`."""
     root = shipped_dir("robots")
-    return sorted(p.parent.name for p in root.glob(f"*/{DESCRIPTOR_NAME}"))
+    return sorted(
+        p.parent.name for p in root.glob(f"*/{DESCRIPTOR_NAME}") if _urdf_available(str(p))
+    )
+
+
+_PACKAGE_URDF = re.compile(r"^urdf:\s*(package://\S+)", re.MULTILINE)
+
+
+@lru_cache(maxsize=64)
+def _urdf_available(path: str) -> bool:
+    """Whether a descriptor's `package://` URDF resolves (other URDFs ship beside it)."""
+    match = _PACKAGE_URDF.search(Path(path).read_text(encoding="utf-8"))
+    if match is None:
+        return True
+    try:
+        PackageResolver(Path(path)).resolve(match.group(1), "URDF")
+    except MeshNotFoundError:
+        return False
+    return True
 
 
 def descriptor_path(name_or_path: str | Path) -> Path:

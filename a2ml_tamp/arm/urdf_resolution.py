@@ -15,6 +15,7 @@ folder searched.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
 import site
@@ -39,10 +40,8 @@ def installed_prefixes() -> list[Path]:
         path = sysconfig.get_paths().get(key)
         if path:
             folders.append(path)
-    try:
+    with contextlib.suppress(AttributeError):  # virtualenvs without site.getsitepackages
         folders.extend(site.getsitepackages())
-    except AttributeError:  # pragma: no cover - virtualenvs without site.getsitepackages
-        pass
     folders.extend(p for p in sys.path if p.endswith("site-packages"))
     prefixes: list[Path] = []
     for folder in dict.fromkeys(folders):

@@ -1,0 +1,290 @@
+"""`a2ml-tamp setup`: a descriptor draft for an arm of any URDF, and `--check` of a descriptor.
+
+The draft is found from the URDF and two frames: the 7 revolute joints between the base
+frame and the hand frame (the last 7 when there are more, the others locked; refused with
+the joints found when there are fewer), the anthropomorphic check
+(refused with the axes and distances), every other joint locked (at 0, or the limit nearest
+0), a home inside the limits (elbow bent), the hand axes (the finger axis from the wrist
+centre towards the hand frame's origin when it is at least `_MIN_HAND_REACH` away; the palm
+axis a guess, flagged `axes_guessed`), and the self-collision matrix sampled
+(`collision_matrix`). It is written as YAML with comments.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from a2ml_tamp.arm.collision_matrix import DEFAULT_SAMPLES, sample_collision_matrix
+from a2ml_tamp.arm.descriptor import descriptor_from_document, read_descriptor
+from a2ml_tamp.arm.model import Arm
+from a2ml_tamp.arm.urdf_resolution import PackageResolver
+from a2ml_tamp.config_file import from_data
+from a2ml_tamp.errors import A2mlError, Location, RobotModelError
+
+_MIN_HAND_REACH = 0.01  # [m]
+_SNAP_COSINE = 0.97  # an inferred axis within ~14° of a frame axis is that axis
+_HOME_MARGIN = 0.1  # [rad] from each limit
+_ELBOW_BEND = 1.2  # [rad]
+
+
+@dataclass(frozen=True)
+class Draft:
+    """A descriptor draft: its fields (YAML-ready) and the notes shown to the user."""
+
+    fields: dict[str, object]
+    notes: tuple[str, ...]
+
+
+def _chain_joints(model: pin.Model, base: str, hand: str, where: Location) -> list[str]:
+    for frame in (base, hand):
+        if not model.existFrame(frame):
+            raise RobotModelError(f"frame {frame!r} is not in the URDF", where)
+    base_joint = model.frames[model.getFrameId(base)].parentJoint
+    joint = model.frames[model.getFrameId(hand)].parentJoint
+    chain: list[int] = []
+    while joint != base_joint:
+        if joint == 0:
+            raise RobotModelError(
+                f"hand frame {hand!r} is not below base frame {base!r} in the URDF's tree", where
+            )
+        chain.append(joint)
+        joint = model.parents[joint]
+    chain.reverse()
+    names = [model.names[j] for j in chain]
+    revolute = [
+        model.names[j]
+        for j in chain
+        if model.joints[j].nq == 1 and model.joints[j].shortname().startswith("JointModelR")
+    ]
+    if len(revolute) >= 7 and revolute[-7:] == names[-7:]:
+        return names[-7:]  # the joints nearest the base (a clavicle, a torso) are locked
+    if len(revolute) != 7 or len(chain) != 7:
+        raise RobotModelError(
+            f"an anthropomorphic arm has 7 revolute joints between {base!r} and {hand!r}; "
+            f"found {len(chain)} joint(s): {', '.join(names) or '(none)'}",
+            where,
+        )
+    return names
+
+
+def _snap(axis: np.ndarray) -> tuple[list[float], bool]:
+    """(the axis, snapped to a frame axis when close), whether it was snapped."""
+    k = int(np.argmax(np.abs(axis)))
+    if abs(axis[k]) >= _SNAP_COSINE:
+        snapped = [0.0, 0.0, 0.0]
+        snapped[k] = float(np.sign(axis[k]))
+        return snapped, True
+    return (axis / np.linalg.norm(axis)).tolist(), False
+
+
+def _urdf_reference(urdf: str, output: Path | None) -> str:
+    if urdf.startswith(("package://", "file://")):
+        return urdf
+    folder = (output.parent if output is not None else Path.cwd()).resolve()
+    return os.path.relpath(Path(urdf).resolve(), folder)
+
+
+def draft_descriptor(
+    urdf: str,
+    base_frame: str,
+    hand_frame: str,
+    *,
+    name: str | None = None,
+    output: Path | None = None,
+    package_dirs: tuple[str, ...] = (),
+    samples: int = DEFAULT_SAMPLES,
+    seed: int = 0,
+) -> Draft:
+    """The descriptor draft of the arm between `base_frame` and `hand_frame` of `urdf` (a
+    path, `file://` or `package://` name)."""
+    where = Location(urdf)
+    folder = (output.parent if output is not None else Path.cwd()).resolve()
+    dirs = tuple(str(Path(d).resolve()) for d in package_dirs)
+    resolver = PackageResolver(folder / "descriptor", tuple(Path(d) for d in dirs))
+    urdf_path = resolver.resolve(urdf, "URDF")
+    try:
+        full = pin.buildModelFromUrdf(str(urdf_path))
+    except (RuntimeError, ValueError) as exc:
+        raise RobotModelError(f"cannot read URDF: {exc}", where) from None
+    joints = _chain_joints(full, base_frame, hand_frame, where)
+    ids = [full.getJointId(j) for j in joints]
+    locked: dict[str, float] = {}
+    for joint_id in range(1, full.njoints):
+        joint = full.joints[joint_id]
+        if joint_id in ids or joint.nq != 1:
+            continue
+        lo = float(full.lowerPositionLimit[joint.idx_q])
+        hi = float(full.upperPositionLimit[joint.idx_q])
+        value = min(max(0.0, lo), hi) if lo <= hi else 0.0
+        if value != 0.0:
+            locked[full.names[joint_id]] = value
+    lower = np.array([full.lowerPositionLimit[full.joints[j].idx_q] for j in ids])
+    upper = np.array([full.upperPositionLimit[full.joints[j].idx_q] for j in ids])
+    margin = np.minimum(_HOME_MARGIN, 0.25 * (upper - lower))
+    home = np.clip(np.zeros(7), lower + margin, upper - margin)
+    if abs(home[3]) < 0.3:  # a straight elbow is singular: bend it the way the limits allow
+        bend = _ELBOW_BEND if upper[3] - margin[3] >= abs(lower[3]) - margin[3] else -_ELBOW_BEND
+        home[3] = float(np.clip(bend, lower[3] + margin[3], upper[3] - margin[3]))
+    relative = _urdf_reference(urdf, output)
+    fields: dict[str, object] = {
+        "name": name or f"{Path(urdf_path).stem}_{hand_frame}",
+        "urdf": relative,
+        "base_frame": base_frame,
+        "joints": joints,
+        "hand": {"frame": hand_frame, "finger_axis": [1.0, 0.0, 0.0], "palm_axis": [0.0, 1.0, 0.0]},
+        "home": [round(float(v), 4) for v in home],
+    }
+    if dirs:
+        fields["package_dirs"] = [os.path.relpath(d, folder) for d in dirs]
+    if locked:
+        fields["locked_joints"] = locked
+    notes: list[str] = []
+    arm = Arm(descriptor_from_document(from_data(fields, urdf), folder))
+    finger, palm, inferred = _hand_axes(arm)
+    fields["hand"] = {
+        "frame": hand_frame,
+        "finger_axis": finger,
+        "palm_axis": palm,
+        "axes_guessed": True,
+    }
+    notes.append(
+        "hand axes: finger_axis "
+        + ("inferred from the wrist centre to the hand frame" if inferred else "guessed")
+        + ", palm_axis guessed; check both, then remove hand.axes_guessed"
+    )
+    matrix = sample_collision_matrix(arm, samples, seed)
+    if matrix.disabled:
+        fields["collision"] = {"exclude": [list(row) for row in matrix.disabled]}
+    notes.append(
+        f"collision matrix: {len(matrix.disabled)} pair(s) disabled, {len(matrix.checked)} "
+        f"checked ({samples} sampled configurations, seed {seed})"
+    )
+    notes.extend(arm.warnings)
+    return Draft(fields, tuple(notes))
+
+
+def _hand_axes(arm: Arm) -> tuple[list[float], list[float], bool]:
+    """(finger axis, palm axis) in the hand frame, and whether the finger axis was inferred."""
+    pose = arm.pose(np.zeros(7))
+    rotation = pose.hand_rotation
+    reach = rotation.T @ (pose.hand_position - pose.wrist)
+    inferred = float(np.linalg.norm(reach)) >= _MIN_HAND_REACH
+    if inferred:
+        direction = reach / np.linalg.norm(reach)
+    else:  # along the forearm
+        forearm = pose.wrist - pose.elbow
+        direction = rotation.T @ (forearm / np.linalg.norm(forearm))
+    finger, _ = _snap(direction)
+    f = np.array(finger)
+    # the palm faces across the elbow's flexion plane: the frame axis ⟂ f nearest z_4
+    elbow_axis = rotation.T @ pose.elbow_axis
+    candidates = [np.eye(3)[k] * s for k in range(3) for s in (1.0, -1.0)]
+    candidates = [c for c in candidates if abs(float(c @ f)) < 1e-9]
+    if not candidates:
+        helper = np.eye(3)[int(np.argmin(np.abs(f)))]
+        palm = np.cross(f, helper)
+        palm /= np.linalg.norm(palm)
+        return finger, palm.tolist(), inferred
+    best = max(candidates, key=lambda c: float(c @ elbow_axis))
+    return finger, best.tolist(), inferred
+
+
+def _yaml_value(value: object) -> str:
+    if isinstance(value, list):
+        return "[" + ", ".join(_yaml_value(v) for v in value) + "]"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return repr(float(value) + 0.0)  # no "-0.0"
+    return str(value)
+
+
+_COMMENTS = {
+    "urdf": "relative to this file, or package:// / file://",
+    "base_frame": "every quantity is expressed in it",
+    "joints": "shoulder (3), elbow, wrist (3), in chain order",
+    "home": "start configuration [rad], inside the limits",
+    "locked_joints": "every other joint is locked: these at the value given, the rest at 0",
+}
+
+
+def draft_yaml(draft: Draft) -> str:
+    """The draft as commented YAML (the README's descriptor format)."""
+    lines = [
+        "# a2ml-tamp arm descriptor, drafted by `a2ml-tamp setup` (format: README, "
+        "'Robot descriptors')",
+    ]
+    lines += [f"# note: {note}" for note in draft.notes]
+    for key, value in draft.fields.items():
+        comment = f"  # {_COMMENTS[key]}" if key in _COMMENTS else ""
+        if key == "hand" and isinstance(value, dict):
+            lines.append("hand:")
+            lines.append(f"  frame: {value['frame']}")
+            lines.append(f"  finger_axis: {_yaml_value(value['finger_axis'])}  # f, hand frame")
+            lines.append(
+                f"  palm_axis: {_yaml_value(value['palm_axis'])}  # p: outward palm normal, ⟂ f"
+            )
+            lines.append("  axes_guessed: true  # remove once the axes are checked")
+        elif key == "locked_joints" and isinstance(value, dict):
+            lines.append(f"locked_joints:{comment}")
+            lines += [f"  {joint}: {_yaml_value(v)}" for joint, v in value.items()]
+        elif key == "collision" and isinstance(value, dict):
+            lines.append("collision:")
+            lines.append("  mesh: convex  # meshes as their convex hulls (conservative) | exact")
+            lines.append("  exclude:  # [link, link, reason]: sampled self-collision matrix")
+            lines += [f"    - {_yaml_value(row)}" for row in value["exclude"]]
+        else:
+            lines.append(f"{key}: {_yaml_value(value)}{comment}")
+    return "\n".join(lines) + "\n"
+
+
+def check_descriptor(path: str | Path) -> list[str]:
+    """Every problem of a descriptor file, one line each (empty: none). Checks the fields,
+    the URDF, joint and frame names, the links named in `collision` (unknown names
+    included), the anthropomorphic structure, and reports the load warnings."""
+    try:
+        descriptor = read_descriptor(path)
+    except A2mlError as exc:
+        return [str(exc)]
+    problems: list[str] = []
+    try:
+        full = pin.buildModelFromXML(descriptor.urdf_text)
+    except (RuntimeError, ValueError) as exc:
+        return [f"{descriptor.source}: cannot read URDF {descriptor.urdf_path}: {exc}"]
+    links = {f.name for f in full.frames if f.type == pin.FrameType.BODY}
+    for joint in descriptor.joints:
+        if not full.existJointName(joint):
+            problems.append(f"{descriptor.source} [joints]: joint {joint!r} is not in the URDF")
+    for key, frame in (
+        ("base_frame", descriptor.base_frame),
+        ("hand.frame", descriptor.hand_frame),
+    ):
+        if not full.existFrame(frame):
+            problems.append(f"{descriptor.source} [{key}]: frame {frame!r} is not in the URDF")
+    for joint in descriptor.locked_joints:
+        if not full.existJointName(joint):
+            problems.append(
+                f"{descriptor.source} [locked_joints]: joint {joint!r} is not in the URDF"
+            )
+    for index, (first, second, _) in enumerate(descriptor.collision.exclude):
+        for link in (first, second):
+            if link not in links:
+                problems.append(
+                    f"{descriptor.source} [collision.exclude[{index}]]: unknown link {link!r}"
+                )
+    for link in descriptor.collision.static_links or ():
+        if link not in links:
+            problems.append(f"{descriptor.source} [collision.static_links]: unknown link {link!r}")
+    if problems:
+        return problems
+    try:
+        arm = Arm(descriptor)
+    except A2mlError as exc:
+        return [str(exc)]
+    problems.extend(f"{descriptor.source}: warning: {w}" for w in arm.warnings)
+    return problems
