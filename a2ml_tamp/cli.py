@@ -104,6 +104,8 @@ def _print_summary(result: Any, out: TextIO) -> None:
     if result.message:
         out.write(f" — {result.message}")
     out.write("\n")
+    for warning in result.arm.warnings:
+        out.write(f"warning: {warning}\n")
     for replan in result.replans:
         facts = ", ".join(replan.facts_added) or "none"
         out.write(
@@ -210,6 +212,54 @@ def _command_serve(args: argparse.Namespace, out: TextIO) -> int:
     return run(host=args.host, port=args.port, workers=args.workers)
 
 
+def _command_act(args: argparse.Namespace, out: TextIO) -> int:
+    from pathlib import Path
+
+    from a2ml_tamp.facade import plan_action, resolve_robot, resolve_scene
+    from a2ml_tamp.outputs.exports import write_export
+
+    if not (math.isfinite(args.timeout) and args.timeout > 0):
+        raise A2mlError(f"--timeout must be a positive number of seconds, got {args.timeout}")
+    scene = resolve_scene(args.scene, None)
+    arm = resolve_robot(args.robot, scene)
+    if args.q:
+        q_start: Any = _parse_q(args.q, args.deg)
+    else:
+        based = scene.in_base_frame(arm.shoulder_centre, arm.name)
+        q_start = based.start_configuration(arm.name)
+        q_start = arm.home if q_start is None else q_start
+    action = plan_action(
+        arm,
+        scene,
+        q_start,
+        args.action,
+        backend=args.backend,
+        time_budget=args.timeout,
+        seed=args.seed,
+    )
+    data = action.to_json()
+    if not args.quiet:
+        out.write(f"status: {action.status}")
+        out.write(f" — {action.message}\n" if action.message else "\n")
+        for warning in arm.warnings:
+            out.write(f"warning: {warning}\n")
+        if action.segments:
+            out.write(f"a2ml: {action.a2ml}\n")
+        v = data["verification"]
+        clearance = v.get("min_clearance")
+        text = f"{clearance * 1000:.1f} mm" if isinstance(clearance, float) else "n/a"
+        out.write(
+            f"verification: {'ok' if v.get('ok') else 'NOT ok'}; min clearance {text}; "
+            f"trajectory {action.trajectory.duration:.2f} s; planned in "
+            f"{data['timings']['total_s']:.2f} s\n"
+        )
+    if args.out:
+        write_export(data, Path(args.out), args.format)
+        if not args.quiet:
+            out.write(f"wrote {args.out} ({args.format})\n")
+    return {"solved": EXIT_OK, "timeout": EXIT_TIMEOUT}.get(action.status, EXIT_NO_PLAN)
+
+
 def _command_setup(args: argparse.Namespace, out: TextIO) -> int:
     from pathlib import Path
 
@@ -285,6 +335,20 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--plot", metavar="DIR", help="write PNG plots of the result here")
     solve.add_argument("--quiet", action="store_true", help="print nothing but errors")
     solve.set_defaults(handler=_command_solve)
+
+    act = sub.add_parser("act", help="plan one A²ML action into a validated joint trajectory")
+    act.add_argument("robot", help="a shipped robot's name or a descriptor path")
+    act.add_argument("action", help='the action, e.g. "GC(A) = {...}; PC(A) = {...}"')
+    act.add_argument("--scene", help="scene file (default: an empty scene)")
+    act.add_argument("--q", help="start: 7 comma-separated joint values (default: the scene's)")
+    act.add_argument("--deg", action="store_true", help="--q is in degrees")
+    act.add_argument("--backend", default="auto", help="auto | qp | rrt")
+    act.add_argument("--timeout", type=float, default=30.0, help="time budget [s]")
+    act.add_argument("--seed", type=int, default=0)
+    act.add_argument("--out", help="write the plan result (one step) here")
+    act.add_argument("--format", default="json", choices=("json", "csv", "ros"))
+    act.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    act.set_defaults(handler=_command_act)
 
     plot = sub.add_parser("plot", help="write PNG plots of a plan result JSON")
     plot.add_argument("result", metavar="PLAN.json")

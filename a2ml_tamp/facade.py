@@ -3,7 +3,8 @@
     from a2ml_tamp import solve, plan_action
     result = solve("push_box", "push_box/paper_task", robot="coman_right_arm")
     result.status, result.steps, result.trajectory
-    to_json(result)                       # the plan result JSON of DESIGN.md
+    result_to_json(result)                # the plan result JSON (a2ml_tamp.outputs.result)
+    plan_action(arm, scene, q0, "GC(A) = {…}").to_json()   # one action, the same schema
 
 `solve` takes a domain and a problem as a shipped name, a file path or PDDL text; the
 scene as a path, data, a Scene, or nothing (then `<problem>.scene.yaml` beside the problem
@@ -170,8 +171,10 @@ def plan_action(
     **options: Any,
 ) -> Any:
     """Plan one A²ML action (`"GC(A) = {…}; PC(A) = {…}"`, segments, or goal=/path=)
-    from q_start; returns an ActionResult (see `a2ml_tamp.execution.plan_action`)."""
+    from q_start; returns a PlannedAction: the ActionResult's fields (see
+    `a2ml_tamp.execution.plan_action`) and `to_json()`, the plan result JSON of one step."""
     from a2ml_tamp.execution import plan_action as _plan_action
+    from a2ml_tamp.outputs.action_result import PlannedAction
 
     arm_obj = arm if isinstance(arm, Arm) else load_arm(arm)
     if isinstance(scene, CollisionWorld):
@@ -181,4 +184,6 @@ def plan_action(
         world = CollisionWorld(
             arm_obj, scene_obj.in_base_frame(arm_obj.shoulder_centre, arm_obj.name)
         )
-    return _plan_action(arm_obj, world, np.asarray(q_start, dtype=float), action, **options)
+    q = np.asarray(q_start, dtype=float)
+    result = _plan_action(arm_obj, world, q, action, **options)
+    return PlannedAction(result, arm_obj, world, q, action if isinstance(action, str) else "")

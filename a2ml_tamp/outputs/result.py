@@ -160,7 +160,19 @@ def _action(arm: Arm, step: Any, series: KinematicSeries) -> dict[str, Any]:
 
 
 def result_to_json(result: TaskResult) -> dict[str, Any]:
-    """The plan result as JSON-ready data (DESIGN.md's contract, plus a few extra fields)."""
+    """The plan result as JSON-ready data (DESIGN.md's contract, plus a few extra fields);
+    `result` may also be one action's result from `a2ml_tamp.plan_action`."""
+    as_task = getattr(result, "as_task_result", None)
+    if as_task is not None:
+        result = as_task()
+    elif not isinstance(result, TaskResult):
+        from a2ml_tamp.errors import A2mlError
+
+        raise A2mlError(
+            f"result_to_json takes a task's result or a2ml_tamp.plan_action's, got "
+            f"{type(result).__name__} (wrap an ActionResult with "
+            "a2ml_tamp.outputs.action_result.PlannedAction)"
+        )
     trajectory = result.trajectory
     verification = dict(result.verification)
     verification["min_clearance"] = _finite(verification.get("min_clearance"))  # type: ignore[arg-type]
@@ -175,6 +187,7 @@ def result_to_json(result: TaskResult) -> dict[str, Any]:
         "backend": result.backend,
         "symbolic_only": result.symbolic_only,
         "robot": _robot(result),
+        "warnings": list(result.arm.warnings),
         "scene": _scene(result),
         "plan": [_action(result.arm, step, series) for step in result.steps],
         "trajectory": {
