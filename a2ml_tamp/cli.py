@@ -207,7 +207,17 @@ def _command_view(args: argparse.Namespace, out: TextIO) -> int:
 
 
 def _command_serve(args: argparse.Namespace, out: TextIO) -> int:
+    import os
+    from pathlib import Path
+
     from a2ml_tamp.api.server import run
+    from a2ml_tamp.arm.registry import ROBOTS_DIR_VARIABLE
+
+    if args.robots:
+        folder = Path(args.robots).resolve()
+        if not folder.is_dir():
+            raise A2mlError(f"--robots: {args.robots!r} is not a folder")
+        os.environ[ROBOTS_DIR_VARIABLE] = str(folder)  # the planning workers inherit it
 
     return run(host=args.host, port=args.port, workers=args.workers)
 
@@ -364,6 +374,12 @@ def build_parser() -> argparse.ArgumentParser:
     serve.add_argument("--host", default="127.0.0.1")
     serve.add_argument("--port", type=int, default=8000)
     serve.add_argument("--workers", type=int, default=2, help="planning worker processes")
+    serve.add_argument(
+        "--robots",
+        metavar="DIR",
+        help="a folder of the operator's robots (one sub-folder with an arm.yaml each); "
+        "requests name them like shipped robots (default: $A2ML_TAMP_ROBOTS_DIR)",
+    )
     serve.set_defaults(handler=_command_serve)
 
     setup = sub.add_parser(

@@ -216,6 +216,11 @@ class RobotSummary(BaseModel):
     velocity_limit: list[float] = Field(description="[rad/s]")
     l_u: float = Field(description="Upper arm length [m]")
     l_f: float = Field(description="Forearm length [m]")
+    warnings: list[str] = Field(
+        default_factory=list,
+        description="Notes on the model (no collision geometry, locked joints outside their "
+        "limits, guessed hand axes)",
+    )
 
 
 class RobotDetail(RobotSummary):

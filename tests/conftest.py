@@ -7,7 +7,13 @@ import pytest
 
 from a2ml_tamp import load_arm, robot_names
 
-ROBOTS = robot_names()
+# The arms written for the planner (capsules, exact angles): the generic tests run on each.
+# The real robots of the robots extra (example-robot-data's URDFs and meshes, as a user has
+# them) have their own tests: tests/arm/test_real_robots.py and its neighbours.
+ROBOTS = [
+    n for n in robot_names() if n in ("centauro_right_arm", "coman_right_arm", "human_right_arm")
+]
+REAL_ROBOTS = ["human_model_right_arm", "romeo_right_arm", "simple_humanoid_right_arm"]
 
 
 @pytest.fixture(scope="session", params=ROBOTS)

@@ -23,7 +23,8 @@ def test_robots_lists_the_shipped_arms_with_limits():
     result = run("robots", "--json")
     assert result.returncode == 0, result.stderr
     rows = json.loads(result.stdout)
-    assert [r["name"] for r in rows] == ["centauro_right_arm", "coman_right_arm", "human_right_arm"]
+    names = [r["name"] for r in rows]
+    assert names[:2] == ["centauro_right_arm", "coman_right_arm"] and "human_right_arm" in names
     coman = rows[1]
     assert coman["joint_names"][3] == "RElbj"
     assert coman["lower"][3] == pytest.approx(-2.3562) and coman["upper"][3] == 0.0

@@ -4,10 +4,13 @@ Candidate pairs: every two collision bodies of the arm (by link) of which at lea
 and that are not on the same joint. Each is classified as
   * adjacent: on neighbouring joints (j, j + 1; the static surroundings count as joint 0),
     which the collision world never checks anyway;
-  * always: in collision in at least `ALWAYS_FRACTION` of the sampled configurations
-    (links that overlap by construction, e.g. around a joint);
-  * never: in collision in none of them (checking them would only cost time);
-and every other pair stays checked. Configurations are drawn uniformly within the joint
+  * always: in contact in at least `ALWAYS_FRACTION` of the sampled configurations
+    (links that overlap by construction, e.g. the forearm and the hand around a spherical
+    wrist, whose hulls stay within millimetres of each other whatever the wrist does);
+  * never: in contact in none of them (checking them would only cost time);
+and every other pair stays checked. "In contact" is closer than `margin` (default: the
+planner's default safety distance, 1 cm): a pair the planner would always find too close is
+one it could never move away from, and a pair never that close cannot stop a plan. Configurations are drawn uniformly within the joint
 limits by numpy's default generator seeded with `seed`, so a seed gives one matrix.
 """
 
@@ -21,6 +24,7 @@ import pinocchio as pin
 from a2ml_tamp.arm.model import Arm
 
 DEFAULT_SAMPLES = 10_000
+DEFAULT_MARGIN = 0.01  # [m]: the action planner's default safety distance
 ALWAYS_FRACTION = 0.95
 
 
@@ -32,6 +36,7 @@ class CollisionMatrix:
     checked: tuple[tuple[str, str], ...]
     samples: int
     seed: int
+    margin: float = DEFAULT_MARGIN
 
 
 def _link_of(arm: Arm, item: pin.GeometryObject) -> str:
@@ -39,7 +44,7 @@ def _link_of(arm: Arm, item: pin.GeometryObject) -> str:
 
 
 def sample_collision_matrix(
-    arm: Arm, samples: int = DEFAULT_SAMPLES, seed: int = 0
+    arm: Arm, samples: int = DEFAULT_SAMPLES, seed: int = 0, margin: float = DEFAULT_MARGIN
 ) -> CollisionMatrix:
     """Classify every candidate self pair of `arm` by sampling (module docstring)."""
     geometry = arm.collision_model.copy()
@@ -63,6 +68,8 @@ def sample_collision_matrix(
             link_pairs.setdefault(key, []).append(len(geometry.collisionPairs) - 1)
     data = arm.model.createData()
     geometry_data = geometry.createData()
+    for request in geometry_data.collisionRequests:
+        request.security_margin = margin  # "in contact": closer than the margin
     keys = list(link_pairs)
     hits = np.zeros(len(keys), dtype=int)
     active = list(range(len(keys)))  # pairs still possibly "always" or "never"
@@ -93,4 +100,4 @@ def sample_collision_matrix(
             disabled.append((*key, "always"))
         else:
             checked.append(key)
-    return CollisionMatrix(tuple(disabled), tuple(checked), samples, seed)
+    return CollisionMatrix(tuple(disabled), tuple(checked), samples, seed, margin)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import re
 from functools import lru_cache
 from pathlib import Path
@@ -15,13 +16,31 @@ from a2ml_tamp.resources import shipped_dir
 DESCRIPTOR_NAME = "arm.yaml"
 
 
+ROBOTS_DIR_VARIABLE = "A2ML_TAMP_ROBOTS_DIR"
+"""Folders (os.pathsep-separated) of an operator's robots, one sub-folder with an arm.yaml
+per robot, named like the folder; `a2ml-tamp serve --robots DIR` sets it. A shipped
+robot's name wins over an operator's robot of the same name."""
+
+
+def _robot_folders() -> dict[str, Path]:
+    """Robot name -> its descriptor file: the shipped robots whose URDF is installed, then
+    the operator's (`A2ML_TAMP_ROBOTS_DIR`)."""
+    roots = [shipped_dir("robots")]
+    roots += [Path(p) for p in os.environ.get(ROBOTS_DIR_VARIABLE, "").split(os.pathsep) if p]
+    found: dict[str, Path] = {}
+    for root in roots:
+        for path in sorted(root.glob(f"*/{DESCRIPTOR_NAME}")):
+            name = path.parent.name
+            if name not in found and _urdf_available(str(path)):
+                found[name] = path
+    return found
+
+
 def robot_names() -> list[str]:
-    """Names of the shipped robots (folders of robots/ holding an arm.yaml) whose URDF is
-    installed: those of example-robot-data need `pip install a2ml-tamp[robots]`."""
-    root = shipped_dir("robots")
-    return sorted(
-        p.parent.name for p in root.glob(f"*/{DESCRIPTOR_NAME}") if _urdf_available(str(p))
-    )
+    """Names of the robots one can load by name: the shipped ones (folders of robots/
+    holding an arm.yaml) whose URDF is installed — those of example-robot-data need
+    `pip install a2ml-tamp[robots]` — and the operator's (`A2ML_TAMP_ROBOTS_DIR`)."""
+    return sorted(_robot_folders())
 
 
 _PACKAGE_URDF = re.compile(r"^urdf:\s*(package://\S+)", re.MULTILINE)
@@ -43,8 +62,9 @@ def _urdf_available(path: str) -> bool:
 def descriptor_path(name_or_path: str | Path) -> Path:
     """The descriptor file of a shipped robot's name, a descriptor file, or a folder with one."""
     text = str(name_or_path)
-    if text in robot_names():
-        return shipped_dir("robots") / text / DESCRIPTOR_NAME
+    named = _robot_folders().get(text)
+    if named is not None:
+        return named
     path = Path(text)
     if path.is_dir() and (path / DESCRIPTOR_NAME).is_file():
         return path / DESCRIPTOR_NAME

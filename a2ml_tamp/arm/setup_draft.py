@@ -162,7 +162,8 @@ def draft_descriptor(
         fields["collision"] = {"exclude": [list(row) for row in matrix.disabled]}
     notes.append(
         f"collision matrix: {len(matrix.disabled)} pair(s) disabled, {len(matrix.checked)} "
-        f"checked ({samples} sampled configurations, seed {seed})"
+        f"checked ({samples} sampled configurations, seed {seed}, contact below "
+        f"{matrix.margin * 1000:.0f} mm)"
     )
     notes.extend(arm.warnings)
     return Draft(fields, tuple(notes))

@@ -55,6 +55,7 @@ from a2ml_tamp.scene.pose import Pose
 from a2ml_tamp.scene.scene import Scene
 from a2ml_tamp.scene.shapes import Box, Capsule, Cylinder, Shape, Sphere
 
+_PRIMITIVES = (coal.Box, coal.Sphere, coal.Capsule, coal.Cylinder, coal.Cone, coal.Ellipsoid)
 _RESULT_DOUBLES = 10  # min_distance, normal (3), nearest point on o1 (3), on o2 (3)
 GJK_TOLERANCE = 1e-10
 """coal's GJK/EPA tolerance [m] for distances (its default, 1e-6, lets curved shapes' distances
@@ -96,6 +97,17 @@ def _outer_radius(geometry: coal.CollisionGeometry) -> float:
     """Radius [m] of a sphere about the geometry's frame origin that contains it."""
     geometry.computeLocalAABB()
     return float(np.linalg.norm(geometry.aabb_center)) + float(geometry.aabb_radius)
+
+
+def _local_sphere(geometry: coal.CollisionGeometry) -> tuple[np.ndarray, float]:
+    """(centre in the geometry's frame, radius) of a sphere containing the geometry."""
+    geometry.computeLocalAABB()
+    return np.array(geometry.aabb_center, dtype=float), float(geometry.aabb_radius)
+
+
+CULLED_PAIR_COUNT = 24
+"""Worlds with mesh bodies (hulls or BVHs) and at least this many pairs answer `clearance`
+with bounding-sphere culling (`_closest_culled`)."""
 
 
 @dataclass
@@ -302,6 +314,60 @@ class CollisionWorld:
         pin.computeDistances(self._model, self._data, geometry, self._geometry_data, self.arm.home)
         self._result_list = list(self._geometry_data.distanceResults)
         self._rows = _alias_results(self._geometry_data)
+        self._build_spheres()
+
+    def _build_spheres(self) -> None:
+        """Bounding spheres of every body in its joint's frame, and per pair the two bodies
+        and the sum of their radii, for `_closest_culled`."""
+        objects = self._geometry.geometryObjects
+        has_mesh = any(not isinstance(item.geometry, _PRIMITIVES) for item in objects)
+        self._culled = has_mesh and len(self._pairs) >= CULLED_PAIR_COUNT
+        if not self._culled:
+            return
+        centres = np.ones((len(objects), 4))
+        radii = np.zeros(len(objects))
+        joints = np.zeros(len(objects), dtype=int)
+        for index, item in enumerate(objects):
+            centre, radius = _local_sphere(item.geometry)
+            centres[index, 0:3] = item.placement.act(centre)
+            radii[index] = radius
+            joints[index] = int(item.parentJoint)
+        self._sphere_centres, self._sphere_joints = centres, joints
+        pairs = self._geometry.collisionPairs
+        self._pair_first = np.array([pair.first for pair in pairs], dtype=int)
+        self._pair_second = np.array([pair.second for pair in pairs], dtype=int)
+        self._pair_radii = radii[self._pair_first] + radii[self._pair_second]
+
+    def _closest_culled(self, q: np.ndarray) -> tuple[float, int]:
+        """`closest_pair` by bounding-volume culling: a pair's distance is at least the
+        distance of its bounding spheres' centres less their radii; pairs are computed in the
+        order of that bound, and the rest skipped once the bound exceeds the best distance so
+        far. The cost grows with the pairs near the closest one, not with all pairs."""
+        model, data, geometry, geometry_data = (
+            self._model,
+            self._data,
+            self._geometry,
+            self._geometry_data,
+        )
+        pin.forwardKinematics(model, data, q)
+        frames = np.array([placement.homogeneous for placement in data.oMi])
+        centres = np.einsum("bij,bj->bi", frames[self._sphere_joints], self._sphere_centres)[:, 0:3]
+        bound = (
+            np.linalg.norm(centres[self._pair_first] - centres[self._pair_second], axis=1)
+            - self._pair_radii
+        )
+        order = np.argsort(bound)
+        pin.updateGeometryPlacements(model, data, geometry, geometry_data)
+        best, best_index = math.inf, -1
+        rows = self._rows
+        for index, lower in zip(order.tolist(), bound[order].tolist(), strict=True):
+            if lower >= best:
+                break
+            result = pin.computeDistance(geometry, geometry_data, index)
+            distance = float(rows[index, 0]) if rows is not None else result.min_distance
+            if distance < best:
+                best, best_index = distance, index
+        return best, best_index
 
     # ------------------------------------------------------------------ properties
     @property
@@ -366,6 +432,8 @@ class CollisionWorld:
         q = self._as_q(q)
         if not self._pairs:
             return math.inf, -1
+        if self._culled:
+            return self._closest_culled(q)
         index = pin.computeDistances(
             self._model, self._data, self._geometry, self._geometry_data, q
         )
@@ -515,6 +583,9 @@ class CollisionWorld:
         item.placement = _se3(pose)
         self._geometry.geometryObjects[body.index] = item
         self._scene = self._scene.with_object_pose(name, pose)
+        if self._culled:
+            centre, _ = _local_sphere(item.geometry)
+            self._sphere_centres[body.index, 0:3] = item.placement.act(centre)
 
     def grasp_placement(self, name: str, q: np.ndarray, frame: str | None = None) -> Pose:
         """The pose of free object `name` in `frame` (default: the hand frame) at q: what

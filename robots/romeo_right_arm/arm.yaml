@@ -1,8 +1,8 @@
 # a2ml-tamp arm descriptor, drafted by `a2ml-tamp setup` (format: README, 'Robot descriptors')
 # note: hand axes: finger_axis guessed, palm_axis guessed; check both, then remove hand.axes_guessed
-# note: collision matrix: 346 pair(s) disabled, 52 checked (10000 sampled configurations, seed 0)
+# note: collision matrix: 343 pair(s) disabled, 55 checked (10000 sampled configurations, seed 0, contact below 10 mm)
 name: romeo_right_arm
-description: Romeo humanoid (Aldebaran/SoftBank), right arm of the whole-body URDF of example-robot-data (pip install a2ml-tamp[robots]); 44 mesh bodies, convex hulls; fingers locked
+description: Romeo humanoid (Aldebaran), right arm of example-robot-data's whole-body URDF (pip install a2ml-tamp[robots]); mesh bodies as convex hulls, fingers locked
 urdf: package://example-robot-data/robots/romeo_description/urdf/romeo.urdf  # relative to this file, or package:// / file://
 base_frame: torso  # every quantity is expressed in it
 joints: [RShoulderPitch, RShoulderYaw, RElbowRoll, RElbowYaw, RWristRoll, RWristYaw, RWristPitch]  # shoulder (3), elbow, wrist (3), in chain order
@@ -35,7 +35,6 @@ collision:
     - [LShoulderYawLink, RElbowYawLink, never]
     - [LShoulderYawLink, RWristRollLink, never]
     - [LShoulderYawLink, RWristYawLink, never]
-    - [LShoulderYawLink, RFinger33Link, never]
     - [LShoulderYawLink, RThumb1Link, never]
     - [LShoulderYawLink, RThumb2Link, never]
     - [LShoulderYawLink, RThumb3Link, never]
@@ -43,9 +42,6 @@ collision:
     - [LElbowYawLink, RElbowYawLink, never]
     - [LElbowYawLink, RWristRollLink, never]
     - [LElbowYawLink, RWristYawLink, never]
-    - [LElbowYawLink, RThumb1Link, never]
-    - [LElbowYawLink, RThumb2Link, never]
-    - [LElbowYawLink, RThumb3Link, never]
     - [LWristRollLink, RShoulderYawLink, never]
     - [LWristRollLink, RElbowYawLink, never]
     - [LWristRollLink, RWristRollLink, never]
@@ -336,6 +332,7 @@ collision:
     - [RShoulderYawLink, RThumb2Link, never]
     - [RShoulderYawLink, RThumb3Link, never]
     - [RElbowYawLink, RWristYawLink, always]
+    - [RElbowYawLink, r_wrist, always]
     - [RElbowYawLink, RFinger21Link, never]
     - [RElbowYawLink, RFinger22Link, never]
     - [RElbowYawLink, RFinger23Link, never]

@@ -1,6 +1,6 @@
 # a2ml-tamp arm descriptor, drafted by `a2ml-tamp setup` (format: README, 'Robot descriptors')
 # note: hand axes: finger_axis guessed, palm_axis guessed; check both, then remove hand.axes_guessed
-# note: collision matrix: 0 pair(s) disabled, 0 checked (10000 sampled configurations, seed 0)
+# note: collision matrix: 0 pair(s) disabled, 0 checked (10000 sampled configurations, seed 0, contact below 10 mm)
 # note: no collision geometry on the arm's links: obstacles and self-collisions are not checked
 name: simple_humanoid_right_arm
 description: simple_humanoid of example-robot-data (pip install a2ml-tamp[robots]), right arm; its URDF has no collision geometry on the arm

@@ -8,8 +8,16 @@ import pytest
 from a2ml_tamp import load_arm, robot_names
 
 
-def test_three_arms_are_shipped():
-    assert robot_names() == ["centauro_right_arm", "coman_right_arm", "human_right_arm"]
+def test_three_arms_and_the_robots_extra_are_shipped():
+    # the robots extra (example-robot-data, in the dev extra) adds three real robots' arms
+    assert robot_names() == [
+        "centauro_right_arm",
+        "coman_right_arm",
+        "human_model_right_arm",
+        "human_right_arm",
+        "romeo_right_arm",
+        "simple_humanoid_right_arm",
+    ]
 
 
 @pytest.mark.parametrize(
