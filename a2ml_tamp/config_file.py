@@ -66,13 +66,18 @@ def _walk(node: yaml.Node, path: FieldPath, positions: dict[FieldPath, tuple[int
         return out
     if isinstance(node, yaml.SequenceNode):
         return [_walk(item, (*path, i), positions) for i, item in enumerate(node.value)]
-    return yaml.safe_load(yaml.serialize(node))
+    return _SCALARS.construct_object(node)
+
+
+# builds scalar values from composed nodes (their tags are resolved): what safe_load would
+# give, without serialising and re-parsing every scalar (seconds for a long descriptor)
+_SCALARS = yaml.SafeLoader("")
 
 
 def parse_config_text(text: str, source: str = "<text>") -> ConfigDocument:
     """Parse YAML or JSON text; syntax errors are located."""
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        node = yaml.compose(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark
         line = mark.line + 1 if mark is not None else None

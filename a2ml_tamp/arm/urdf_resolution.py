@@ -8,7 +8,7 @@
      site-packages folder, where example-robot-data installs `share/example-robot-data`),
   5. the URDF's own folder and its ancestors (a package checked out as a folder of files).
 A folder F holds package NAME when F is named NAME, or F/NAME exists, or F/package.xml
-names NAME. `file:///abs` is an absolute path; any other path is relative to the URDF.
+names NAME; the first folder holding it is the package (an overlay hides what follows). `file:///abs` is an absolute path; any other path is relative to the URDF.
 A file that is found nowhere raises MeshNotFoundError naming the package, the file and every
 folder searched.
 """
@@ -89,13 +89,13 @@ class PackageResolver:
             searched: list[str] = []
             for origin, folder in self.search_folders():
                 root = _package_in(folder, name)
-                if root is not None:
+                if root is not None:  # the first folder holding the package is the package
                     candidate = root / relative
                     if candidate.is_file():
                         return candidate.resolve()
-                    searched.append(f"{root} ({origin}: package found, file missing)")
-                else:
-                    searched.append(f"{folder} ({origin})")
+                    searched.append(f"{root} ({origin}: the package, without the file)")
+                    break
+                searched.append(f"{folder} ({origin})")
             raise MeshNotFoundError(
                 f"{what} {uri!r} not found: package {name!r}, file {relative!r}; searched "
                 + "; ".join(dict.fromkeys(searched))
