@@ -338,6 +338,34 @@ class CollisionWorld:
         self._pair_second = np.array([pair.second for pair in pairs], dtype=int)
         self._pair_radii = radii[self._pair_first] + radii[self._pair_second]
 
+    def _sphere_bounds(self) -> np.ndarray:
+        """Per pair, a lower bound [m] of its distance at the joint placements in Data: its
+        bounding spheres' centre distance less their radii."""
+        frames = np.array([placement.homogeneous for placement in self._data.oMi])
+        centres = np.einsum("bij,bj->bi", frames[self._sphere_joints], self._sphere_centres)
+        gap = centres[self._pair_first, 0:3] - centres[self._pair_second, 0:3]
+        return np.sqrt(np.einsum("ij,ij->i", gap, gap)) - self._pair_radii
+
+    def _rows_culled(self, jacobian: np.ndarray, influence: float) -> DistanceRows:
+        """`distance_rows` on a culled world (placements updated): only the pairs whose
+        bounding spheres come within `influence` are computed."""
+        near = (self._sphere_bounds() < influence).nonzero()[0].tolist()
+        geometry, geometry_data = self._geometry, self._geometry_data
+        for index in near:
+            pin.computeDistance(geometry, geometry_data, index)
+        rows = self._results()
+        chosen = np.array([k for k in near if rows[k, 0] < influence], dtype=int)
+        if chosen.size == 0:
+            return DistanceRows(np.zeros(0), np.zeros((0, 7)), ())
+        picked = rows.take(chosen, axis=0)
+        line = np.ones((chosen.size, 4))
+        line[:, 1:4] = picked[:, 7:10]
+        outer = line[:, :, None] * picked[:, None, 1:4]
+        rate = outer.reshape(-1, 12) @ (_JACOBIAN_TERMS @ jacobian)
+        rate *= self._joint_masks.take(chosen, axis=0)
+        pairs = self._pairs
+        return DistanceRows(picked[:, 0].copy(), rate, tuple([pairs[k] for k in chosen.tolist()]))
+
     def _closest_culled(self, q: np.ndarray) -> tuple[float, int]:
         """`closest_pair` by bounding-volume culling: a pair's distance is at least the
         distance of its bounding spheres' centres less their radii; pairs are computed in the
@@ -475,6 +503,8 @@ class CollisionWorld:
         )
         jacobian = pin.computeJointJacobians(model, data, q)
         pin.updateGeometryPlacements(model, data, geometry, geometry_data)
+        if self._culled:
+            return self._rows_culled(jacobian, influence)
         pin.computeDistances(geometry, geometry_data)
         rows = self._results()
         chosen = (rows[:, 0] < influence).nonzero()[0]
