@@ -10,8 +10,9 @@ and that are not on the same joint. Each is classified as
   * never: in contact in none of them (checking them would only cost time);
 and every other pair stays checked. "In contact" is closer than `margin` (default: the
 planner's default safety distance, 1 cm): a pair the planner would always find too close is
-one it could never move away from, and a pair never that close cannot stop a plan. Configurations are drawn uniformly within the joint
-limits by numpy's default generator seeded with `seed`, so a seed gives one matrix.
+one it could never move away from, and a pair never that close cannot stop a plan.
+Configurations are drawn uniformly within the joint limits by numpy's default generator
+seeded with `seed`, so a seed gives one matrix.
 """
 
 from __future__ import annotations

@@ -8,7 +8,8 @@
      site-packages folder, where example-robot-data installs `share/example-robot-data`),
   5. the URDF's own folder and its ancestors (a package checked out as a folder of files).
 A folder F holds package NAME when F is named NAME, or F/NAME exists, or F/package.xml
-names NAME; the first folder holding it is the package (an overlay hides what follows). `file:///abs` is an absolute path; any other path is relative to the URDF.
+names NAME; the first folder holding it is the package (an overlay hides what follows).
+`file:///abs` is an absolute path; any other path is relative to the URDF.
 A file that is found nowhere raises MeshNotFoundError naming the package, the file and every
 folder searched.
 """
