@@ -105,9 +105,10 @@ def _local_sphere(geometry: coal.CollisionGeometry) -> tuple[np.ndarray, float]:
     return np.array(geometry.aabb_center, dtype=float), float(geometry.aabb_radius)
 
 
-CULLED_PAIR_COUNT = 24
-"""Worlds with mesh bodies (hulls or BVHs) and at least this many pairs answer `clearance`
-with bounding-sphere culling (`_closest_culled`)."""
+CULLED_PAIR_COUNT = 100
+"""Worlds with mesh bodies (hulls or BVHs) and at least this many pairs answer `clearance` and
+`distance_rows` with bounding-sphere culling (`_closest_culled`); below it, the numpy work of
+the culling costs more than the pairs it skips (`benchmarks/real_robots.py`)."""
 
 
 @dataclass
@@ -298,9 +299,12 @@ class CollisionWorld:
             for other, body, kind in pairs
         )
         self._geometry_data = geometry.createData()
+        warm = any(not isinstance(i.geometry, _PRIMITIVES) for i in geometry.geometryObjects)
         for request in self._geometry_data.distanceRequests:
             request.gjk_tolerance = GJK_TOLERANCE
             request.epa_tolerance = GJK_TOLERANCE
+            if warm:  # hulls: start GJK from the pair's last separating direction
+                request.gjk_initial_guess = coal.GJKInitialGuess.CachedGuess
         # ḋ = wᵀ J ⊙ (mask_A − mask_B): the joints that move A but not B (module docstring)
         columns = np.arange(1, 8)
         self._joint_masks = np.array(
