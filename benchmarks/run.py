@@ -37,6 +37,7 @@ SUITES: dict[str, str] = {
     "flagship": "flagship_end_to_end",
     "boxes": "box_scaling",
     "replanning": "replanning_loop",
+    "robots": "real_robots",
     "profile": "flagship_profile",
 }
 """Suite name → module (in the order of BENCHMARKS.md)."""

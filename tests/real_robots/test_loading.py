@@ -279,3 +279,31 @@ def test_a_locked_joint_outside_its_limits_and_guessed_axes_are_warnings(tmp_pat
     fields["hand"].pop("axes_guessed")
     arm = Arm(read_descriptor(write_descriptor(tmp_path, fields)))
     assert not any("guessed" in w for w in arm.warnings)
+
+
+def test_culled_queries_equal_all_pairs_on_the_whole_body(tmp_path):
+    arm = load_arm("romeo_right_arm")
+    import xml.etree.ElementTree as ET
+
+    arm_links = choose_links(ET.fromstring(arm.urdf_text), arm.descriptor).arm
+    fields = romeo_fields()
+    fields["collision"]["static_links"] = [
+        link.get("name")
+        for link in ET.fromstring(arm.urdf_text).findall("link")
+        if link.find("collision") is not None and link.get("name") not in arm_links
+    ]
+    body = Arm(read_descriptor(write_descriptor(tmp_path, fields)))
+    assert len(body.collision_model.geometryObjects) == 44
+    world = CollisionWorld(body)
+    assert world._culled and len(world.pairs) >= 100
+    rng = np.random.default_rng(5)
+    for q in rng.uniform(body.lower, body.upper, size=(100, 7)):
+        distance, index = world.closest_pair(q)
+        rows = world.distance_rows(q, 0.08)
+        everything = world.distances(q)
+        assert distance == pytest.approx(everything.distance.min(), abs=1e-12)
+        assert everything.distance[index] == pytest.approx(distance, abs=1e-12)
+        near = [
+            str(p) for p, d in zip(everything.pairs, everything.distance, strict=True) if d < 0.08
+        ]
+        assert [str(p) for p in rows.pairs] == near
