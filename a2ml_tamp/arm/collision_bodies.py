@@ -187,15 +187,15 @@ def _replace_meshes_by_hulls(
     geometry: pin.GeometryModel, meshes: list[_MeshUse], warnings: list[str]
 ) -> None:
     by_file: dict[str, list[_MeshUse]] = {}
-    for use in meshes:
-        by_file.setdefault(str(use.element.get("filename")), []).append(use)
+    for mesh_use in meshes:
+        by_file.setdefault(str(mesh_use.element.get("filename")), []).append(mesh_use)
     for index in range(len(geometry.geometryObjects)):
         item = geometry.geometryObjects[index]
         if not item.meshPath or not hasattr(item.geometry, "buildConvexHull"):
             continue
-        uses = by_file.get(item.meshPath)
+        uses = by_file.get(item.meshPath, [])
         scale = np.asarray(item.meshScale, dtype=float)
-        use = next((u for u in uses or () if np.allclose(u.scale, scale)), None)
+        use: _MeshUse | None = next((u for u in uses if np.allclose(u.scale, scale)), None)
         if use is None and uses:
             use = uses[0]
         try:

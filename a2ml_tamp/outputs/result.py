@@ -59,6 +59,8 @@ def _robot(result: TaskResult) -> dict[str, Any]:
         "locked_joints": dict(arm.descriptor.locked_joints),
         "collision_exclude": [list(pair) for pair in arm.collision_exclude],
         "collision_mesh": arm.descriptor.collision.mesh,
+        "urdf_path": str(arm.descriptor.urdf_path),  # where its meshes resolve from
+        "package_dirs": [str(d) for d in arm.descriptor.package_dirs],
         "static_links": (
             None
             if arm.descriptor.collision.static_links is None

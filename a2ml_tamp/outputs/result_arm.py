@@ -40,7 +40,7 @@ def arm_of_result(data: dict[str, Any]) -> Arm:
     static = robot.get("static_links")
     descriptor = ArmDescriptor(
         name=name,
-        urdf_path=Path(_SOURCE),
+        urdf_path=Path(str(robot.get("urdf_path", _SOURCE))),
         urdf_text=str(robot["urdf"]),
         base_frame=str(robot["base_frame"]),
         joints=tuple(robot["joint_names"]),
@@ -55,6 +55,7 @@ def arm_of_result(data: dict[str, Any]) -> Arm:
         locked_joints={k: float(v) for k, v in robot.get("locked_joints", {}).items()},
         collision_exclude=tuple((str(a), str(b)) for a, b in exclude),
         source=_SOURCE,
+        package_dirs=tuple(Path(str(d)) for d in robot.get("package_dirs", ())),
         collision=CollisionOptions(
             mesh=str(robot.get("collision_mesh", "convex")),
             static_links=None if static is None else tuple(str(n) for n in static),

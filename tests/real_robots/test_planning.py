@@ -158,3 +158,20 @@ def test_serve_refuses_a_robots_folder_that_is_not_one(tmp_path):
     )
     assert result.returncode == 2 and "is not a folder" in result.stderr
     assert time.perf_counter() - started < 30
+
+
+def test_a_result_of_an_arm_with_relative_mesh_paths_is_viewed_from_the_json_alone(tmp_path):
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
+    try:
+        from real_robots import meshed_coman  # COMAN's shapes as OBJ meshes beside its URDF
+    finally:
+        sys.path.pop(0)
+    from a2ml_tamp.outputs.result_arm import arm_of_result
+
+    arm = meshed_coman(tmp_path)
+    action = plan_action(arm, None, arm.home, "GC(A) = {Pw^g(Pw=[0.25, -0.1, -0.1])}")
+    assert action.status == "solved", action.message
+    data = json.loads(json.dumps(action.to_json()))
+    rebuilt = arm_of_result(data)
+    assert len(rebuilt.collision_model.geometryObjects) == len(arm.collision_model.geometryObjects)
+    np.testing.assert_allclose(rebuilt.pose(arm.home).wrist, arm.pose(arm.home).wrist)
