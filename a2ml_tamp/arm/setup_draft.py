@@ -22,7 +22,7 @@ import pinocchio as pin
 from a2ml_tamp.arm.collision_matrix import DEFAULT_SAMPLES, sample_collision_matrix
 from a2ml_tamp.arm.descriptor import descriptor_from_document, read_descriptor
 from a2ml_tamp.arm.model import Arm
-from a2ml_tamp.arm.urdf_resolution import PackageResolver
+from a2ml_tamp.arm.urdf_resolution import MeshNotFoundError, PackageResolver
 from a2ml_tamp.config_file import from_data
 from a2ml_tamp.errors import A2mlError, Location, RobotModelError
 
@@ -106,7 +106,10 @@ def draft_descriptor(
     folder = (output.parent if output is not None else Path.cwd()).resolve()
     dirs = tuple(str(Path(d).resolve()) for d in package_dirs)
     resolver = PackageResolver(folder / "descriptor", tuple(Path(d) for d in dirs))
-    urdf_path = resolver.resolve(urdf, "URDF")
+    try:
+        urdf_path = resolver.resolve(urdf, "URDF")
+    except MeshNotFoundError as exc:
+        raise MeshNotFoundError(exc.message, Location("a2ml-tamp setup", field="URDF")) from None
     try:
         full = pin.buildModelFromUrdf(str(urdf_path))
     except (RuntimeError, ValueError) as exc:
