@@ -53,6 +53,8 @@ def _command_robots(args: argparse.Namespace, out: TextIO) -> int:
         out.write(f"{arm.name}  (upper arm {arm.l_u:.4f} m, forearm {arm.l_f:.4f} m)\n")
         if arm.description:
             out.write(f"  {arm.description}\n")
+        for warning in arm.warnings:
+            out.write(f"  warning: {warning}\n")
         for joint, lo, hi, vel in zip(
             arm.joint_names, arm.lower, arm.upper, arm.velocity_limit, strict=True
         ):
@@ -112,6 +114,8 @@ def _print_summary(result: Any, out: TextIO) -> None:
     if result.message:
         out.write(f" — {result.message}")
     out.write("\n")
+    for warning in result.arm.warnings:
+        out.write(f"warning: {warning}\n")
     for replan in result.replans:
         facts = ", ".join(replan.facts_added) or "none"
         out.write(
@@ -208,9 +212,114 @@ def _command_view(args: argparse.Namespace, out: TextIO) -> int:
 
 
 def _command_serve(args: argparse.Namespace, out: TextIO) -> int:
+    import os
+    from pathlib import Path
+
     from a2ml_tamp.api.server import run
+    from a2ml_tamp.arm.registry import ROBOTS_DIR_VARIABLE
+
+    if args.robots:
+        folder = Path(args.robots).resolve()
+        if not folder.is_dir():
+            raise A2mlError(f"--robots: {args.robots!r} is not a folder")
+        os.environ[ROBOTS_DIR_VARIABLE] = str(folder)  # the planning workers inherit it
 
     return run(host=args.host, port=args.port, workers=args.workers)
+
+
+def _command_act(args: argparse.Namespace, out: TextIO) -> int:
+    from pathlib import Path
+
+    from a2ml_tamp.facade import plan_action, resolve_robot, resolve_scene
+    from a2ml_tamp.outputs.exports import write_export
+
+    scene = resolve_scene(args.scene, None)
+    arm = resolve_robot(args.robot, scene)
+    if args.q:
+        q_start: Any = _parse_q(args.q, args.deg)
+    else:
+        based = scene.in_base_frame(arm.shoulder_centre, arm.name)
+        q_start = based.start_configuration(arm.name)
+        q_start = arm.home if q_start is None else q_start
+    action = plan_action(
+        arm,
+        scene,
+        q_start,
+        args.action,
+        backend=args.backend,
+        timeout_s=args.timeout_s,
+        seed=args.seed,
+    )
+    data = action.to_json()
+    if not args.quiet:
+        out.write(f"status: {action.status}")
+        out.write(f" — {action.message}\n" if action.message else "\n")
+        for warning in arm.warnings:
+            out.write(f"warning: {warning}\n")
+        if action.segments:
+            out.write(f"a2ml: {action.a2ml}\n")
+        v = data["verification"]
+        clearance = v.get("min_clearance")
+        text = f"{clearance * 1000:.1f} mm" if isinstance(clearance, float) else "n/a"
+        out.write(
+            f"verification: {'ok' if v.get('ok') else 'NOT ok'}; min clearance {text}; "
+            f"trajectory {action.trajectory.duration:.2f} s; planned in "
+            f"{data['timings']['total_s']:.2f} s\n"
+        )
+    if args.out:
+        write_export(data, Path(args.out), args.format)
+        if not args.quiet:
+            out.write(f"wrote {args.out} ({args.format})\n")
+    return {"solved": EXIT_OK, "timeout": EXIT_TIMEOUT}.get(action.status, EXIT_NO_PLAN)
+
+
+def _command_setup(args: argparse.Namespace, out: TextIO) -> int:
+    from pathlib import Path
+
+    from a2ml_tamp.arm.setup_draft import check_descriptor, draft_descriptor, draft_yaml
+
+    if args.check:
+        lines = check_descriptor(args.urdf)
+        for line in lines:
+            out.write(f"{line}\n")
+        problems = [line for line in lines if ": warning: " not in line]
+        if not problems:
+            out.write(f"{args.urdf}: ok\n")
+        return EXIT_BAD_INPUT if problems else EXIT_OK
+    if not args.base or not args.hand:
+        raise A2mlError("setup needs --base FRAME and --hand FRAME (or --check DESCRIPTOR)")
+    output = Path(args.output) if args.output else None
+    draft = draft_descriptor(
+        args.urdf,
+        args.base,
+        args.hand,
+        name=args.name,
+        output=output,
+        package_dirs=tuple(args.package_dir or ()),
+        samples=args.samples,
+        seed=args.seed,
+    )
+    text = draft_yaml(draft)
+    if output is None:
+        out.write(text)
+        return EXIT_OK
+    output.write_text(text, encoding="utf-8")
+    for note in draft.notes:
+        out.write(f"note: {note}\n")
+    out.write(f"{output}\n")
+    return EXIT_OK
+
+
+def _add_timeout_argument(parser: argparse.ArgumentParser) -> None:
+    """The one time-budget option of the planning commands."""
+    parser.add_argument(
+        "--timeout-s",
+        "--timeout",
+        dest="timeout_s",
+        type=float,
+        default=DEFAULT_TIMEOUT_S,
+        help=f"time budget [s] (default {DEFAULT_TIMEOUT_S:g}; --timeout is its former name)",
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -238,14 +347,7 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--robot", help="a shipped robot's name or a descriptor path")
     solve.add_argument("--planner", default="pyperplan", help="pyperplan | fast-downward")
     solve.add_argument("--backend", default="auto", help="auto | qp | rrt")
-    solve.add_argument(
-        "--timeout-s",
-        "--timeout",
-        dest="timeout_s",
-        type=float,
-        default=DEFAULT_TIMEOUT_S,
-        help=f"time budget [s] (default {DEFAULT_TIMEOUT_S:g}; --timeout is its former name)",
-    )
+    _add_timeout_argument(solve)
     solve.add_argument("--seed", type=int, default=0)
     solve.add_argument("--out", help="write the plan result here")
     solve.add_argument(
@@ -258,6 +360,20 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--plot", metavar="DIR", help="write PNG plots of the result here")
     solve.add_argument("--quiet", action="store_true", help="print nothing but errors")
     solve.set_defaults(handler=_command_solve)
+
+    act = sub.add_parser("act", help="plan one A²ML action into a validated joint trajectory")
+    act.add_argument("robot", help="a shipped robot's name or a descriptor path")
+    act.add_argument("action", help='the action, e.g. "GC(A) = {...}; PC(A) = {...}"')
+    act.add_argument("--scene", help="scene file (default: an empty scene)")
+    act.add_argument("--q", help="start: 7 comma-separated joint values (default: the scene's)")
+    act.add_argument("--deg", action="store_true", help="--q is in degrees")
+    act.add_argument("--backend", default="auto", help="auto | qp | rrt")
+    _add_timeout_argument(act)
+    act.add_argument("--seed", type=int, default=0)
+    act.add_argument("--out", help="write the plan result (one step) here")
+    act.add_argument("--format", default="json", choices=("json", "csv", "ros"))
+    act.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    act.set_defaults(handler=_command_act)
 
     plot = sub.add_parser("plot", help="write PNG plots of a plan result JSON")
     plot.add_argument("result", metavar="PLAN.json")
@@ -273,7 +389,32 @@ def build_parser() -> argparse.ArgumentParser:
     serve.add_argument("--host", default="127.0.0.1")
     serve.add_argument("--port", type=int, default=8000)
     serve.add_argument("--workers", type=int, default=2, help="planning worker processes")
+    serve.add_argument(
+        "--robots",
+        metavar="DIR",
+        help="a folder of the operator's robots (one sub-folder with an arm.yaml each); "
+        "requests name them like shipped robots (default: $A2ML_TAMP_ROBOTS_DIR)",
+    )
     serve.set_defaults(handler=_command_serve)
+
+    setup = sub.add_parser(
+        "setup",
+        help="draft a descriptor for the arm of a URDF (or --check an existing descriptor)",
+    )
+    setup.add_argument("urdf", metavar="URDF|DESCRIPTOR", help="a URDF path or package:// name")
+    setup.add_argument("--base", metavar="FRAME", help="the base frame (on the arm's mount)")
+    setup.add_argument("--hand", metavar="FRAME", help="the hand frame (moved by joint 7)")
+    setup.add_argument("-o", "--output", metavar="arm.yaml", help="default: print the draft")
+    setup.add_argument("--name", help="the robot's name (default: URDF name and hand frame)")
+    setup.add_argument(
+        "--package-dir", action="append", metavar="DIR", help="a folder of packages (repeat)"
+    )
+    setup.add_argument("--samples", type=int, default=10_000, help="collision-matrix samples")
+    setup.add_argument("--seed", type=int, default=0, help="collision-matrix sampling seed")
+    setup.add_argument(
+        "--check", action="store_true", help="report every problem of descriptor URDF|DESCRIPTOR"
+    )
+    setup.set_defaults(handler=_command_setup)
 
     parse = sub.add_parser("parse", help="check an A²ML text or file; print its normal form")
     parse.add_argument("text", metavar="TEXT|FILE")

@@ -57,7 +57,15 @@ def _robot(result: TaskResult) -> dict[str, Any]:
         "hand_length": arm.hand_length,
         "hand_depth": arm.hand_depth,
         "locked_joints": dict(arm.descriptor.locked_joints),
-        "collision_exclude": [list(pair) for pair in arm.descriptor.collision_exclude],
+        "collision_exclude": [list(pair) for pair in arm.collision_exclude],
+        "collision_mesh": arm.descriptor.collision.mesh,
+        "urdf_path": str(arm.descriptor.urdf_path),  # where its meshes resolve from
+        "package_dirs": [str(d) for d in arm.descriptor.package_dirs],
+        "static_links": (
+            None
+            if arm.descriptor.collision.static_links is None
+            else list(arm.descriptor.collision.static_links)
+        ),
     }
 
 
@@ -154,7 +162,19 @@ def _action(arm: Arm, step: Any, series: KinematicSeries) -> dict[str, Any]:
 
 
 def result_to_json(result: TaskResult) -> dict[str, Any]:
-    """The plan result as JSON-ready data (plan_result.schema.json)."""
+    """The plan result as JSON-ready data (plan_result.schema.json); `result` may also be one
+    action's result from `a2ml_tamp.plan_action`."""
+    as_task = getattr(result, "as_task_result", None)
+    if as_task is not None:
+        result = as_task()
+    elif not isinstance(result, TaskResult):
+        from a2ml_tamp.errors import A2mlError
+
+        raise A2mlError(
+            f"result_to_json takes a task's result or a2ml_tamp.plan_action's, got "
+            f"{type(result).__name__} (wrap an ActionResult with "
+            "a2ml_tamp.outputs.action_result.PlannedAction)"
+        )
     trajectory = result.trajectory
     verification = dict(result.verification)
     verification["min_clearance"] = _finite(verification.get("min_clearance"))  # type: ignore[arg-type]
@@ -169,6 +189,7 @@ def result_to_json(result: TaskResult) -> dict[str, Any]:
         "backend": result.backend,
         "symbolic_only": result.symbolic_only,
         "robot": _robot(result),
+        "warnings": list(result.arm.warnings),
         "scene": _scene(result),
         "plan": [_action(result.arm, step, series) for step in result.steps],
         "trajectory": {

@@ -53,6 +53,7 @@ from a2ml_tamp.scene.pose import Pose
 from a2ml_tamp.scene.scene import Scene
 from a2ml_tamp.scene.shapes import Box, Capsule, Cylinder, Shape, Sphere
 
+_PRIMITIVES = (coal.Box, coal.Sphere, coal.Capsule, coal.Cylinder, coal.Cone, coal.Ellipsoid)
 _RESULT_DOUBLES = 10  # min_distance, normal (3), nearest point on o1 (3), on o2 (3)
 GJK_TOLERANCE = 1e-10
 """coal's GJK/EPA tolerance [m] for distances (its default, 1e-6, lets curved shapes' distances
@@ -96,6 +97,18 @@ def _outer_radius(geometry: coal.CollisionGeometry) -> float:
     return float(np.linalg.norm(geometry.aabb_center)) + float(geometry.aabb_radius)
 
 
+def _local_sphere(geometry: coal.CollisionGeometry) -> tuple[np.ndarray, float]:
+    """(centre in the geometry's frame, radius) of a sphere containing the geometry."""
+    geometry.computeLocalAABB()
+    return np.array(geometry.aabb_center, dtype=float), float(geometry.aabb_radius)
+
+
+CULLED_PAIR_COUNT = 100
+"""Worlds with mesh bodies (hulls or BVHs) and at least this many pairs answer `clearance` and
+`distance_rows` with bounding-sphere culling (`_closest_culled`); below it, the numpy work of
+the culling costs more than the pairs it skips (`benchmarks/real_robots.py`)."""
+
+
 @dataclass
 class _Body:
     """A geometry of the world's GeometryModel: its index, name, kind and the joint moving it."""
@@ -104,6 +117,7 @@ class _Body:
     name: str
     kind: str  # "arm", "obstacle" or "object"
     joint: int
+    link: str = ""  # the URDF link of an arm body (its name, or that of its geometry)
 
 
 def _alias_results(geometry_data: pin.GeometryData) -> np.ndarray | None:
@@ -176,7 +190,7 @@ class CollisionWorld:
         for index, item in enumerate(self._geometry.geometryObjects):
             link = self._model.frames[item.parentFrame].name
             name = link if link_counts[item.parentFrame] == 1 else item.name
-            self._bodies.append(_Body(index, name, "arm", int(item.parentJoint)))
+            self._bodies.append(_Body(index, name, "arm", int(item.parentJoint), link))
         arm_names = {body.name for body in self._bodies}
         for body in scene.bodies:
             if body.name in arm_names:
@@ -194,9 +208,11 @@ class CollisionWorld:
         )
         self._held: dict[str, tuple[str, Pose]] = {}
         self._radii: np.ndarray | None = None  # motion_radii, kept until the held set changes
-        exclusions = [*getattr(arm.descriptor, "collision_exclude", ()), *exclude]
+        # the arm's own exclusions name URDF links (checked when the arm was loaded); links
+        # without collision geometry simply have no pair
+        self._link_exclude = {frozenset(pair) for pair in arm.collision_exclude}
         self._exclude: set[frozenset[str]] = set()
-        for pair in exclusions:
+        for pair in exclude:
             names = tuple(pair)
             if len(names) != 2 or names[0] == names[1]:
                 raise A2mlError(f"an excluded pair names two bodies, got {pair!r}")
@@ -226,7 +242,10 @@ class CollisionWorld:
                     excluded.append((low.name, high.name, "same body"))
                 elif high.joint - low.joint == 1:
                     excluded.append((low.name, high.name, "adjacent"))
-                elif frozenset((low.name, high.name)) in self._exclude:
+                elif (
+                    frozenset((low.name, high.name)) in self._exclude
+                    or frozenset((low.link, high.link)) in self._link_exclude
+                ):
                     excluded.append((low.name, high.name, "excluded"))
                 else:
                     candidates.append((low, high))
@@ -278,9 +297,12 @@ class CollisionWorld:
             for other, body, kind in pairs
         )
         self._geometry_data = geometry.createData()
+        warm = any(not isinstance(i.geometry, _PRIMITIVES) for i in geometry.geometryObjects)
         for request in self._geometry_data.distanceRequests:
             request.gjk_tolerance = GJK_TOLERANCE
             request.epa_tolerance = GJK_TOLERANCE
+            if warm:  # hulls: start GJK from the pair's last separating direction
+                request.gjk_initial_guess = coal.GJKInitialGuess.CachedGuess
         # ḋ = wᵀ J ⊙ (mask_A − mask_B): the joints that move A but not B (module docstring)
         columns = np.arange(1, 8)
         self._joint_masks = np.array(
@@ -294,6 +316,88 @@ class CollisionWorld:
         pin.computeDistances(self._model, self._data, geometry, self._geometry_data, self.arm.home)
         self._result_list = list(self._geometry_data.distanceResults)
         self._rows = _alias_results(self._geometry_data)
+        self._build_spheres()
+
+    def _build_spheres(self) -> None:
+        """Bounding spheres of every body in its joint's frame, and per pair the two bodies
+        and the sum of their radii, for `_closest_culled`."""
+        objects = self._geometry.geometryObjects
+        has_mesh = any(not isinstance(item.geometry, _PRIMITIVES) for item in objects)
+        self._culled = has_mesh and len(self._pairs) >= CULLED_PAIR_COUNT
+        if not self._culled:
+            return
+        centres = np.ones((len(objects), 4))
+        radii = np.zeros(len(objects))
+        joints = np.zeros(len(objects), dtype=int)
+        for index, item in enumerate(objects):
+            centre, radius = _local_sphere(item.geometry)
+            centres[index, 0:3] = item.placement.act(centre)
+            radii[index] = radius
+            joints[index] = int(item.parentJoint)
+        self._sphere_centres, self._sphere_joints = centres, joints
+        pairs = self._geometry.collisionPairs
+        self._pair_first = np.array([pair.first for pair in pairs], dtype=int)
+        self._pair_second = np.array([pair.second for pair in pairs], dtype=int)
+        self._pair_radii = radii[self._pair_first] + radii[self._pair_second]
+
+    def _sphere_bounds(self) -> np.ndarray:
+        """Per pair, a lower bound [m] of its distance at the joint placements in Data: its
+        bounding spheres' centre distance less their radii."""
+        frames = np.array([placement.homogeneous for placement in self._data.oMi])
+        centres = np.einsum("bij,bj->bi", frames[self._sphere_joints], self._sphere_centres)
+        gap = centres[self._pair_first, 0:3] - centres[self._pair_second, 0:3]
+        return np.sqrt(np.einsum("ij,ij->i", gap, gap)) - self._pair_radii
+
+    def _rows_culled(self, jacobian: np.ndarray, influence: float) -> DistanceRows:
+        """`distance_rows` on a culled world (placements updated): only the pairs whose
+        bounding spheres come within `influence` are computed."""
+        near = (self._sphere_bounds() < influence).nonzero()[0].tolist()
+        geometry, geometry_data = self._geometry, self._geometry_data
+        for index in near:
+            pin.computeDistance(geometry, geometry_data, index)
+        rows = self._results()
+        chosen = np.array([k for k in near if rows[k, 0] < influence], dtype=int)
+        if chosen.size == 0:
+            return DistanceRows(np.zeros(0), np.zeros((0, 7)), ())
+        picked = rows.take(chosen, axis=0)
+        line = np.ones((chosen.size, 4))
+        line[:, 1:4] = picked[:, 7:10]
+        outer = line[:, :, None] * picked[:, None, 1:4]
+        rate = outer.reshape(-1, 12) @ (_JACOBIAN_TERMS @ jacobian)
+        rate *= self._joint_masks.take(chosen, axis=0)
+        pairs = self._pairs
+        return DistanceRows(picked[:, 0].copy(), rate, tuple([pairs[k] for k in chosen.tolist()]))
+
+    def _closest_culled(self, q: np.ndarray) -> tuple[float, int]:
+        """`closest_pair` by bounding-volume culling: a pair's distance is at least the
+        distance of its bounding spheres' centres less their radii; pairs are computed in the
+        order of that bound, and the rest skipped once the bound exceeds the best distance so
+        far. The cost grows with the pairs near the closest one, not with all pairs."""
+        model, data, geometry, geometry_data = (
+            self._model,
+            self._data,
+            self._geometry,
+            self._geometry_data,
+        )
+        pin.forwardKinematics(model, data, q)
+        frames = np.array([placement.homogeneous for placement in data.oMi])
+        centres = np.einsum("bij,bj->bi", frames[self._sphere_joints], self._sphere_centres)[:, 0:3]
+        bound = (
+            np.linalg.norm(centres[self._pair_first] - centres[self._pair_second], axis=1)
+            - self._pair_radii
+        )
+        order = np.argsort(bound)
+        pin.updateGeometryPlacements(model, data, geometry, geometry_data)
+        best, best_index = math.inf, -1
+        rows = self._rows
+        for index, lower in zip(order.tolist(), bound[order].tolist(), strict=True):
+            if lower >= best:
+                break
+            result = pin.computeDistance(geometry, geometry_data, index)
+            distance = float(rows[index, 0]) if rows is not None else result.min_distance
+            if distance < best:
+                best, best_index = distance, index
+        return best, best_index
 
     # ------------------------------------------------------------------ properties
     @property
@@ -358,6 +462,8 @@ class CollisionWorld:
         q = self._as_q(q)
         if not self._pairs:
             return math.inf, -1
+        if self._culled:
+            return self._closest_culled(q)
         index = pin.computeDistances(
             self._model, self._data, self._geometry, self._geometry_data, q
         )
@@ -399,6 +505,8 @@ class CollisionWorld:
         )
         jacobian = pin.computeJointJacobians(model, data, q)
         pin.updateGeometryPlacements(model, data, geometry, geometry_data)
+        if self._culled:
+            return self._rows_culled(jacobian, influence)
         pin.computeDistances(geometry, geometry_data)
         rows = self._results()
         chosen = (rows[:, 0] < influence).nonzero()[0]
@@ -507,6 +615,9 @@ class CollisionWorld:
         item.placement = _se3(pose)
         self._geometry.geometryObjects[body.index] = item
         self._scene = self._scene.with_object_pose(name, pose)
+        if self._culled:
+            centre, _ = _local_sphere(item.geometry)
+            self._sphere_centres[body.index, 0:3] = item.placement.act(centre)
 
     def grasp_placement(self, name: str, q: np.ndarray, frame: str | None = None) -> Pose:
         """The pose of free object `name` in `frame` (default: the hand frame) at q: what

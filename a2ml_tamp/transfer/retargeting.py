@@ -233,12 +233,12 @@ def _replay_action(
 ) -> tuple[ActionResult, str]:
     qp_only = ["qp"] * len(action.segments)
     result = plan_action(
-        target, world, q, action, backend=qp_only, time_budget=ACTION_BUDGET, seed=seed
+        target, world, q, action, backend=qp_only, timeout_s=ACTION_BUDGET, seed=seed
     )
     if result.ok:
         return result, "qp"
     retry = plan_action(
-        target, world, q, action, backend="auto", time_budget=ACTION_BUDGET, seed=seed
+        target, world, q, action, backend="auto", timeout_s=ACTION_BUDGET, seed=seed
     )
     return (retry, "qp, then auto") if retry.ok else (result, "qp; auto failed too")
 
