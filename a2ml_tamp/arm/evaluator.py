@@ -13,7 +13,9 @@ number against `Arm.differential` / `Arm.states` on every shipped arm:
 
 - CPSA state (13 floats): P_w = W − S [m] (3), O_w = R_7 H [f, p, f×p] row-major (9), θ_sw.
 - HAT state (19 floats): O_s = [r, l, r×l] row-major (9), θ_e = α [rad], O_w (9).
-- l = ±z_4 with the sign of sin ψ, ψ = remainder(ψ0 + q_4, 2π); α = |ψ|.
+- l = ±z_4 with the sign of sin ψ, ψ = remainder(ψ0 + q_4, 2π); α = |ψ| (a triangle tilted
+  off the plane ⟂ z_4: `a2ml_tamp.arm.elbow`). S is read from link 3 (it moves with q1, q2
+  when the shoulder axes miss; then P_w' subtracts its velocity).
 - J_cs rows [P_w'; O_w'; θ_sw'] and J_tr rows [O_s'; θ_e'; O_w'] (eq. 8). With J the
   world-frame joint Jacobian (columns: joint twists [v_o; ω] at the base origin):
   P_w' = (J_v − [W]× J_ω) on joints 1–4, O_w' = J_ω, O_s' = J_ω on joints 1–3,
@@ -142,11 +144,12 @@ class SpaceEvaluator:
         self._model = arm.model
         self._data = arm.model.createData()
         geometry = arm.geometry
-        self._shoulder = tuple(float(v) for v in arm.shoulder_centre)
+        self._shoulder_in_3 = tuple(float(v) for v in geometry.shoulder_in_link3)
+        self._shoulder_moves = bool(max(geometry.centres.shoulder_misses) > 1e-12)
+        self._triangle = arm._ik.triangle
         self._wrist_in_4 = tuple(float(v) for v in geometry.wrist_in_link4)
         self._upper_arm_in_3 = tuple(float(v) for v in geometry.upper_arm_in_link3)
         self._elbow_axis_in_3 = tuple(float(v) for v in geometry.elbow_axis_in_link3)
-        self._elbow_offset = float(geometry.elbow_angle_offset)
         descriptor = arm.descriptor
         hand = arm.model.frames[arm.model.getFrameId(descriptor.hand_frame)]
         if hand.parentJoint != 7:
@@ -227,17 +230,27 @@ class SpaceEvaluator:
             c2 * k1 + c5 * k4 + c8 * k7,
             c2 * k2 + c5 * k5 + c8 * k8,
         ]
-        psi = math.remainder(self._elbow_offset + float(q[3]), _TWO_PI)
-        sign = -1.0 if math.sin(psi) < 0.0 else 1.0
+        elbow = self._triangle.at(float(q[3]))
         w = self._ones if weights is None else weights
         if self.space == "cpsa":
-            self._update_cpsa(link4, o_w, sign, w)
+            self._update_cpsa(link3, link4, o_w, elbow, w)
         else:
-            self._update_hat(link3, o_w, sign, abs(psi), w)
+            self._update_hat(link3, o_w, elbow, w)
 
     def _update_cpsa(
-        self, link4: list[float], o_w: list[float], sign: float, w: list[float]
+        self,
+        link3: list[float],
+        link4: list[float],
+        o_w: list[float],
+        elbow: tuple[float, float, float, float, float],
+        w: list[float],
     ) -> None:
+        _, c_z, c_y, _, turn = elbow
+        d0, d1, d2, d3, d4, d5, d6, d7, d8, t0, t1, t2 = link3
+        v0, v1, v2 = self._shoulder_in_3
+        s0 = d0 * v0 + d3 * v1 + d6 * v2 + t0
+        s1 = d1 * v0 + d4 * v1 + d7 * v2 + t1
+        s2 = d2 * v0 + d5 * v1 + d8 * v2 + t2
         c0, c1, c2, c3, c4, c5, c6, c7, c8, p0, p1, p2 = link4
         u0, u1, u2 = self._wrist_in_4
         wx = c0 * u0 + c3 * u1 + c6 * u2 + p0
@@ -247,8 +260,16 @@ class SpaceEvaluator:
         z4x = c0 * a0 + c3 * a1 + c6 * a2
         z4y = c1 * a0 + c4 * a1 + c7 * a2
         z4z = c2 * a0 + c5 * a1 + c8 * a2
-        lx, ly, lz = sign * z4x, sign * z4y, sign * z4z
-        s0, s1, s2 = self._shoulder
+        if c_y == 0.0:
+            lx, ly, lz = c_z * z4x, c_z * z4y, c_z * z4z
+        else:  # a tilted triangle: l = c_z z_4 + c_y (r × z_4)
+            u0, u1, u2 = self._upper_arm_in_3
+            rx = d0 * u0 + d3 * u1 + d6 * u2
+            ry = d1 * u0 + d4 * u1 + d7 * u2
+            rz = d2 * u0 + d5 * u1 + d8 * u2
+            lx = c_z * z4x + c_y * (ry * z4z - rz * z4y)
+            ly = c_z * z4y + c_y * (rz * z4x - rx * z4z)
+            lz = c_z * z4z + c_y * (rx * z4y - ry * z4x)
         x, y, z = wx - s0, wy - s1, wz - s2
         theta, (ux, uy, uz), (ax, ay, az) = swivel_terms(x, y, z, lx, ly, lz)
         state = self.state
@@ -282,19 +303,36 @@ class SpaceEvaluator:
         np.multiply(self._product, self._mask, out=jacobian)
         # ω_s leaves out joint 4: the row above took −x̂·z_4 on column 4; give it back
         jacobian[6, 3] += w6 * (ux * z4x + uy * z4y + uz * z4z)
+        if turn != 0.0:  # ω_s gains turn·r on joint 4 (a tilted triangle)
+            jacobian[6, 3] -= w6 * turn * (ux * rx + uy * ry + uz * rz)
+        if self._shoulder_moves:  # P_w' = W' − S': S' = v + ω × S on joints 1–3
+            J = self._J
+            shoulder_velocity = J[0:3, 0:3] + np.cross(J[3:6, 0:3], (s0, s1, s2), axis=0)
+            jacobian[0:3, 0:3] -= np.multiply((w0, w1, w2), shoulder_velocity.T).T
+            jacobian[6, 0:3] -= w6 * (np.array((ax, ay, az)) @ shoulder_velocity)
 
     def _update_hat(
-        self, link3: list[float], o_w: list[float], sign: float, alpha: float, w: list[float]
+        self,
+        link3: list[float],
+        o_w: list[float],
+        elbow: tuple[float, float, float, float, float],
+        w: list[float],
     ) -> None:
+        alpha, c_z, c_y, alpha_rate, turn = elbow
         c0, c1, c2, c3, c4, c5, c6, c7, c8 = link3[0:9]
         u0, u1, u2 = self._upper_arm_in_3
         rx = c0 * u0 + c3 * u1 + c6 * u2
         ry = c1 * u0 + c4 * u1 + c7 * u2
         rz = c2 * u0 + c5 * u1 + c8 * u2
         e0, e1, e2 = self._elbow_axis_in_3
-        lx = sign * (c0 * e0 + c3 * e1 + c6 * e2)
-        ly = sign * (c1 * e0 + c4 * e1 + c7 * e2)
-        lz = sign * (c2 * e0 + c5 * e1 + c8 * e2)
+        zx = c0 * e0 + c3 * e1 + c6 * e2
+        zy = c1 * e0 + c4 * e1 + c7 * e2
+        zz = c2 * e0 + c5 * e1 + c8 * e2
+        lx, ly, lz = c_z * zx, c_z * zy, c_z * zz
+        if c_y != 0.0:  # a tilted triangle: l = c_z z_4 + c_y (r × z_4)
+            lx += c_y * (ry * zz - rz * zy)
+            ly += c_y * (rz * zx - rx * zz)
+            lz += c_y * (rx * zy - ry * zx)
         cx, cy, cz = ry * lz - rz * ly, rz * lx - rx * lz, rx * ly - ry * lx
         state = self.state
         state[0:9] = (rx, lx, cx, ry, ly, cy, rz, lz, cz)
@@ -305,7 +343,11 @@ class SpaceEvaluator:
         self._operator.dot(self._J, out=self._product)
         jacobian = self.jacobian
         np.multiply(self._product, self._mask, out=jacobian)
-        jacobian[3, 3] = sign * w3  # θ_e' = (l · z_4) q_4'
+        jacobian[3, 3] = alpha_rate * w3  # θ_e' = (l · z_4) q_4' on a triangle ⟂ z_4
+        if turn != 0.0:  # O_s turns about r with q4 on a tilted triangle
+            jacobian[0, 3] = w0 * turn * rx
+            jacobian[1, 3] = w1 * turn * ry
+            jacobian[2, 3] = w2 * turn * rz
 
     def error(self, reference: list[float]) -> list[float]:
         """x_ref − x in the velocity layout of eq. 7 (7 floats) for a flat reference state of

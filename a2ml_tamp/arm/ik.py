@@ -10,12 +10,16 @@ spherical shoulder and a 3-joint spherical wrist:
 3. Shoulder joints: by the product of exponentials, R_3(q) = e^{ŵ₁q₁} e^{ŵ₂q₂} e^{ŵ₃q₃} R_3(0)
    (w_k the axes at q = 0), solved with the Paden–Kahan subproblems (2 then 1): up to 2
    solutions; one family at the shoulder's gimbal singularity (axes 1 and 3 aligned).
-4. Elbow joint: the signed triangle angle about z_4 (from E→S to E→W) is ψ = ψ0 + q₄, and
-   l = sign(sin ψ) z_4, so q₄ = s·α − ψ0.
+4. Elbow joint: the signed angle about z_4 from E→S to E→W (projected ⟂ z_4) is ψ = ψ0 + q₄;
+   with the triangle ⟂ z_4, l = sign(sin ψ) z_4 and q₄ = s·α − ψ0; a tilted triangle (W off
+   the plane ⟂ z_4 through E) has cos α = (b⊥/l_f) cos ψ and l = l(ψ) in link 3
+   (`a2ml_tamp.arm.elbow`), so step 2 uses that l.
 5. Wrist joints: R_hand = R_4(q₁..q₄) e^{ŵ₅q₅} e^{ŵ₆q₆} e^{ŵ₇q₇} M (axes in link 4), the
    same 3-axis problem: up to 2 solutions.
 
-So up to 8 solutions; each joint value is shifted by 2π where that brings it into its
+With the centres of `a2ml_tamp.arm.centres` (S, E fixed in link 3, W in link 4) every step
+is exact for the real arm whether or not its axes meet: steps 3 and 5 are rotations only,
+and the triangle depends on q4 alone. So up to 8 solutions; each joint value is shifted by 2π where that brings it into its
 limits (nearest the seed). Exactly aligned axes (a gimbal singularity) leave one angle
 free: it takes the seed's value.
 
@@ -31,6 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from a2ml_tamp.arm.chain import ArmGeometry
+from a2ml_tamp.arm.elbow import ElbowTriangle
 
 _TWO_PI = 2.0 * math.pi
 _SINGULAR = 1e-9
@@ -239,13 +244,19 @@ class AnalyticIk:
         self.shoulder = SphericalJoint(geometry.shoulder_axes_zero)
         self.wrist = SphericalJoint(geometry.wrist_axes_in_link4)
         self._elbow_axis = _vec(geometry.elbow_axis_in_link3)
-        self._elbow_offset = float(geometry.elbow_angle_offset)
+        self.triangle = ElbowTriangle(
+            float(geometry.elbow_angle_offset),
+            float(geometry.wrist_distance_from_elbow_axis),
+            float(geometry.tilt),
+        )
         r3 = geometry.upper_arm_in_link3
         z4 = geometry.elbow_axis_in_link3
-        # R_3 R_3(0)ᵀ = [r, s l, r × s l] · [r₃, z₄, r₃ × z₄]ᵀ R_3(0)ᵀ
-        self._shoulder_post = _mat(
-            np.column_stack([r3, z4, np.cross(r3, z4)]).T @ geometry.link3_rotation_zero.T
-        )
+        # link 3's r, z_4 and y = r × z_4 turned to the base frame at q = 0: with l = c_z z_4 +
+        # c_y y in link 3, R_3 R_3(0)ᵀ = [r, l, r × l] · [r₀, l₀, r₀ × l₀]ᵀ, r₀ × l₀ = c_z y₀ − c_y z₀
+        rotation = geometry.link3_rotation_zero
+        self._r0 = _vec(rotation @ r3)
+        self._z0 = _vec(rotation @ z4)
+        self._y0 = _vec(rotation @ np.cross(r3, z4))
         self._link3_zero = _mat(geometry.link3_rotation_zero)
         self._link4_in_link3 = _mat(geometry.link4_in_link3_zero)
         self._hand_zero_t = _mat(geometry.hand_in_link4_zero.T)
@@ -265,18 +276,25 @@ class AnalyticIk:
         lower, upper = self.lower, self.upper
         seed_values = seed.tolist()
         rl = _cross(r, l)
-        post = self._shoulder_post
+        frame = (r[0], l[0], rl[0], r[1], l[1], rl[1], r[2], l[2], rl[2])
+        triangle = self.triangle
+        r0, z0, y0 = self._r0, self._z0, self._y0
         out: list[tuple[list[float], float, Mat, int, int]] = []
         for s_index, s in enumerate((1.0, -1.0)):
-            q4, excess4 = wrap_into_limits(
-                s * alpha - self._elbow_offset, lower[3], upper[3], seed_values[3]
-            )
+            raw_q4 = triangle.q4_of(alpha, s)
+            if raw_q4 is None:
+                continue  # α outside the tilted triangle's range
+            q4, excess4 = wrap_into_limits(raw_q4, lower[3], upper[3], seed_values[3])
             if within_limits_only and excess4 > 0.0:
                 continue
-            frame = (
-                r[0], s * l[0], s * rl[0],
-                r[1], s * l[1], s * rl[1],
-                r[2], s * l[2], s * rl[2],
+            if triangle.flat:
+                cz, cy = s, 0.0
+            else:
+                _, cz, cy, _, _ = triangle.at(q4)
+            post = (
+                r0[0], r0[1], r0[2],
+                cz * z0[0] + cy * y0[0], cz * z0[1] + cy * y0[1], cz * z0[2] + cy * y0[2],
+                cz * y0[0] - cy * z0[0], cz * y0[1] - cy * z0[1], cz * y0[2] - cy * z0[2],
             )  # fmt: skip
             shoulder_target = _mm(frame, post)
             elbow_rel = _mm(_rodrigues(self._elbow_axis, q4), self._link4_in_link3)

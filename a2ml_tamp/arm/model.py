@@ -3,8 +3,10 @@
 Built once from a descriptor and its URDF (pinocchio), then reused; an `Arm` holds one
 pinocchio Data, so one Arm should not be shared between threads.
 
-Conventions (DESIGN.md): everything in the base frame (z up), P_w = W − S, r = (E − S)/l_u,
-l ∝ (W − E) × (E − S), α the angle at E, θ_sw full-circle (eq. 10).
+Conventions: everything in the base frame (z up), P_w = W − S, r = (E − S)/l_u,
+l ∝ (W − E) × (E − S), α the angle at E, θ_sw full-circle (eq. 10). S, E, W are points fixed
+in links 3, 3 and 4 (`a2ml_tamp.arm.centres`): on an arm whose axes miss (G1, TALOS, Panda)
+S moves with q1, q2, and every state is their forward kinematics, exact for the real arm.
 """
 
 from __future__ import annotations
@@ -31,7 +33,7 @@ from a2ml_tamp.errors import (
 )
 
 _WRIST_FRAME = "a2ml_wrist_centre"
-_TWO_PI = 2.0 * math.pi
+_SHOULDER_FRAME = "a2ml_shoulder_centre"
 
 
 def _unchecked(cls: type, **values: object) -> object:
@@ -156,10 +158,19 @@ class Arm:
         g = self.geometry
         self.l_u = g.l_u
         self.l_f = g.l_f
+        self.arm_class = g.arm_class
+        """anthropomorphic / near, with the offsets found (`a2ml_tamp.arm.arm_class`)."""
         self.shoulder_centre = g.shoulder_centre.copy()
+        """S at q = 0; it moves with q1, q2 only when the shoulder axes miss (ArmPose.shoulder)."""
         self.shoulder_centre.flags.writeable = False
         self._wrist_frame = self.model.addFrame(
             pin.Frame(_WRIST_FRAME, 4, pin.SE3(np.eye(3), g.wrist_in_link4), pin.FrameType.OP_FRAME)
+        )
+        self._shoulder_moves = bool(max(g.centres.shoulder_misses) > 1e-12)
+        self._shoulder_frame = self.model.addFrame(
+            pin.Frame(
+                _SHOULDER_FRAME, 3, pin.SE3(np.eye(3), g.shoulder_in_link3), pin.FrameType.OP_FRAME
+            )
         )
         self.data = self.model.createData()
         hand_placement = self.model.frames[self._hand_frame].placement
@@ -177,14 +188,22 @@ class Arm:
         self._hand_in_7[0:3, 3] = hand_placement.translation
         self._hand_in_7[3, 3] = 1.0
         self._hand_in_7[0:3, 4:7] = hand_placement.rotation @ axes
-        self._link3_vectors = np.zeros((4, 3))
+        # link-3 columns: E, r, z_4, y = r × z_4, S
+        self._link3_vectors = np.zeros((4, 5))
         self._link3_vectors[0:3] = np.column_stack(
-            [g.elbow_in_link3, g.upper_arm_in_link3, g.elbow_axis_in_link3]
+            [
+                g.elbow_in_link3,
+                g.upper_arm_in_link3,
+                g.elbow_axis_in_link3,
+                np.cross(g.upper_arm_in_link3, g.elbow_axis_in_link3),
+                g.shoulder_in_link3,
+            ]
         )
         self._link3_vectors[3, 0] = 1.0
+        self._link3_vectors[3, 4] = 1.0
         self._wrist_in_4 = np.append(g.wrist_in_link4, 1.0)
-        self._elbow_offset = float(g.elbow_angle_offset)
         self._ik = AnalyticIk(g, self.lower, self.upper)
+        self._triangle = self._ik.triangle
         pose = self.pose(np.zeros(7))  # the hand frame is rigid on the last link
         reach = float(np.linalg.norm(pose.hand_position - pose.wrist))
         self.hand_length: float = (
@@ -256,14 +275,17 @@ class Arm:
         wrist = (data.oMi[4].homogeneous @ self._wrist_in_4)[0:3]
         link7 = data.oMi[7].homogeneous @ self._hand_in_7
         elbow_axis = link3[0:3, 2]
-        psi = math.remainder(self._elbow_offset + float(q[3]), _TWO_PI)
-        # With a = S − E, b = W − E and ψ the signed angle from a to b about z_4 (the triangle
-        # is ⟂ z_4): l ∝ (W − E) × (E − S) = a × b = |a||b| sin ψ z_4. At sin ψ = 0 (arm
-        # straight or folded) l is undefined and takes the value z_4.
-        l_axis = -elbow_axis if math.sin(psi) < 0.0 else elbow_axis
+        # With a = S − E, b = W − E and ψ the signed angle from a to b about z_4: on a triangle
+        # ⟂ z_4, l ∝ (W − E) × (E − S) = a × b = |a||b| sin ψ z_4; at sin ψ = 0 (arm straight
+        # or folded) l is undefined and takes the value z_4. A tilted triangle: `elbow`.
+        alpha, c_z, c_y, _, _ = self._triangle.at(float(q[3]))
+        if c_y == 0.0:
+            l_axis = -elbow_axis if c_z < 0.0 else elbow_axis
+        else:
+            l_axis = c_z * elbow_axis + c_y * link3[0:3, 3]
         return ArmPose(
             q,
-            self.shoulder_centre,
+            link3[0:3, 4],
             link3[0:3, 0],
             wrist,
             link7[0:3, 3],
@@ -271,7 +293,7 @@ class Arm:
             link7[0:3, 4:7],
             link3[0:3, 1],
             l_axis,
-            abs(psi),
+            alpha,
             elbow_axis,
         )
 
@@ -319,7 +341,10 @@ class Arm:
         hand_jacobian = pin.getJointJacobian(model, data, 7, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
         J_tr = np.zeros((7, 7))
         J_tr[0:3, 0:3] = hand_jacobian[3:6, 0:3]  # O_s' = angular velocity of the upper arm
-        J_tr[3, 3] = 1.0 if pose.l is pose.elbow_axis else -1.0  # θ_e' = (l · z_4) q_4'
+        _, _, _, alpha_rate, turn_rate = self._triangle.at(float(q[3]))
+        J_tr[3, 3] = alpha_rate  # θ_e' = (l · z_4) q_4' on a triangle ⟂ z_4
+        if turn_rate != 0.0:  # a tilted triangle: l turns about r with q4
+            J_tr[0:3, 3] = turn_rate * pose.r
         J_tr[4:7] = hand_jacobian[3:6]
         if space == "hat":
             return ArmDifferential(pose, None, J_tr)
@@ -328,6 +353,10 @@ class Arm:
         )
         J_cs = np.empty((7, 7))
         J_cs[0:3] = wrist_jacobian[0:3]
+        if self._shoulder_moves:  # P_w' = W' − S'
+            J_cs[0:3] -= pin.getFrameJacobian(
+                model, data, self._shoulder_frame, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+            )[0:3]
         J_cs[3:6] = J_tr[4:7]
         J_cs[6] = swivel_jacobian_row(pose.wrist - pose.shoulder, pose.l, J_cs[0:3], J_tr[0:3])
         return ArmDifferential(pose, J_cs, J_tr)
