@@ -423,6 +423,14 @@ class Arm:
             return nearest
         candidates = candidates_of(state, seed, False)
         if not candidates:
+            alpha = float(problem_of(state)[2])
+            low, high = self._triangle.alpha_range()
+            if not low <= alpha <= high:
+                raise UnreachableError(
+                    f"out of reach: the elbow angle {alpha:.4f} rad is outside this arm's "
+                    f"range [{low:.4f}, {high:.4f}] (its arm triangle is tilted "
+                    f"{1000 * self.geometry.tilt:.2f} mm off the plane ⟂ the elbow axis)"
+                )
             raise UnreachableError("no joint configuration realises this state")
         violations = self.limit_violations(candidates[0].q)
         text = ", ".join(
