@@ -126,7 +126,10 @@ def find_centres(lines: list[AxisLine]) -> Centres:
         shoulder=shoulder,
         elbow=elbow,
         wrist=wrist,
-        shoulder_misses=(lines[0].distance_to_point(shoulder), lines[1].distance_to_point(shoulder)),
+        shoulder_misses=(
+            lines[0].distance_to_point(shoulder),
+            lines[1].distance_to_point(shoulder),
+        ),
         wrist_misses=(lines[5].distance_to_point(wrist), lines[6].distance_to_point(wrist)),
         tilt=float((wrist - elbow) @ z4),
         elbow_offsets=(distances["3-4"], distances["4-5"]),

@@ -18,6 +18,7 @@ import pinocchio as pin
 
 from a2ml_tamp.arm.arm_class import ArmClass, classify
 from a2ml_tamp.arm.centres import AxisLine, Centres, find_centres, line_distance
+from a2ml_tamp.errors import NotAnthropomorphicError
 
 __all__ = ["ArmGeometry", "AxisLine", "analyse_chain", "line_distance"]
 

@@ -4,11 +4,17 @@ Format (YAML or JSON; documented in the README, "Robot descriptors"):
 
     name: coman_right_arm
     urdf: coman_right_arm.urdf        # relative to the descriptor's folder
-    base_frame: DWYTorso              # z up; every quantity is expressed in it
+    base_frame: DWYTorso              # every quantity is expressed in it (z up, or see `up`)
+    up: [0, 1, 0]                     # optional: the up direction in base_frame coordinates;
+                                      #   the planning frame is base_frame turned (smallest
+                                      #   rotation) so that its z is `up` (the paper's z_b).
+                                      #   Without it, a base_frame whose z is more than 10°
+                                      #   from the URDF root's z is refused with the angle
     joints: [j1, j2, j3, j4, j5, j6, j7]   # shoulder (3), elbow, wrist (3), in chain order
     hand:
       frame: RSoftHand                # a frame moved by joint 7
-      finger_axis: [0, 0, -1]         # f in the hand frame
+      finger_axis: [0, 0, -1]         # f in the hand frame (unit vectors within 1e-3 of
+                                      #   norm 1 are normalised, with a note)
       palm_axis: [0, 1, 0]            # p in the hand frame (outward palm normal), ⟂ f
       length: 0.07                    # optional [m]: wrist centre to the palm's centre along f
                                       #   (default: to the hand frame's origin)
@@ -31,6 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
+from a2ml_tamp.arm.unit_vectors import perpendicular_to, unit_vector
 from a2ml_tamp.config_file import ConfigDocument, FieldReader, load_config_file
 
 DEFAULT_AXIS_TOLERANCE = 1.0e-5  # [m]
@@ -46,6 +53,7 @@ _FIELDS = frozenset(
         "axis_tolerance",
         "locked_joints",
         "collision",
+        "up",
     }
 )
 
@@ -70,6 +78,8 @@ class ArmDescriptor:
     locked_joints: dict[str, float]
     collision_exclude: tuple[tuple[str, str], ...]
     source: str
+    up: np.ndarray | None = None  # the base frame's up direction (unit), if given
+    notes: tuple[str, ...] = ()  # what was adjusted on reading (normalised vectors)
 
 
 def read_descriptor(path: str | Path) -> ArmDescriptor:
@@ -100,15 +110,10 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
     hand.reject_unknown(frozenset({"frame", "finger_axis", "palm_axis", "length", "depth"}))
     hand_length = hand.number("length", minimum=0.0) if hand.has("length") else None
     hand_depth = hand.number("depth", 0.03, minimum=0.0)
-    finger = hand.vector("finger_axis", 3)
-    palm = hand.vector("palm_axis", 3)
-    for key, axis in (("finger_axis", finger), ("palm_axis", palm)):
-        if abs(np.linalg.norm(axis) - 1.0) > 1e-6:
-            raise hand.error(key, f"must be a unit vector (norm {np.linalg.norm(axis):.6g})")
-    if abs(float(finger @ palm)) > 1e-6:
-        raise hand.error(
-            "palm_axis", f"must be perpendicular to finger_axis (dot {finger @ palm:.3g})"
-        )
+    notes: list[str] = []
+    finger = unit_vector(hand, "finger_axis", notes)
+    palm = perpendicular_to(hand, "palm_axis", unit_vector(hand, "palm_axis", notes), finger, notes)
+    up = unit_vector(fields, "up", notes) if fields.has("up") else None
     home = fields.vector("home", 7) if fields.has("home") else None
     tolerance = fields.number("axis_tolerance", DEFAULT_AXIS_TOLERANCE, exclusive_minimum=0.0)
     locked: dict[str, float] = {}
@@ -147,4 +152,6 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
         locked_joints=locked,
         collision_exclude=tuple(exclude),
         source=document.source,
+        up=up,
+        notes=tuple(notes),
     )

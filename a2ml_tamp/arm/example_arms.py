@@ -25,6 +25,7 @@ class ExampleArm:
     joints: tuple[str, ...]
     hand_frame: str
     kind: str  # what the survey found: "near" or "anthropomorphic"
+    up: tuple[float, float, float] | None = None  # the base frame's up, when it is not z
 
 
 EXAMPLE_ARMS: dict[str, ExampleArm] = {
@@ -34,10 +35,15 @@ EXAMPLE_ARMS: dict[str, ExampleArm] = {
         tuple(
             f"right_{j}_joint"
             for j in (
-                "shoulder_pitch", "shoulder_roll", "shoulder_yaw", "elbow",
-                "wrist_roll", "wrist_pitch", "wrist_yaw",
+                "shoulder_pitch",
+                "shoulder_roll",
+                "shoulder_yaw",
+                "elbow",
+                "wrist_roll",
+                "wrist_pitch",
+                "wrist_yaw",
             )
-        ),  # fmt: skip
+        ),
         "right_wrist_yaw_link",
         "near",
     ),
@@ -59,19 +65,30 @@ EXAMPLE_ARMS: dict[str, ExampleArm] = {
         "icub_description/robots/icub.urdf",
         "chest",
         (
-            "r_shoulder_pitch", "r_shoulder_roll", "r_shoulder_yaw", "r_elbow",
-            "r_wrist_prosup", "r_wrist_pitch", "r_wrist_yaw",
-        ),  # fmt: skip
+            "r_shoulder_pitch",
+            "r_shoulder_roll",
+            "r_shoulder_yaw",
+            "r_elbow",
+            "r_wrist_prosup",
+            "r_wrist_pitch",
+            "r_wrist_yaw",
+        ),
         "r_hand",
         "anthropomorphic",
+        up=(0.0, 1.0, 0.0),  # iCub's chest frame is y-up
     ),
     "romeo_right_arm": ExampleArm(
         "romeo_description/urdf/romeo.urdf",
         "torso",
         (
-            "RShoulderPitch", "RShoulderYaw", "RElbowRoll", "RElbowYaw",
-            "RWristRoll", "RWristYaw", "RWristPitch",
-        ),  # fmt: skip
+            "RShoulderPitch",
+            "RShoulderYaw",
+            "RElbowRoll",
+            "RElbowYaw",
+            "RWristRoll",
+            "RWristYaw",
+            "RWristPitch",
+        ),
         "r_wrist",
         "anthropomorphic",
     ),
@@ -108,7 +125,8 @@ def write_example_arm(name: str, folder: Path) -> Path:
         f"name: {name}\n"
         f"urdf: {urdf.name}\n"
         f"base_frame: {arm.base_frame}\n"
-        f"joints: [{', '.join(arm.joints)}]\n"
+        + (f"up: [{', '.join(f'{v:g}' for v in arm.up)}]\n" if arm.up else "")
+        + f"joints: [{', '.join(arm.joints)}]\n"
         "hand:\n"
         f"  frame: {arm.hand_frame}\n"
         "  finger_axis: [0, 0, 1]\n"

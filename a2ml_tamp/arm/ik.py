@@ -19,9 +19,9 @@ spherical shoulder and a 3-joint spherical wrist:
 
 With the centres of `a2ml_tamp.arm.centres` (S, E fixed in link 3, W in link 4) every step
 is exact for the real arm whether or not its axes meet: steps 3 and 5 are rotations only,
-and the triangle depends on q4 alone. So up to 8 solutions; each joint value is shifted by 2π where that brings it into its
-limits (nearest the seed). Exactly aligned axes (a gimbal singularity) leave one angle
-free: it takes the seed's value.
+and the triangle depends on q4 alone. So up to 8 solutions; each joint value is shifted by
+2π where that brings it into its limits (nearest the seed). Exactly aligned axes (a gimbal
+singularity) leave one angle free: it takes the seed's value.
 
 The kernel works on plain floats (3-vectors as tuples, 3×3 matrices as row-major
 9-tuples): for 3×3 algebra, CPython floats are several times faster than numpy calls.
@@ -251,8 +251,9 @@ class AnalyticIk:
         )
         r3 = geometry.upper_arm_in_link3
         z4 = geometry.elbow_axis_in_link3
-        # link 3's r, z_4 and y = r × z_4 turned to the base frame at q = 0: with l = c_z z_4 +
-        # c_y y in link 3, R_3 R_3(0)ᵀ = [r, l, r × l] · [r₀, l₀, r₀ × l₀]ᵀ, r₀ × l₀ = c_z y₀ − c_y z₀
+        # link 3's r, z_4 and y = r × z_4 turned to the base frame at q = 0: with
+        # l = c_z z_4 + c_y y in link 3, R_3 R_3(0)ᵀ = [r, l, r × l] · [r₀, l₀, r₀ × l₀]ᵀ
+        # where r₀ × l₀ = c_z y₀ − c_y z₀
         rotation = geometry.link3_rotation_zero
         self._r0 = _vec(rotation @ r3)
         self._z0 = _vec(rotation @ z4)

@@ -23,6 +23,7 @@ from a2ml_tamp.arm.ik import AnalyticIk, IkCandidate, hand_rotation_of
 from a2ml_tamp.arm.mapping import cpsa_to_hat, hat_to_cpsa, triangle_of_cpsa
 from a2ml_tamp.arm.states import CpsaState, HatState
 from a2ml_tamp.arm.swivel import swivel_angle, swivel_jacobian_row
+from a2ml_tamp.arm.unit_vectors import UP_TOLERANCE_DEG, up_rotation
 from a2ml_tamp.errors import (
     A2mlError,
     Location,
@@ -137,6 +138,8 @@ class Arm:
         self.descriptor = descriptor
         self.name = descriptor.name
         self.description = descriptor.description
+        self.notes: tuple[str, ...] = descriptor.notes
+        """What the descriptor reading adjusted (normalised unit vectors), for the user."""
         self.urdf_text = descriptor.urdf_text
         self.model, self.collision_model = _build_models(descriptor)
         self.data = self.model.createData()
@@ -601,7 +604,7 @@ def _build_models(descriptor: ArmDescriptor) -> tuple[pin.Model, pin.GeometryMod
             "fixed to the mount",
             Location(where),
         )
-    _reroot(model, geometry, model.frames[base_id].placement)
+    _reroot(model, geometry, _planning_frame(descriptor, model.frames[base_id].placement))
     for joint_id, name in enumerate(model.names[1:], start=1):
         lo, hi = model.lowerPositionLimit[joint_id - 1], model.upperPositionLimit[joint_id - 1]
         velocity = model.velocityLimit[joint_id - 1]
@@ -612,6 +615,23 @@ def _build_models(descriptor: ArmDescriptor) -> tuple[pin.Model, pin.GeometryMod
         if not (np.isfinite(velocity) and velocity > 0):
             raise RobotModelError(f"joint {name!r} has no positive velocity limit", Location(where))
     return model, geometry
+
+
+def _planning_frame(descriptor: ArmDescriptor, base: pin.SE3) -> pin.SE3:
+    """The base frame, turned so that its z is the descriptor's `up` (smallest rotation);
+    without `up`, a base frame whose z is more than 10° from the URDF root's z is refused."""
+    if descriptor.up is not None:
+        return base * pin.SE3(up_rotation(descriptor.up), np.zeros(3))
+    tilt = math.degrees(math.acos(max(-1.0, min(1.0, float(base.rotation[2, 2])))))
+    if tilt > UP_TOLERANCE_DEG:
+        up_in_base = base.rotation.T @ np.array([0.0, 0.0, 1.0])
+        raise RobotModelError(
+            f"base_frame {descriptor.base_frame!r} is {tilt:.1f}° from z-up (the URDF root's z "
+            f"is {np.round(up_in_base, 4).tolist()} in it); give its up direction as `up:` in "
+            f"the descriptor (more than {UP_TOLERANCE_DEG:g}° needs it)",
+            Location(descriptor.source),
+        )
+    return base
 
 
 def _reroot(model: pin.Model, geometry: pin.GeometryModel, base: pin.SE3) -> None:

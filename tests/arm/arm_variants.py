@@ -16,7 +16,7 @@ from a2ml_tamp.arm.model import Arm
 from a2ml_tamp.resources import shipped_dir
 
 _JOINT = re.compile(r"(<joint\b.*?</joint>)", re.DOTALL)
-_ORIGIN = re.compile(r'<origin\s+([^>]*?)/>')
+_ORIGIN = re.compile(r"<origin\s+([^>]*?)/>")
 _ATTRIBUTE = re.compile(r'(xyz|rpy)="([^"]*)"')
 
 

@@ -80,35 +80,68 @@ def test_six_joints_refused(tmp_path):
         load_arm(path)
 
 
-def test_wrist_axes_that_miss_are_refused_with_distances(tmp_path):
+def test_wrist_axes_that_miss_load_as_a_near_arm_with_their_offsets(tmp_path):
     # move the last wrist axis 8 mm sideways: axes 5-7 no longer meet
     edit = _replace(
         '<parent link="RWrMot2"/><child link="RWrMot3"/>\n    <origin xyz="0 0 0"',
         '<parent link="RWrMot2"/><child link="RWrMot3"/>\n    <origin xyz="0 0.008 0"',
     )
+    arm = load_arm(_copy_coman(tmp_path, urdf_edit=edit))
+    assert arm.arm_class.kind == "near"
+    assert arm.geometry.centres.axis_distances["5-7"] == pytest.approx(0.008, abs=1e-9)
+    assert "W to axis 7 8.00 mm" in arm.arm_class.describe()
+    q = arm.home + 0.1
+    np.testing.assert_allclose(arm.ik_cpsa(arm.cpsa(q), q), q, atol=1e-9)
+
+
+def test_shoulder_axes_that_miss_load_as_a_near_arm(tmp_path):
+    edit = _replace('<origin xyz="0.0 -0.0733 0.0"', '<origin xyz="0.0 -0.0733 0.02"')
+    arm = load_arm(_copy_coman(tmp_path, urdf_edit=edit))
+    assert arm.arm_class.kind == "near"
+    assert arm.geometry.centres.axis_distances["1-2"] == pytest.approx(0.02, abs=1e-9)
+    q = arm.home + 0.1
+    np.testing.assert_allclose(arm.ik_hat(arm.hat(q), q), q, atol=1e-9)
+    # S is fixed in link 3, so it moves with the shoulder joints
+    assert np.linalg.norm(arm.pose(q).shoulder - arm.pose(arm.home).shoulder) > 1e-3
+
+
+def test_wrist_off_the_triangle_plane_is_a_tilted_triangle(tmp_path):
+    # shift the forearm 10 mm along the elbow axis: W leaves the plane ⟂ z_4 through E
+    edit = _replace('<origin xyz="-0.015 0.0 -0.1078"', '<origin xyz="-0.015 0.01 -0.1078"')
+    arm = load_arm(_copy_coman(tmp_path, urdf_edit=edit))
+    assert abs(arm.geometry.tilt) == pytest.approx(0.01, abs=1e-9)
+    q = arm.home + 0.1
+    np.testing.assert_allclose(arm.ik_cpsa(arm.cpsa(q), q), q, atol=1e-9)
+
+
+def test_wrist_axes_far_from_their_centre_are_refused(tmp_path):
+    edit = _replace(
+        '<parent link="RWrMot2"/><child link="RWrMot3"/>\n    <origin xyz="0 0 0"',
+        '<parent link="RWrMot2"/><child link="RWrMot3"/>\n    <origin xyz="0 0.15 0"',
+    )
     with pytest.raises(NotAnthropomorphicError) as info:
         load_arm(_copy_coman(tmp_path, urdf_edit=edit))
     message = str(info.value)
-    assert "wrist axes 5-7 do not meet" in message
-    assert "5-7: 0.008000 m" in message and message.startswith(str(tmp_path))
+    assert "wrist axes miss their centre by too much" in message
+    assert "W to axis 7 0.150000 m" in message and "60%" in message
+    assert message.startswith(str(tmp_path))
 
 
-def test_shoulder_axes_that_miss_are_refused(tmp_path):
-    edit = _replace('<origin xyz="0.0 -0.0733 0.0"', '<origin xyz="0.0 -0.0733 0.02"')
-    with pytest.raises(NotAnthropomorphicError, match="shoulder axes 1-3 do not meet"):
+def test_steeply_tilted_triangle_is_refused(tmp_path):
+    edit = _replace('<origin xyz="-0.015 0.0 -0.1078"', '<origin xyz="-0.015 0.06 -0.1078"')
+    with pytest.raises(NotAnthropomorphicError, match="too far from perpendicular"):
+        load_arm(_copy_coman(tmp_path, urdf_edit=edit))
+
+
+def test_elbow_not_between_shoulder_and_wrist_is_refused(tmp_path):
+    edit = _replace('<origin xyz="0.015 0.0 -0.13519153"', '<origin xyz="0.015 0.0 0.04"')
+    with pytest.raises(NotAnthropomorphicError, match="elbow is not between shoulder and wrist"):
         load_arm(_copy_coman(tmp_path, urdf_edit=edit))
 
 
 def test_prismatic_joint_refused(tmp_path):
     edit = _replace('<joint name="RElbj" type="revolute">', '<joint name="RElbj" type="prismatic">')
     with pytest.raises(NotAnthropomorphicError, match="RElbj"):
-        load_arm(_copy_coman(tmp_path, urdf_edit=edit))
-
-
-def test_wrist_off_the_triangle_plane_refused(tmp_path):
-    # shift the forearm 10 mm along the elbow axis: W leaves the plane ⟂ z_4 through E
-    edit = _replace('<origin xyz="-0.015 0.0 -0.1078"', '<origin xyz="-0.015 0.01 -0.1078"')
-    with pytest.raises(NotAnthropomorphicError, match="not perpendicular to the elbow axis"):
         load_arm(_copy_coman(tmp_path, urdf_edit=edit))
 
 
@@ -151,3 +184,57 @@ def test_full_robot_urdf_with_extra_joints_is_reduced(tmp_path):
     c, s = np.cos(0.2), np.sin(0.2)
     expected = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]) @ shipped.shoulder_centre + [0, 0, 0.1]
     np.testing.assert_allclose(arm.shoulder_centre, expected, atol=1e-9)
+
+
+def _y_up_base(text: str) -> str:
+    """A frame on the torso whose y axis is the torso's z (a y-up base frame)."""
+    frame = (
+        '<link name="y_up_base"/>\n'
+        '  <joint name="y_up_mount" type="fixed"><parent link="DWYTorso"/>'
+        '<child link="y_up_base"/><origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/></joint>\n'
+        "</robot>"
+    )
+    return text.replace("</robot>", frame)
+
+
+def test_a_base_frame_far_from_z_up_is_refused_with_the_angle(tmp_path):
+    path = _copy_coman(
+        tmp_path,
+        urdf_edit=_y_up_base,
+        descriptor_edit=_replace("base_frame: DWYTorso", "base_frame: y_up_base"),
+    )
+    with pytest.raises(RobotModelError, match=r"90\.0° from z-up .*`up:`"):
+        load_arm(path)
+
+
+def test_up_gives_the_base_frames_up_direction(tmp_path):
+    path = _copy_coman(
+        tmp_path,
+        urdf_edit=_y_up_base,
+        descriptor_edit=_replace("base_frame: DWYTorso", "base_frame: y_up_base\nup: [0, 1, 0]"),
+    )
+    arm, shipped = load_arm(path), load_arm("coman_right_arm")
+    q = shipped.home + 0.2
+    # z_b is the torso's z again: the same states as the z-up arm
+    np.testing.assert_allclose(arm.cpsa(q).P_w, shipped.cpsa(q).P_w, atol=1e-12)
+    assert arm.cpsa(q).theta_sw == pytest.approx(shipped.cpsa(q).theta_sw, abs=1e-12)
+
+
+def test_nearly_unit_vectors_are_normalised_with_a_note(tmp_path):
+    path = _copy_coman(
+        tmp_path,
+        descriptor_edit=_replace("finger_axis: [0, 0, -1]", "finger_axis: [0, 0.0004, -0.9995]"),
+    )
+    arm = load_arm(path)
+    assert np.linalg.norm(arm.descriptor.finger_axis) == pytest.approx(1.0, abs=1e-15)
+    assert abs(float(arm.descriptor.finger_axis @ arm.descriptor.palm_axis)) < 1e-15
+    assert any("hand.finger_axis: normalised" in note for note in arm.notes)
+    assert any("hand.palm_axis: made perpendicular" in note for note in arm.notes)
+
+
+def test_vectors_far_from_unit_are_refused_with_the_norm(tmp_path):
+    path = _copy_coman(
+        tmp_path, descriptor_edit=_replace("finger_axis: [0, 0, -1]", "finger_axis: [0, 0, -0.99]")
+    )
+    with pytest.raises(InputError, match=r"must be a unit vector \(norm 0\.99"):
+        load_arm(path)
