@@ -29,6 +29,7 @@ import harness
 
 SUITES: dict[str, str] = {
     "kinematics": "arm_kinematics",
+    "near_arms": "near_arms",
     "scene": "scene_distances",
     "qp": "qp_step",
     "rrt": "rrt_vs_ompl",

@@ -147,6 +147,14 @@ class SpaceEvaluator:
         self._shoulder_in_3 = tuple(float(v) for v in geometry.shoulder_in_link3)
         self._shoulder_moves = bool(max(geometry.centres.shoulder_misses) > 1e-12)
         self._triangle = arm._ik.triangle
+        self._shoulder_operator = np.zeros((4, 6))
+        self._shoulder_entries = np.ravel_multi_index(
+            (
+                np.array([0, 1, 2, 0, 0, 1, 1, 2, 2, 3, 3, 3, 3, 3, 3]),
+                np.array([0, 1, 2, 4, 5, 3, 5, 3, 4, 0, 1, 2, 3, 4, 5]),
+            ),
+            (4, 6),
+        )
         self._wrist_in_4 = tuple(float(v) for v in geometry.wrist_in_link4)
         self._upper_arm_in_3 = tuple(float(v) for v in geometry.upper_arm_in_link3)
         self._elbow_axis_in_3 = tuple(float(v) for v in geometry.elbow_axis_in_link3)
@@ -305,11 +313,16 @@ class SpaceEvaluator:
         jacobian[6, 3] += w6 * (ux * z4x + uy * z4y + uz * z4z)
         if turn != 0.0:  # ω_s gains turn·r on joint 4 (a tilted triangle)
             jacobian[6, 3] -= w6 * turn * (ux * rx + uy * ry + uz * rz)
-        if self._shoulder_moves:  # P_w' = W' − S': S' = v + ω × S on joints 1–3
-            J = self._J
-            shoulder_velocity = J[0:3, 0:3] + np.cross(J[3:6, 0:3], (s0, s1, s2), axis=0)
-            jacobian[0:3, 0:3] -= np.multiply((w0, w1, w2), shoulder_velocity.T).T
-            jacobian[6, 0:3] -= w6 * (np.array((ax, ay, az)) @ shoulder_velocity)
+        if self._shoulder_moves:  # P_w' = W' − S', S' = v + ω × S on joints 1–3
+            # rows: W [I, −[S]×] and w6 a_w·[I, −[S]×] = [a_w, S × a_w] (weighted)
+            self._shoulder_operator.reshape(-1)[self._shoulder_entries] = (
+                w0, w1, w2, w0 * s2, -w0 * s1, -w1 * s2, w1 * s0, w2 * s1, -w2 * s0,
+                w6 * ax, w6 * ay, w6 * az,
+                w6 * (s1 * az - s2 * ay), w6 * (s2 * ax - s0 * az), w6 * (s0 * ay - s1 * ax),
+            )  # fmt: skip
+            correction = self._shoulder_operator.dot(self._J[:, 0:3])
+            jacobian[0:3, 0:3] -= correction[0:3]
+            jacobian[6, 0:3] -= correction[3]
 
     def _update_hat(
         self,
