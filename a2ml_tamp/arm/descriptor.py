@@ -21,7 +21,8 @@ Format (YAML or JSON; documented in the README, "Robot descriptors"):
       depth: 0.03                     # optional [m]: palm centre to the palm's surface along p
     home: [0, 0, 0, -1.5, 0, 0, 0]    # optional start configuration [rad]
     description: free text            # optional
-    axis_tolerance: 1.0e-5            # optional [m]: how far shoulder / wrist axes may miss
+    axis_tolerance: 1.0e-5            # optional [m]: axes that miss their centres by no more
+                                      #   count as anthropomorphic (more: "near", `arm_class`)
     locked_joints: {waist: 0.1}       # optional: values [rad or m] of URDF joints that are not
                                       # among the 7 (all such joints are locked; default 0)
     collision:                        # optional
