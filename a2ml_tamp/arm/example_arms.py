@@ -15,6 +15,9 @@ from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
+import numpy as np
+import pinocchio as pin
+
 from a2ml_tamp.errors import A2mlError
 
 
@@ -26,6 +29,13 @@ class ExampleArm:
     hand_frame: str
     kind: str  # what the survey found: "near" or "anthropomorphic"
     up: tuple[float, float, float] | None = None  # the base frame's up, when it is not z
+    finger_axis: tuple[float, float, float] = (0.0, 0.0, 1.0)  # in the hand frame
+    palm_axis: tuple[float, float, float] = (1.0, 0.0, 0.0)
+    hand_length: float | None = None  # [m] wrist centre to palm centre along f
+    hand_depth: float = 0.03  # [m]
+    radii: tuple[float, float, float] = (0.04, 0.035, 0.035)  # upper arm, forearm, hand [m]
+    torso: tuple[tuple[float, float, float], tuple[float, float, float]] | None = None
+    """(centre, size) of a torso block on the base frame [m], for self-collision."""
 
 
 EXAMPLE_ARMS: dict[str, ExampleArm] = {
@@ -44,8 +54,14 @@ EXAMPLE_ARMS: dict[str, ExampleArm] = {
                 "wrist_yaw",
             )
         ),
-        "right_wrist_yaw_link",
+        "right_rubber_hand",
         "near",
+        finger_axis=(1.0, 0.0, 0.0),  # along the forearm at q = 0 (elbow at 90°)
+        palm_axis=(0.0, 1.0, 0.0),  # the palm faces the body
+        hand_length=0.07,
+        hand_depth=0.035,
+        radii=(0.035, 0.03, 0.035),
+        torso=((0.0, 0.0, 0.1), (0.14, 0.18, 0.3)),
     ),
     "talos_right_arm": ExampleArm(
         "talos_data/robots/talos_reduced.urdf",
@@ -111,16 +127,22 @@ def robots_folder() -> Path:
     raise A2mlError("example-robot-data is not installed: pip install 'a2ml-tamp[robots]'")
 
 
-def write_example_arm(name: str, folder: Path) -> Path:
-    """Write `name`'s kinematic URDF and descriptor into `folder`; the descriptor's path."""
+def write_example_arm(name: str, folder: Path, *, capsules: bool = False) -> Path:
+    """Write `name`'s kinematic URDF and descriptor into `folder`; the descriptor's path.
+
+    With `capsules`, the arm gets an APPROXIMATE collision model made from its kinematics,
+    as the shipped arms have: a capsule S–E on the upper arm, E–W on the forearm, one along
+    f from 2 cm before to 8 cm past the palm centre on the hand, and the arm's torso block on the base (the
+    robot's own meshes are not read)."""
     if name not in EXAMPLE_ARMS:
         raise A2mlError(f"unknown example arm {name!r}; known: {', '.join(EXAMPLE_ARMS)}")
     arm = EXAMPLE_ARMS[name]
-    text = (robots_folder() / arm.urdf).read_text(encoding="utf-8")
+    text = _GEOMETRY.sub("", (robots_folder() / arm.urdf).read_text(encoding="utf-8"))
     folder.mkdir(parents=True, exist_ok=True)
     urdf = folder / f"{name}.urdf"
-    urdf.write_text(_GEOMETRY.sub("", text), encoding="utf-8")
+    urdf.write_text(text, encoding="utf-8")
     descriptor = folder / f"{name}.yaml"
+    hand_length = "" if arm.hand_length is None else f"  length: {arm.hand_length:g}\n"
     descriptor.write_text(
         f"name: {name}\n"
         f"urdf: {urdf.name}\n"
@@ -129,9 +151,80 @@ def write_example_arm(name: str, folder: Path) -> Path:
         + f"joints: [{', '.join(arm.joints)}]\n"
         "hand:\n"
         f"  frame: {arm.hand_frame}\n"
-        "  finger_axis: [0, 0, 1]\n"
-        "  palm_axis: [1, 0, 0]\n"
-        f"description: {name} of example-robot-data (kinematics only, no collision geometry)\n",
+        f"  finger_axis: [{', '.join(f'{v:g}' for v in arm.finger_axis)}]\n"
+        f"  palm_axis: [{', '.join(f'{v:g}' for v in arm.palm_axis)}]\n"
+        f"{hand_length}"
+        f"  depth: {arm.hand_depth:g}\n"
+        f"description: {name} of example-robot-data ("
+        + ("approximate capsule collision model" if capsules else "kinematics only, no collision")
+        + ")\n",
         encoding="utf-8",
     )
+    if capsules:
+        urdf.write_text(_with_capsules(text, descriptor, arm), encoding="utf-8")
     return descriptor
+
+
+def _with_capsules(text: str, descriptor: Path, example: ExampleArm) -> str:
+    from a2ml_tamp.arm.descriptor import read_descriptor
+    from a2ml_tamp.arm.model import Arm  # the arm of the kinematic URDF places the capsules
+
+    arm = Arm(read_descriptor(descriptor))
+    model, g = arm.model, arm.geometry
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, np.zeros(7))
+    hand = model.frames[model.getFrameId(example.hand_frame)]
+    wrist_in_7 = data.oMi[7].actInv(data.oMi[4].act(g.wrist_in_link4))
+    finger_in_7 = hand.placement.rotation @ np.asarray(example.finger_axis)
+    elbow_in_4 = data.oMi[4].actInv(data.oMi[3].act(g.elbow_in_link3))
+    near, far = arm.hand_length - 0.02, arm.hand_length + 0.08  # as the shipped hands
+    segments = {
+        3: (g.shoulder_in_link3, g.elbow_in_link3, example.radii[0], "upper_arm"),
+        4: (elbow_in_4, g.wrist_in_link4, example.radii[1], "forearm"),
+        7: (
+            wrist_in_7 + near * finger_in_7,
+            wrist_in_7 + far * finger_in_7,
+            example.radii[2],
+            "hand",
+        ),
+    }
+    for joint, (start, end, radius, label) in segments.items():
+        link = model.names[joint]
+        child = re.search(rf'<joint name="{link}".*?<child link="([^"]+)"', text, re.DOTALL)
+        if child is None:
+            raise A2mlError(f"{example.urdf}: no child link of joint {link!r}")
+        text = _add_to_link(text, child.group(1), _capsule(start, end, radius, label))
+    if example.torso is not None:
+        centre, size = example.torso
+        box = (
+            f'<collision name="torso"><origin xyz="{" ".join(f"{v:g}" for v in centre)}"/>'
+            f'<geometry><box size="{" ".join(f"{v:g}" for v in size)}"/></geometry></collision>'
+        )
+        text = _add_to_link(text, example.base_frame, box)
+    return text
+
+
+def _capsule(start: np.ndarray, end: np.ndarray, radius: float, label: str) -> str:
+    """A capsule (cylinder promoted by <collision_checking>) between two points of a link."""
+    axis = np.asarray(end - start, dtype=float)
+    length = float(np.linalg.norm(axis))
+    z = np.array([0.0, 0.0, 1.0])
+    rotation = pin.Quaternion.FromTwoVectors(z, axis / length).matrix()
+    rpy = pin.rpy.matrixToRpy(rotation)
+    centre = 0.5 * (start + end)
+    return (
+        f'<collision name="{label}"><origin xyz="{" ".join(f"{v:.6g}" for v in centre)}" '
+        f'rpy="{" ".join(f"{v:.9g}" for v in rpy)}"/>'
+        f'<geometry><cylinder radius="{radius:g}" length="{length:.6g}"/></geometry></collision>'
+        f'<collision_checking><capsule name="{label}"/></collision_checking>'
+    )
+
+
+def _add_to_link(text: str, link: str, element: str) -> str:
+    pattern = re.compile(rf'(<link name="{re.escape(link)}"\s*)(/>|>)')
+    match = pattern.search(text)
+    if match is None:
+        raise A2mlError(f"no link {link!r} in the URDF")
+    if match.group(2) == "/>":
+        return text[: match.start()] + f'<link name="{link}">{element}</link>' + text[match.end() :]
+    return text[: match.end()] + element + text[match.end() :]

@@ -174,13 +174,16 @@ def ground_constraints(
     arm: Arm,
     scene: Scene,
     binding: Mapping[str, str],
+    q_start: np.ndarray | None = None,
 ) -> tuple[GoalConstraint, PathConstraint]:
     """GC(A), PC(A) with every expression evaluated in `scene`, P_w goals made
-    shoulder-relative. Errors (unknown names, bad values) are located InputErrors."""
+    shoulder-relative: to S at `q_start` (the action's start) when given — on an arm whose
+    shoulder axes miss S moves with q1, q2 (`a2ml_tamp.arm.centres`) — else to
+    `arm.shoulder_centre`. Errors (unknown names, bad values) are located InputErrors."""
     resolver = SceneResolver(arm, scene, binding)
     goal = ground(goal, resolver)
     path = ground(path, resolver)
-    shoulder = np.asarray(arm.shoulder_centre)
+    shoulder = np.asarray(arm.shoulder_centre if q_start is None else arm.pose(q_start).shoulder)
     goal = GoalConstraint(
         _relative_wrist(goal.primary, shoulder), _relative_wrist(goal.secondary, shoulder)
     )

@@ -231,7 +231,12 @@ def solve_task(
                 timings["geometric_s"] += time.perf_counter() - geometric_started
                 return finish("timeout", steps, f"the time budget ran out before {action}")
             goal, path = ground_constraints(
-                annotation.gc, annotation.pc, arm, world.scene, annotation.bind(action.args)
+                annotation.gc,
+                annotation.pc,
+                arm,
+                world.scene,
+                annotation.bind(action.args),
+                world.q,
             )
             carrying = annotation.objects("carries", action.args)
             carried = world.carried_placements(arm, carrying)

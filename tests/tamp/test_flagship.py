@@ -5,6 +5,8 @@ the first plan pushes A directly; the push's goal configuration puts A 1.5 cm (C
 scaled gap 13.5 cm < the 15 cm push) to 6 cm (COMAN: gap 9 cm) into B, the failure rule adds
 (obstructs box-b box-a) (path-blocked box-a), and the next plan is the paper's A1-A7: B moved
 away first. Each solve takes about 5 s (COMAN) to 8 s (Centauro) here; each runs once.
+Unitree G1's right arm (near-anthropomorphic: shoulder axes 6-14 mm apart, wrist 46 mm)
+runs it too, from the descriptor and capsule model `a2ml_tamp.arm.example_arms` writes.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from a2ml_tamp.arm.example_arms import write_example_arm
 from a2ml_tamp.facade import solve
 
 PUSH = 0.15  # [m] the push of A7 (domain annotation), leftwards (+y)
@@ -23,11 +26,14 @@ PUSH = 0.15  # [m] the push of A7 (domain annotation), leftwards (+y)
         ("coman_right_arm", "pyperplan"),
         ("coman_right_arm", "fast-downward"),
         ("centauro_right_arm", "pyperplan"),
+        ("g1_right_arm", "pyperplan"),
     ],
     ids=lambda p: f"{p[0]}-{p[1]}",
 )
-def flagship(request):
+def flagship(request, tmp_path_factory):
     robot, planner = request.param
+    if robot == "g1_right_arm":  # not shipped: written from example-robot-data
+        robot = str(write_example_arm(robot, tmp_path_factory.mktemp("g1"), capsules=True))
     return solve("push_box", "push_box/paper_task", robot=robot, planner=planner, timeout=120)
 
 
@@ -71,7 +77,18 @@ def test_box_a_ends_pushed_leftwards_and_b_out_of_its_way(flagship) -> None:
     scene = flagship.scene
     last = flagship.steps[-1].objects_after
     a0, a1 = np.array(scene.object("box-a").pose.position), np.array(last["box-a"].position)
-    np.testing.assert_allclose(a1 - a0, [0.0, PUSH, 0.0], atol=1e-3)
+    push = flagship.steps[-1].result.trajectory.q
+    arm = flagship.arm
+    # the push is 15 cm of P_w = W − S (the language's wrist centre)
+    moved = arm.cpsa(push[-1]).P_w - arm.cpsa(push[0]).P_w
+    np.testing.assert_allclose(moved, [0.0, PUSH, 0.0], atol=1e-3)
+    if arm.arm_class.kind == "anthropomorphic":  # the hand is rigid on W, S is fixed
+        np.testing.assert_allclose(a1 - a0, [0.0, PUSH, 0.0], atol=1e-3)
+    else:  # G1: S moves with q1, q2 and the hand is 23 mm off W's wrist axes, so the
+        # box (carried by the hand frame) goes 15 cm ± those offsets
+        hand = arm.pose(push[-1]).hand_position - arm.pose(push[0]).hand_position
+        np.testing.assert_allclose(a1[0:2] - a0[0:2], hand[0:2], atol=1e-3)
+        assert np.linalg.norm(a1 - a0 - moved) < 0.02
     b0, b1 = np.array(scene.object("box-b").pose.position), np.array(last["box-b"].position)
     assert b1[2] == pytest.approx(b0[2], abs=1e-9)  # slid on the table, not lifted
     assert b1[1] > b0[1] + 0.03 and b1[0] < b0[0] - 0.03  # swept left and back
