@@ -132,8 +132,8 @@ def write_example_arm(name: str, folder: Path, *, capsules: bool = False) -> Pat
 
     With `capsules`, the arm gets an APPROXIMATE collision model made from its kinematics,
     as the shipped arms have: a capsule S–E on the upper arm, E–W on the forearm, one along
-    f from 2 cm before to 8 cm past the palm centre on the hand, and the arm's torso block on the base (the
-    robot's own meshes are not read)."""
+    f from 2 cm before to 8 cm past the palm centre on the hand, and the arm's torso block
+    on the base (the robot's own meshes are not read)."""
     if name not in EXAMPLE_ARMS:
         raise A2mlError(f"unknown example arm {name!r}; known: {', '.join(EXAMPLE_ARMS)}")
     arm = EXAMPLE_ARMS[name]
