@@ -28,6 +28,7 @@ from a2ml_tamp.arm import Arm
 from a2ml_tamp.arm.example_arms import EXAMPLE_ARMS, write_example_arm
 from a2ml_tamp.backends.qp import QpSolver
 from a2ml_tamp.errors import A2mlError
+from a2ml_tamp.facade import solve
 from a2ml_tamp.language import parse
 from a2ml_tamp.scene import CollisionWorld
 from tests.arm.arm_variants import perturbed_copy
@@ -101,6 +102,29 @@ def qp_steps(arm: Arm, reference: Arm, repeats: int) -> tuple[dict[str, harness.
     return timings, reached
 
 
+def flagships(folder: Path, repeats: int) -> tuple[dict[str, harness.Timing], dict[str, str]]:
+    """push_box/paper_task solved on G1 (near) and COMAN (exact), interleaved: the solve's
+    own total time; and how each ended (status, actions, verification)."""
+    robots = {
+        "g1_right_arm": str(write_example_arm("g1_right_arm", folder / "g1", capsules=True)),
+        REFERENCE: REFERENCE,
+    }
+    outcome: dict[str, str] = {}
+
+    def run_one(name: str) -> float:
+        result = solve("push_box", "push_box/paper_task", robot=robots[name], timeout=120)
+        outcome[name] = (
+            f"{result.status}, {len(result.steps)} actions, {len(result.replans)} replan(s), "
+            f"verification {'ok' if result.verification.get('ok') else 'FAILED'}"
+        )
+        return float(result.timings["total_s"])
+
+    timings = harness.interleaved(
+        {name: (lambda _, n=name: run_one(n)) for name in robots}, repeats
+    )
+    return timings, outcome
+
+
 def run(quick: bool, states: int | None = None) -> harness.SuiteResult:
     count = states or (200 if quick else 1000)
     calls, repeats = (200, 3) if quick else (1000, 5)
@@ -164,14 +188,33 @@ def run(quick: bool, states: int | None = None) -> harness.SuiteResult:
                         REFERENCE,
                     )
                 )
-    suite.tables += [success_table, time_table, qp_table]
+    with tempfile.TemporaryDirectory() as folder:
+        flagship, outcome = flagships(Path(folder), 1 if quick else 3)
+    flagship_table = harness.Table(
+        "push_box/paper_task (pyperplan), the solve's total time, interleaved",
+        ("arm", "class", "total", "result"),
+    )
+    flagship_table.add(REFERENCE, "exact", flagship[REFERENCE], outcome[REFERENCE])
+    flagship_table.add("g1_right_arm", "near", flagship["g1_right_arm"], outcome["g1_right_arm"])
+    suite.rows.append(
+        harness.Row(
+            "near arms: push_box/paper_task solve, g1_right_arm",
+            flagship["g1_right_arm"],
+            flagship[REFERENCE],
+            REFERENCE,
+        )
+    )
+    suite.tables += [success_table, time_table, qp_table, flagship_table]
     suite.notes.append(
         "Before this change (commit 3644d78, same perturbation and seeds, 1000 states): the "
         "perturbed shipped arms failed IK on 85.8 / 64.0 % (Centauro, CPSA / HAT), 91.3 / 94.5 % "
         "(COMAN) and 85.7 / 94.5 % (human) of the states; G1, TALOS and Panda were refused (axes "
         "1-2 13.8 mm, 136.5 mm; wrist 88 mm). Now the IK is the same closed form on every arm "
         "(S, E, W fixed in their links make each step exact: `a2ml_tamp.arm.centres`), so it "
-        "costs what it cost on the exact arms (ratio column) and needs no numerical polish."
+        "costs what it cost on the exact arms (ratio column) and needs no numerical polish. "
+        "Before / after on the exact shipped arms (medians of 6 alternating runs of each tree, "
+        "1000 states, measured once by hand: two package versions cannot share a process): "
+        "ik_nearest CPSA 0.98–1.08, HAT 0.99–1.01, ik_cpsa 0.98–1.05 × before."
     )
     return suite
 

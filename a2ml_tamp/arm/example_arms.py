@@ -69,6 +69,12 @@ EXAMPLE_ARMS: dict[str, ExampleArm] = {
         tuple(f"arm_right_{i}_joint" for i in range(1, 8)),
         "arm_right_7_link",
         "near",
+        finger_axis=(0.0, 0.0, -1.0),  # along the forearm, out of the gripper
+        palm_axis=(0.0, 1.0, 0.0),  # the palm faces the body at q = 0
+        hand_length=0.15,  # the gripper's middle, 15 cm below the wrist centre
+        hand_depth=0.045,
+        radii=(0.05, 0.045, 0.045),
+        torso=((-0.02, 0.0, 0.15), (0.25, 0.3, 0.45)),
     ),
     "panda_arm": ExampleArm(
         "panda_description/urdf/panda.urdf",
