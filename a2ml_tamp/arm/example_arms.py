@@ -35,6 +35,7 @@ class ExampleArm:
     hand_depth: float = 0.03  # [m]
     radii: tuple[float, float, float] = (0.04, 0.035, 0.035)  # upper arm, forearm, hand [m]
     torso: tuple[tuple[float, float, float], tuple[float, float, float]] | None = None
+    home: tuple[float, ...] | None = None  # default: the middle of the limits
     """(centre, size) of a torso block on the base frame [m], for self-collision."""
 
 
@@ -82,6 +83,8 @@ EXAMPLE_ARMS: dict[str, ExampleArm] = {
         tuple(f"panda_joint{i}" for i in range(1, 8)),
         "panda_link7",
         "near",
+        home=(0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785),  # Franka's "ready" pose (the middle
+        # of the limits has axes 1 and 3 aligned: the shoulder's gimbal singularity)
     ),
     "icub_right_arm": ExampleArm(
         "icub_description/robots/icub.urdf",
@@ -161,7 +164,8 @@ def write_example_arm(name: str, folder: Path, *, capsules: bool = False) -> Pat
         f"  palm_axis: [{', '.join(f'{v:g}' for v in arm.palm_axis)}]\n"
         f"{hand_length}"
         f"  depth: {arm.hand_depth:g}\n"
-        f"description: {name} of example-robot-data ("
+        + (f"home: [{', '.join(f'{v:g}' for v in arm.home)}]\n" if arm.home else "")
+        + f"description: {name} of example-robot-data ("
         + ("approximate capsule collision model" if capsules else "kinematics only, no collision")
         + ")\n",
         encoding="utf-8",

@@ -1,7 +1,8 @@
 """Every action type I–VII decomposes and executes — a validated trajectory, `plan_action(...).ok`
-— on COMAN and on Centauro, each from its home configuration; and what is no action type is
-refused. The goals are made from each arm's own home state, so the expected numbers follow
-from the geometry:
+— on COMAN and on Centauro, and on the near-anthropomorphic arms of Unitree G1, TALOS and the
+Franka Panda (example-robot-data, with the capsule model `a2ml_tamp.arm.example_arms` writes),
+each from its home configuration; and what is no action type is refused. The goals are made
+from each arm's own home state, so the expected numbers follow from the geometry:
 
 - I: the wrist 5 cm straight up, O_w and θ_sw held;
 - II: the wrist 5 cm forward and 5 cm up, O_w held;
@@ -26,13 +27,14 @@ import pytest
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.arm import Arm, HatState
+from a2ml_tamp.arm.example_arms import EXAMPLE_ARMS, write_example_arm
 from a2ml_tamp.decompose.action_types import ActionType
 from a2ml_tamp.errors import LanguageRuleError
 from a2ml_tamp.execution import plan_action
 from a2ml_tamp.language import Kind, StateVariable
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 
-ROBOTS = ["coman_right_arm", "centauro_right_arm"]
+ROBOTS = ["coman_right_arm", "centauro_right_arm", "g1_right_arm", "talos_right_arm", "panda_arm"]
 
 
 def _v(x) -> str:  # type: ignore[no-untyped-def]
@@ -108,8 +110,12 @@ class Goals:
 
 
 @pytest.fixture(scope="module", params=ROBOTS)
-def setting(request):  # type: ignore[no-untyped-def]
-    arm = load_arm(request.param)
+def setting(request, tmp_path_factory):  # type: ignore[no-untyped-def]
+    name = request.param
+    if name in EXAMPLE_ARMS:
+        arm = load_arm(write_example_arm(name, tmp_path_factory.mktemp(name), capsules=True))
+    else:
+        arm = load_arm(name)
     return arm, CollisionWorld(arm), Goals(arm)
 
 
@@ -120,6 +126,11 @@ def _planned(setting, kind: str):  # type: ignore[no-untyped-def]
     assert result.ok, (arm.name, kind, result.message)
     assert validate_trajectory(arm, world, result.trajectory).ok
     return result
+
+
+def _wrapped(angle: float) -> float:
+    """An angle difference in (−π, π] (θ_sw is full-circle: near ±π a goal may wrap)."""
+    return math.remainder(angle, 2 * math.pi)
 
 
 def _angle(a: np.ndarray, b: np.ndarray) -> float:
@@ -163,9 +174,8 @@ def test_type_III_opt1_recovers_the_configuration_both_goals_came_from(setting):
     result = _planned(setting, "III")
     opt1 = result.decomposition.optimisations[0]
     assert opt1.error < 1e-3 and not result.decomposition.approached_only
-    assert float(opt1.values[StateVariable.THETA_SW]) == pytest.approx(
-        arm.cpsa(goals.q_3).theta_sw, abs=1e-3
-    )
+    theta = float(opt1.values[StateVariable.THETA_SW])
+    assert _wrapped(theta - arm.cpsa(goals.q_3).theta_sw) == pytest.approx(0.0, abs=1e-3)
     assert len(result.segments) == 2  # MS1 to G1, MS2 to G3 (θ_sw) holding G1
     _same_cpsa(arm, result.q_final, goals.q_3)
 
@@ -195,7 +205,9 @@ def test_type_V_the_soft_path_then_the_goal(setting):
     assert result.segments[1].backend == "rrt"
     end = arm.cpsa(result.q_final)
     np.testing.assert_allclose(end.P_w, goals.c.P_w + np.array([0, 0, 0.08]), atol=1e-3)
-    assert end.theta_sw == pytest.approx(goals.c.theta_sw + math.radians(20.0), abs=1e-2)
+    assert _wrapped(end.theta_sw - goals.c.theta_sw - math.radians(20.0)) == pytest.approx(
+        0.0, abs=1e-2
+    )
 
 
 def test_type_VI_the_hard_path_about_r_reaches_both_goals(setting):
@@ -240,7 +252,7 @@ def test_footnote_3_a_goal_and_a_path_of_one_space_make_one_segment(setting):
     assert result.ok, result.message
     end = arm.cpsa(result.q_final)
     np.testing.assert_allclose(end.P_w, goals.c.P_w + np.array([0.04, 0, 0.04]), atol=1e-3)
-    assert end.theta_sw == pytest.approx(goals.c.theta_sw + 0.2, abs=1e-2)
+    assert _wrapped(end.theta_sw - goals.c.theta_sw - 0.2) == pytest.approx(0.0, abs=1e-2)
 
 
 @pytest.mark.parametrize(
