@@ -73,11 +73,16 @@ def _command_inspect(args: argparse.Namespace, out: TextIO) -> int:
             "hat": hat.as_dict(),
             "l_u": arm.l_u,
             "l_f": arm.l_f,
+            "arm_class": arm.arm_class.as_dict(),
+            "notes": list(arm.notes),
         }
         json.dump(payload, out, indent=2)
         out.write("\n")
         return EXIT_OK
     out.write(f"{arm.name}   q = {_fmt(q)} rad\n")
+    out.write(f"  {arm.arm_class.describe()}\n")
+    for note in arm.notes:
+        out.write(f"  note: {note}\n")
     for name, value, lo, hi in violations:
         out.write(f"  warning: {name} = {value:.4f} outside [{lo:.4f}, {hi:.4f}]\n")
     out.write("CPSA  (base frame, relative to the shoulder centre)\n")

@@ -57,3 +57,15 @@ def test_bad_input_exits_2_without_traceback(args, message):
     assert result.returncode == 2
     assert message in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_inspect_reports_a_near_arms_class_and_offsets(tmp_path):
+    from a2ml_tamp.arm.example_arms import write_example_arm
+
+    descriptor = write_example_arm("g1_right_arm", tmp_path / "g1")
+    text = run("inspect", str(descriptor))
+    assert text.returncode == 0, text.stderr
+    assert "near-anthropomorphic: S to axis 1 8.08 mm" in text.stdout
+    payload = json.loads(run("inspect", str(descriptor), "--json").stdout)
+    assert payload["arm_class"]["kind"] == "near"
+    assert payload["arm_class"]["offsets"]["W to axis 7"] == pytest.approx(0.023, abs=1e-4)
