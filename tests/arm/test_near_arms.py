@@ -147,3 +147,30 @@ def test_out_of_limits_on_a_near_arm_is_told_apart(variant_arms):
     q[3] = panda.upper[3] + 0.3  # the elbow past its limit: realisable only outside them
     with pytest.raises(OutOfLimitsError, match="reachable only outside the joint limits"):
         panda.ik_cpsa(panda.cpsa(q), panda.home)
+
+
+def test_triangle_angle_and_normal_are_those_of_the_points(variant):
+    """α is the angle at E of the triangle S, E, W and l ∝ (W − E) × (E − S), computed from
+    the FK points (independent of `elbow`'s closed form, tilted triangles included)."""
+    for q in random_configurations(variant, 30, seed=4):
+        pose = variant.pose(q)
+        a, b = pose.shoulder - pose.elbow, pose.wrist - pose.elbow
+        cosine = float(a @ b) / (np.linalg.norm(a) * np.linalg.norm(b))
+        assert pose.alpha == pytest.approx(np.arccos(np.clip(cosine, -1, 1)), abs=1e-9)
+        normal = np.cross(b, -a)
+        np.testing.assert_allclose(pose.l, normal / np.linalg.norm(normal), atol=1e-9)
+        assert abs(float(pose.l @ pose.r)) < 1e-12
+
+
+def test_every_branch_realises_the_state(variant):
+    for q in random_configurations(variant, 40, seed=6):
+        state = variant.cpsa(q)
+        branches = variant.ik_branches(state, q)
+        assert branches and len({c.branch for c in branches}) == len(branches)
+        for candidate in branches:
+            found = variant.cpsa(candidate.q)
+            assert np.max(np.abs(found.P_w - state.P_w)) < 1e-10
+            assert np.max(np.abs(found.O_w - state.O_w)) < 1e-10
+            assert (
+                abs(np.remainder(found.theta_sw - state.theta_sw + np.pi, 2 * np.pi) - np.pi) < 1e-9
+            )
