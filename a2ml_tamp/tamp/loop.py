@@ -318,10 +318,20 @@ def solve_task(
             )
         failed_in[seen] = iteration
         blocker = next((b for b in result.blocking if b in current.objects), None)
-        facts = [
-            f for f in annotation.failure_facts(cause, action.args, blocker) if current.accepts(f)
-        ]
         reason = f"{result.cause}: {result.message}"
+        try:
+            learnt = annotation.failure_facts(cause, action.args, blocker)
+        except A2mlError as error:  # e.g. a collision rule naming ?other, but the body hit
+            # is no object of the problem (the table): nothing can be learnt from it
+            blocked_by = ", ".join(result.blocking) or "no named body"
+            replans.append(Replan(iteration, str(action), reason, (), f"none: {error}"))
+            return finish(
+                "geometric_failure",
+                steps,
+                f"{action} failed ({reason}); blocked by {blocked_by}, which no failure rule of "
+                f"the domain can name ({error})",
+            )
+        facts = [f for f in learnt if current.accepts(f)]
         if iteration > max_replans:
             replans.append(Replan(iteration, str(action), reason, (), "none: replan limit reached"))
             return finish(

@@ -107,3 +107,23 @@ def test_a_budget_that_runs_out_mid_action_is_a_timeout_not_a_lesson() -> None:
     assert result.status == "timeout"
     assert result.replans == ()
     assert "time budget" in result.message
+
+
+def test_a_push_blocked_by_the_table_ends_as_a_geometric_failure(tmp_path) -> None:
+    """one_box on G1 (not its layout): the push's goal configuration hits the table, a static
+    obstacle the push's failure rule (?other) cannot name. The loop ends with a status that
+    says so (it used to escape as an error of the domain's rule)."""
+    from a2ml_tamp.resources import shipped_dir
+
+    folder = shipped_dir("problems") / "push_box"
+    scene = (folder / "one_box.scene.yaml").read_text()
+    start = "  centauro_right_arm: [-0.993, -2.267, 1.475, -1.365, -1.112, -0.354, 0.641]\n"
+    assert start in scene
+    g1 = "  g1_right_arm: [-0.076, -1.39, -0.105, -0.114, -0.184, 0.114, 0.196]\n"
+    (tmp_path / "one_box.scene.yaml").write_text(scene.replace(start, start + g1))
+    (tmp_path / "one_box.pddl").write_text((folder / "one_box.pddl").read_text())
+    robot = str(write_example_arm("g1_right_arm", tmp_path / "g1", capsules=True))
+    result = solve("push_box", str(tmp_path / "one_box.pddl"), robot=robot, timeout=120)
+    assert result.status == "geometric_failure"
+    assert "(push box-a) failed" in result.message and "blocked by table" in result.message
+    assert result.verification["ok"] is True  # the executed prefix still validates
