@@ -244,7 +244,12 @@ def solve_task(
                 timings["geometric_s"] += time.perf_counter() - geometric_started
                 return finish(TaskStatus.TIMEOUT, steps, f"the time budget ran out before {action}")
             goal, path = ground_constraints(
-                annotation.gc, annotation.pc, arm, world.scene, annotation.bind(action.args)
+                annotation.gc,
+                annotation.pc,
+                arm,
+                world.scene,
+                annotation.bind(action.args),
+                world.q,
             )
             carrying = annotation.objects("carries", action.args)
             carried = world.carried_placements(arm, carrying)
@@ -327,10 +332,20 @@ def solve_task(
             )
         failed_in[seen] = iteration
         blocker = next((b for b in result.blocking if b in current.objects), None)
-        facts = [
-            f for f in annotation.failure_facts(cause, action.args, blocker) if current.accepts(f)
-        ]
         reason = f"{result.cause}: {result.message}"
+        try:
+            learnt = annotation.failure_facts(cause, action.args, blocker)
+        except A2mlError as error:  # e.g. a collision rule naming ?other, but the body hit
+            # is no object of the problem (the table): nothing can be learnt from it
+            blocked_by = ", ".join(result.blocking) or "no named body"
+            replans.append(Replan(iteration, str(action), reason, (), f"none: {error}"))
+            return finish(
+                TaskStatus.GEOMETRIC_FAILURE,
+                steps,
+                f"{action} failed ({reason}); blocked by {blocked_by}, which no failure rule of "
+                f"the domain can name ({error})",
+            )
+        facts = [f for f in learnt if current.accepts(f)]
         if iteration > max_replans:
             replans.append(Replan(iteration, str(action), reason, (), "none: replan limit reached"))
             return finish(
