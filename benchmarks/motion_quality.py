@@ -1,0 +1,222 @@
+"""Motion quality of every shipped problem on COMAN and Centauro: could the result be sent to
+a real robot? Run: `python benchmarks/motion_quality.py [--robot NAME...] [--problem D/P...]
+[--json FILE]` (or as the `motion` suite of run.py).
+
+Per (problem, robot), one solve (seed 0) with the problem's own scene and the robot given:
+
+- status and solve time [s] (`solve`'s wall time, decomposition and smoothing included);
+- max |q̈| [rad/s²] of the executed trajectory, twice: by finite differences of the result's
+  samples (Δq̇/Δt between consecutive samples) and exactly on its own interpolation (the
+  cubic Hermite curve's q̈ is linear on each sample interval, so its extremes are at the
+  interval ends); and the largest ratio to the arm's acceleration limits (of the exact one);
+- max velocity ratio (|q̇| / limit, the validator's);
+- per segment (the segment's own trajectory, rest to rest): the wrist-speed peaks by the
+  likeness rule (prominence ≥ 5 % of the maximum); "multi-peaked" counts segments with more
+  than one, "worst" is the most peaks of one segment;
+- thrashing segments: joint path ∫|q̇|dt > 5 × the straight joint distance |q_end − q_start|
+  + 1 rad;
+- normalised jerk of the wrist over the whole task (Hogan & Sternad; min-jerk 18.97) and the
+  trajectory's duration [s].
+
+The "before" figures (this script on the tree before acceleration limits, smoothing and the
+thrashing checks) are kept in benchmarks/motion_quality_before.json; the suite prints both.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+import harness  # noqa: E402
+
+ROBOTS = ("coman_right_arm", "centauro_right_arm")
+PROBLEMS = (
+    "push_box/paper_task",
+    "push_box/one_box",
+    "push_box/boxes_swapped",
+    "shelf_pick_place/cup_to_shelf",
+    "shelf_pick_place/swap",
+    "wave_and_point/one_visitor",
+    "wave_and_point/two_visitors",
+)
+BEFORE = Path(__file__).resolve().parent / "motion_quality_before.json"
+AFTER = Path(__file__).resolve().parent / "motion_quality_after.json"
+THRASH_FACTOR, THRASH_SLACK = 5.0, 1.0  # the issue's measure: > 5 × straight + 1 rad
+TIMEOUT_S = 120.0
+
+
+def hermite_accelerations(t: np.ndarray, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+    """q̈ at both ends of every sample interval of the cubic Hermite curve, (2(K), n)."""
+    h = np.diff(t)[:, None]
+    q0, q1, v0, v1 = q[:-1], q[1:], qd[:-1] * h, qd[1:] * h
+    a = 2 * q0 + v0 - 2 * q1 + v1
+    b = -3 * q0 - 2 * v0 + 3 * q1 - v1
+    return np.concatenate([2 * b / h**2, (6 * a + 2 * b) / h**2])
+
+
+def joint_path_length(t: np.ndarray, qd: np.ndarray) -> float:
+    return float(np.trapezoid(np.linalg.norm(qd, axis=1), t)) if len(t) > 1 else 0.0
+
+
+def measure(domain_problem: str, robot: str) -> dict[str, Any]:
+    """One solve's figures (module docstring)."""
+    from a2ml_tamp.facade import solve
+    from a2ml_tamp.outputs.likeness import motion_likeness
+
+    domain = domain_problem.split("/")[0]
+    began = time.perf_counter()
+    try:
+        result = solve(domain, domain_problem, robot=robot, timeout=TIMEOUT_S)
+    except Exception as error:  # a problem the robot cannot load / ground is a row too
+        return {"status": f"error: {type(error).__name__}: {error}"[:200], "solve_s": None}
+    seconds = time.perf_counter() - began
+    row: dict[str, Any] = {"status": result.status, "solve_s": seconds}
+    traj = result.trajectory
+    arm = result.arm
+    if len(traj) > 1:
+        dt = np.diff(traj.t)[:, None]
+        row["max_acc_fd"] = float(np.max(np.abs(np.diff(traj.qd, axis=0)) / dt))
+        exact = np.abs(hermite_accelerations(traj.t, traj.q, traj.qd))
+        row["max_acc_exact"] = float(np.max(exact))
+        limits = getattr(arm, "acceleration_limit", None)
+        row["max_acc_ratio"] = (
+            float(np.max(exact / np.asarray(limits))) if limits is not None else None
+        )
+        row["duration_s"] = traj.duration
+        row["wrist_nj"] = motion_likeness(arm, traj).wrist.normalised_jerk
+    row["max_velocity_ratio"] = result.verification.get("max_velocity_ratio")
+    segments = []
+    for step in result.steps:
+        if step.result is None:
+            continue
+        for record in step.result.segments:
+            own = record.result.trajectory
+            if len(own) < 2:
+                continue
+            likeness = motion_likeness(arm, own)
+            path = joint_path_length(own.t, own.qd)
+            straight = float(np.linalg.norm(own.q[-1] - own.q[0]))
+            segments.append(
+                {
+                    "action": str(step.action),
+                    "backend": record.backend,
+                    "wrist_peaks": likeness.wrist.peaks,
+                    "joint_path": path,
+                    "joint_straight": straight,
+                    "thrashing": path > THRASH_FACTOR * straight + THRASH_SLACK,
+                    "wrist_nj": likeness.wrist.normalised_jerk,
+                }
+            )
+    row["segments"] = segments
+    row["multi_peaked"] = sum(s["wrist_peaks"] > 1 for s in segments)
+    row["worst_peaks"] = max((s["wrist_peaks"] for s in segments), default=0)
+    row["thrashing"] = sum(s["thrashing"] for s in segments)
+    return row
+
+
+def measure_all(robots: tuple[str, ...], problems: tuple[str, ...]) -> dict[str, Any]:
+    rows: dict[str, Any] = {}
+    for problem in problems:
+        for robot in robots:
+            harness.echo(f"[motion] {problem} on {robot}")
+            rows[f"{problem} @ {robot}"] = measure(problem, robot)
+    return rows
+
+
+def _cell(value: Any, digits: str = ".3g") -> str:
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return harness.NO_VALUE
+    return format(value, digits) if isinstance(value, float) else str(value)
+
+
+COLUMNS = (
+    "problem @ robot",
+    "status",
+    "max q̈ FD / exact [rad/s²]",
+    "q̈ / limit",
+    "q̇ / limit",
+    "multi-peaked segments (worst)",
+    "thrashing",
+    "wrist NJ",
+    "T [s]",
+    "solve [s]",
+)
+
+
+def table(title: str, rows: dict[str, Any]) -> harness.Table:
+    out = harness.Table(title, COLUMNS)
+    for key, r in rows.items():
+        segments = len(r.get("segments", []))
+        out.add(
+            key.replace("_right_arm", ""),
+            r["status"],
+            f"{_cell(r.get('max_acc_fd'))} / {_cell(r.get('max_acc_exact'))}",
+            _cell(r.get("max_acc_ratio")),
+            _cell(r.get("max_velocity_ratio")),
+            f"{r.get('multi_peaked', 0)} of {segments} ({r.get('worst_peaks', 0)})",
+            r.get("thrashing", 0),
+            _cell(r.get("wrist_nj"), ".1f"),
+            _cell(r.get("duration_s"), ".1f"),
+            _cell(r.get("solve_s"), ".1f"),
+        )
+    return out
+
+
+def totals(rows: dict[str, Any]) -> str:
+    solved = [r for r in rows.values() if r["status"] == "solved"]
+    acc = max((r.get("max_acc_exact", 0.0) for r in solved), default=0.0)
+    peaks = sum(r.get("multi_peaked", 0) for r in solved)
+    thrash = sum(r.get("thrashing", 0) for r in solved)
+    return (
+        f"{len(solved)} of {len(rows)} pairs solve; max |q̈| {acc:.3g} rad/s²; "
+        f"{peaks} multi-peaked segments; {thrash} thrashing segments"
+    )
+
+
+def run(quick: bool, count: int = 1) -> harness.SuiteResult:
+    rows = measure_all(ROBOTS, PROBLEMS)
+    AFTER.write_text(json.dumps(rows, indent=1, default=float) + "\n")
+    suite = harness.SuiteResult("motion", "Motion quality: accelerations, bells, thrashing")
+    suite.tables.append(table("Now (one solve each, seed 0)", rows))
+    if BEFORE.is_file():
+        before = json.loads(BEFORE.read_text())
+        suite.tables.append(table("Before (the tree before issue 13's work)", before))
+        suite.notes.append(f"**Before:** {totals(before)}.")
+    suite.notes.append(f"**Now:** {totals(rows)}.")
+    for key, r in rows.items():
+        if r.get("solve_s") is not None:
+            suite.rows.append(
+                harness.Row(
+                    f"motion quality: solve {key.replace('_right_arm', '')}",
+                    harness.Timing.of([r["solve_s"]]),
+                )
+            )
+    return suite
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--robot", nargs="*", default=list(ROBOTS))
+    parser.add_argument("--problem", nargs="*", default=list(PROBLEMS))
+    parser.add_argument("--json", type=Path, default=None, help="write the rows here")
+    args = parser.parse_args(argv)
+    rows = measure_all(tuple(args.robot), tuple(args.problem))
+    if args.json is not None:
+        args.json.write_text(json.dumps(rows, indent=1, default=float) + "\n")
+    result = table("motion quality", rows)
+    print(harness.markdown_table(result.columns, result.rows))
+    print(totals(rows))
+
+
+if __name__ == "__main__":
+    main()
