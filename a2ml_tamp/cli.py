@@ -105,7 +105,7 @@ def _print_summary(result: Any, out: TextIO) -> None:
     for replan in result.replans:
         facts = ", ".join(replan.facts_added) or "none"
         out.write(
-            f"replan {replan.iteration}: {replan.failed_action} failed ({replan.reason[:120]}); "
+            f"replan {replan.iteration}: {replan.failed_action} failed ({replan.reason}); "
             f"added {facts}; replanned from the {replan.replanned_from}\n"
         )
     for step in result.steps:

@@ -22,6 +22,10 @@ Format (YAML or JSON; documented in the README, "Robot descriptors"):
       exclude: [[forearm, hand]]      # link pairs never checked against each other (as an
                                       # SRDF's disabled collisions: e.g. links that meet at the
                                       # wrist's spherical joint, which capsules cannot model)
+    acceleration_limits: 20           # optional [rad/s²]: one number for every joint, or 7;
+                                      # default DEFAULT_ACCELERATION_LIMIT (URDFs carry none)
+    jerk_limits: [200, ...]           # optional [rad/s³]: one number or 7; reported, and
+                                      # checked by the validator when given
 """
 
 from __future__ import annotations
@@ -34,6 +38,10 @@ import numpy as np
 from a2ml_tamp.config_file import ConfigDocument, FieldReader, load_config_file
 
 DEFAULT_AXIS_TOLERANCE = 1.0e-5  # [m]
+DEFAULT_ACCELERATION_LIMIT = 20.0
+"""[rad/s²] per joint when the descriptor gives none: what brisk human-like reaching needs
+(human arm joints peak at about 10–30 rad/s²) and within what the drives of arms of COMAN's
+and Centauro's class allow (roughly 5–20 rad/s²). A URDF has no acceleration limits."""
 _FIELDS = frozenset(
     {
         "name",
@@ -46,6 +54,8 @@ _FIELDS = frozenset(
         "axis_tolerance",
         "locked_joints",
         "collision",
+        "acceleration_limits",
+        "jerk_limits",
     }
 )
 
@@ -70,6 +80,10 @@ class ArmDescriptor:
     locked_joints: dict[str, float]
     collision_exclude: tuple[tuple[str, str], ...]
     source: str
+    acceleration_limits: np.ndarray | None = None
+    """[rad/s²] per joint as the descriptor gives them (None: DEFAULT_ACCELERATION_LIMIT)."""
+    jerk_limits: np.ndarray | None = None
+    """[rad/s³] per joint, optional (None: not limited)."""
 
 
 def read_descriptor(path: str | Path) -> ArmDescriptor:
@@ -130,6 +144,8 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
                     ("collision", "exclude", index), "must be two different link names"
                 )
             exclude.append((pair[0], pair[1]))
+    acceleration = _per_joint_limits(fields, "acceleration_limits")
+    jerk = _per_joint_limits(fields, "jerk_limits")
     return ArmDescriptor(
         name=name,
         urdf_path=urdf_path,
@@ -147,4 +163,20 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
         locked_joints=locked,
         collision_exclude=tuple(exclude),
         source=document.source,
+        acceleration_limits=acceleration,
+        jerk_limits=jerk,
     )
+
+
+def _per_joint_limits(fields: FieldReader, key: str) -> np.ndarray | None:
+    """An optional limit field: one positive number for every joint, or 7 of them."""
+    if not fields.has(key):
+        return None
+    value = fields.get(key)
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        limits = np.full(7, float(value))
+    else:
+        limits = fields.vector(key, 7)
+    if not (np.all(np.isfinite(limits)) and np.all(limits > 0.0)):
+        raise fields.error(key, f"must be positive finite numbers, got {limits.tolist()}")
+    return limits

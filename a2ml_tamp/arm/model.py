@@ -15,7 +15,7 @@ import numpy as np
 import pinocchio as pin
 
 from a2ml_tamp.arm.chain import ArmGeometry, analyse_chain
-from a2ml_tamp.arm.descriptor import ArmDescriptor
+from a2ml_tamp.arm.descriptor import DEFAULT_ACCELERATION_LIMIT, ArmDescriptor
 from a2ml_tamp.arm.evaluator import SpaceEvaluator
 from a2ml_tamp.arm.ik import AnalyticIk, IkCandidate, hand_rotation_of
 from a2ml_tamp.arm.mapping import cpsa_to_hat, hat_to_cpsa, triangle_of_cpsa
@@ -142,7 +142,15 @@ class Arm:
         self.lower = self.model.lowerPositionLimit.copy()
         self.upper = self.model.upperPositionLimit.copy()
         self.velocity_limit = self.model.velocityLimit.copy()
-        for array in (self.lower, self.upper, self.velocity_limit):
+        self.acceleration_limit: np.ndarray = (
+            np.array(descriptor.acceleration_limits, dtype=float)
+            if descriptor.acceleration_limits is not None
+            else np.full(7, DEFAULT_ACCELERATION_LIMIT)
+        )  # [rad/s²] (descriptor `acceleration_limits`, else the documented default)
+        self.jerk_limit: np.ndarray | None = (
+            None if descriptor.jerk_limits is None else np.array(descriptor.jerk_limits)
+        )  # [rad/s³] or None (not limited)
+        for array in (self.lower, self.upper, self.velocity_limit, self.acceleration_limit):
             array.flags.writeable = False
         self._hand_frame = self.model.getFrameId(descriptor.hand_frame)
         try:
@@ -215,6 +223,8 @@ class Arm:
             "lower": self.lower.tolist(),
             "upper": self.upper.tolist(),
             "velocity_limit": self.velocity_limit.tolist(),
+            "acceleration_limit": self.acceleration_limit.tolist(),
+            "jerk_limit": None if self.jerk_limit is None else self.jerk_limit.tolist(),
             "l_u": self.l_u,
             "l_f": self.l_f,
         }

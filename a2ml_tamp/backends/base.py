@@ -37,6 +37,7 @@ class SegmentStatus(str, Enum):
     NOT_FOUND = "not_found"  # the search ended without a path
     TIMEOUT = "timeout"  # the time budget ran out
     UNSAFE = "unsafe"  # a trajectory was produced but breaks limits or collides
+    THRASHING = "thrashing"  # within every limit, but the joints or wrist travel absurdly far
 
 
 @dataclass(frozen=True, eq=False)

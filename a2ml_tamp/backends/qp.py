@@ -18,7 +18,10 @@ At every control step (fixed rate 1/dt) it solves
   constant, goal-directed ones equal at start and end and lower in between;
 - f_min, f_max: for each joint, max(−q'_max, −κ_q (q̃ − q_min)) and min(q'_max,
   κ_q (q_max − q̃)), with q̃ the look-ahead of `qp_integration` and κ_q = `limit_gain`,
-  κ_q·dt ≤ 1: no point of the trajectory can cross a limit, ever;
+  κ_q·dt ≤ 1: no point of the trajectory can cross a limit, ever; intersected with
+  q'_k ± q''_max dt (the arm's acceleration limits: the trapezoid rule's acceleration is
+  constant on each step, so this bounds the validated curve's exactly), except for a joint
+  where the two contradict (braking at a position limit: the position bound wins);
 - dampers (Faverjon–Tournassoud, refs. [46, 53]): for every link–obstacle or self pair
   closer than `influence_distance`, ḋ = J_d Q' ≥ −κ_d max(d̃ − d_s, 0) (the rows
   C_col = −J_d, Δ'_max = κ_d max(d̃ − d_s, 0)), d̃ = d + ḋ_k·dt/2 the look-ahead distance,
@@ -34,8 +37,8 @@ it report failure, that step's velocity is zero (always feasible; counted in
 
 After the segment's T a settle phase (V_ref = 0, feedback only, at most `settle_time`)
 lets the arm converge; it ends early once the state is within a tenth of the tolerances,
-or once the arm has stopped (against a limit or an obstacle). Then one last sample brings
-the arm to rest. The result is REACHED when the end state is within `position_tolerance`
+or once the arm has stopped (against a limit or an obstacle). Then the arm brakes to rest
+at its acceleration limits. The result is REACHED when the end state is within `position_tolerance`
 [m] / `angle_tolerance` [rad] of the reference end, STALLED otherwise (with the limits and
 pairs it stopped against, and the residual per variable), TIMEOUT when the time budget ran
 out, UNSAFE if the validator finds any violation (never returned as REACHED).
@@ -210,7 +213,10 @@ class _Run:
         self.system[7:14] = math.sqrt(options.damping) * np.eye(7)
         self.kinematics = space_kinematics(arm, self.space, self.system[0:7])
         self.backend = qp_backend(options.solver, 7, len(world.pairs))
-        self.recorder = TrapezoidRecorder(q_start, dt, self.track_steps + self.settle_steps + 1)
+        braking = math.ceil(float(np.max(arm.velocity_limit / arm.acceleration_limit)) / dt) + 2
+        self.recorder = TrapezoidRecorder(
+            q_start, dt, self.track_steps + self.settle_steps + 1 + braking
+        )
         self.watch_pairs = len(world.pairs) > 0
 
     def execute(self, clock: float) -> SegmentResult:
@@ -227,6 +233,8 @@ class _Run:
         limits = np.stack([arm.lower, arm.upper])
         speed = np.array(arm.velocity_limit, dtype=float)
         negative_speed = -speed
+        change = np.asarray(arm.acceleration_limit, dtype=float) * options.dt
+        reach_lower, reach_upper = np.empty(7), np.empty(7)
         gaps = np.empty((2, 7))
         gap_lower, gap_upper = gaps[0], gaps[1]
         lower, upper = backend.box[0], backend.box[1]
@@ -266,6 +274,16 @@ class _Run:
             gaps *= kappa_q
             np.maximum(gap_lower, negative_speed, out=lower)
             np.minimum(gap_upper, speed, out=upper)
+            # |q'_{k+1} − q'_k| ≤ a_max dt: the trapezoid rule's acceleration is constant on
+            # a step, so this bounds the Hermite curve's exactly; where it contradicts the
+            # position/velocity box (a joint braking at a limit), the box wins
+            np.subtract(recorder.qd, change, out=reach_lower)
+            np.add(recorder.qd, change, out=reach_upper)
+            np.maximum(lower, reach_lower, out=reach_lower)
+            np.minimum(upper, reach_upper, out=reach_upper)
+            feasible = reach_lower <= reach_upper
+            np.copyto(lower, reach_lower, where=feasible)
+            np.copyto(upper, reach_upper, where=feasible)
             rows = bound = None
             if watch_pairs:
                 distance, rate, _ = world.distance_rows(q, influence)
@@ -295,7 +313,7 @@ class _Run:
             step_total += elapsed
             if elapsed > step_max:
                 step_max = elapsed
-        recorder.stop()
+        recorder.stop(arm.acceleration_limit)
         return self._conclude(
             clock, steps, settled, step_total, step_max, rows_total, rows_max, errors, timed_out
         )

@@ -68,10 +68,18 @@ class TrapezoidRecorder:
         self.qd = velocity
         return q
 
-    def stop(self) -> None:
-        """End at rest: one last sample with zero velocity (q moves by qd·dt/2, to q̃)."""
-        if self.count > 1 and np.any(self.qd != 0.0):
+    def stop(self, acceleration_limit: np.ndarray | None = None) -> None:
+        """End at rest: one last sample with zero velocity (q moves by qd·dt/2, to q̃); with
+        an `acceleration_limit` [rad/s²], as many samples as braking at that limit takes
+        (each velocity change at most limit·dt; the capacity must allow for them)."""
+        if self.count <= 1 or not np.any(self.qd != 0.0):
+            return
+        if acceleration_limit is None:
             self.advance(np.zeros(7))
+            return
+        change = np.asarray(acceleration_limit, dtype=float) * self.dt
+        while np.any(self.qd != 0.0) and self.count < self._positions.shape[0]:
+            self.advance(self.qd - np.clip(self.qd, -change, change))
 
     def trajectory(self) -> JointTrajectory:
         count = self.count

@@ -33,6 +33,7 @@ from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends import ompl_adapter
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.backends.path_smoothing import linear, round_corners, shortcut
+from a2ml_tamp.backends.path_timing import bell_timed, smooth_path, time_optimal_duration
 from a2ml_tamp.backends.rrt_space import ConstrainedSpace, segment_is_all_goal
 from a2ml_tamp.decompose.values import goal_value, residuals, state_of, state_values
 from a2ml_tamp.errors import A2mlError, UnreachableError
@@ -91,6 +92,7 @@ class RrtSolver:
         dt: float = 0.01,
         velocity_fraction: float = 0.9,
         simplify: bool = True,
+        report_time_optimal: bool = False,
     ) -> None:
         if planner not in ompl_adapter.PLANNERS:
             from a2ml_tamp.errors import UnknownNameError
@@ -103,6 +105,7 @@ class RrtSolver:
         self.dt = dt
         self.velocity_fraction = velocity_fraction
         self.simplify = simplify
+        self.report_time_optimal = report_time_optimal
 
     def supports(self, segment: Segment) -> bool:
         return True
@@ -142,9 +145,13 @@ class RrtSolver:
             )
         budget = max(0.05, time_budget - (time.perf_counter() - started))
         result = ompl_adapter.plan(
-            problem, planner=self.planner, seed=seed, time_budget=budget, simplify=False
+            problem,
+            planner=self.planner,
+            seed=seed,
+            time_budget=budget,
+            simplify=self.simplify and space is None,  # OMPL's PathSimplifier (joint space)
         )
-        if result.found and self.simplify:
+        if result.found and self.simplify and space is not None:
             shortcut_started = time.perf_counter()
             deadline = started + time_budget
             result.path = round_corners(
@@ -177,8 +184,17 @@ class RrtSolver:
             return SegmentResult(
                 status, self.name, JointTrajectory.stationary(q_start), message=message, stats=stats
             )
-        dense = self._dense(result.path, space, radii, q_start)
-        trajectory = self._time_parameterise(arm, dense, space, float(segment.duration))  # type: ignore[arg-type]
+        trajectory = None
+        if space is None:
+            trajectory = self._smooth_trajectory(
+                arm, result.path, problem, radii, float(segment.duration), stats  # type: ignore[arg-type]
+            )
+        if trajectory is None:
+            dense = self._dense(result.path, space, radii, q_start)
+            trajectory = self._time_parameterise(arm, dense, space, float(segment.duration))  # type: ignore[arg-type]
+            checked = len(dense.q)
+        else:
+            checked = len(trajectory)
         report = validate_trajectory(arm, world, trajectory)
         stats["validation"] = report.to_data()
         stats["solve_time"] = time.perf_counter() - started
@@ -196,7 +212,7 @@ class RrtSolver:
             SegmentStatus.REACHED,
             self.name,
             trajectory,
-            message=f"path found in {mode} ({len(dense.q)} checked configurations)",
+            message=f"path found in {mode} ({checked} configurations)",
             residuals=residuals,
             stats=stats,
         )
@@ -379,6 +395,38 @@ class RrtSolver:
         return self._step_keys(space, qa, space.key_points(qa), qb) is not None
 
     # -- post-processing ---------------------------------------------------------------
+    def _smooth_trajectory(
+        self,
+        arm: Arm,
+        path: list[np.ndarray],
+        problem: ompl_adapter.SamplingProblem,
+        radii: np.ndarray,
+        nominal: float,
+        stats: dict[str, Any],
+    ) -> JointTrajectory | None:
+        """A joint-space path (OMPL-simplified) as a smooth spline timed with one bell within
+        the velocity and acceleration limits (`path_timing`); None when no spline through
+        the path passes the state check (the polyline is then timed as before)."""
+        began = time.perf_counter()
+        def valid(q: np.ndarray) -> bool:
+            return arm.within_limits(q) and bool(problem.is_valid(q))
+
+        spline = smooth_path(path, valid, radii, self.resolution)
+        if spline is None:
+            stats["smoothing"] = {"spline": False, "seconds": time.perf_counter() - began}
+            return None
+        timing = bell_timed(arm, spline, nominal, self.dt, self.velocity_fraction)
+        optimal = time_optimal_duration(arm, spline) if self.report_time_optimal else None
+        stats["smoothing"] = {
+            "spline": True,
+            "duration": timing.duration,
+            "duration_bound": timing.bound,
+            "wrist_share": timing.wrist_share,
+            "time_optimal_duration": optimal,
+            "seconds": time.perf_counter() - began,
+        }
+        return timing.trajectory
+
     def joint_path_trajectory(
         self, arm: Arm, world: CollisionWorld, waypoints: list[np.ndarray], duration: float = 0.0
     ) -> JointTrajectory:

@@ -82,3 +82,34 @@ def variable_error(variable: StateVariable, a: object, b: object) -> float:
 def residuals(target: Values, achieved: Values) -> dict[str, float]:
     """Per target variable (ASCII name) its distance from the achieved value."""
     return {v.symbol: variable_error(v, achieved[v], value) for v, value in target.items()}
+
+
+REACH_TOLERANCE = 1e-6  # [m] on |P_w| against the arm triangle's bounds
+
+
+def goal_domain_faults(arm: Arm, primitives: tuple[Primitive | None, ...]) -> list[str]:
+    """Goal values outside their variable's domain, each said with its value: θ_e outside
+    (0, π] (the arm triangle's angle at the elbow), |P_w| outside [|l_u − l_f|, l_u + l_f]
+    (no elbow angle reaches it). Empty when every known goal value is in its domain."""
+    faults: list[str] = []
+    reach = (abs(arm.l_u - arm.l_f), arm.l_u + arm.l_f)
+    for primitive in primitives:
+        if primitive is None:
+            continue
+        for basic in primitive.basics:
+            goal = basic.goal
+            if basic.variable is StateVariable.THETA_E and isinstance(goal, int | float):
+                if not 0.0 < float(goal) <= math.pi:
+                    faults.append(
+                        f"theta_e goal {float(goal):.4g} rad is outside its domain (0, pi] "
+                        "(the elbow angle of the arm triangle)"
+                    )
+            if basic.variable is StateVariable.P_W and isinstance(goal, Position):
+                distance = float(np.linalg.norm(goal.array))
+                if not reach[0] - REACH_TOLERANCE <= distance <= reach[1] + REACH_TOLERANCE:
+                    faults.append(
+                        f"Pw goal {np.round(goal.array, 4).tolist()} m is {distance:.4f} m from "
+                        f"the shoulder centre, outside the arm's reach "
+                        f"[{reach[0]:.4f}, {reach[1]:.4f}] m (|l_u - l_f|, l_u + l_f)"
+                    )
+    return faults

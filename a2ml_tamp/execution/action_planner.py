@@ -16,6 +16,7 @@ sequential join. Nothing is called solved unless the whole trajectory passes the
 
 from __future__ import annotations
 
+import math
 import re
 import time
 from collections.abc import Sequence
@@ -29,12 +30,14 @@ from a2ml_tamp.backends.base import SegmentResult, SegmentStatus, get_solver
 from a2ml_tamp.backends.rrt_space import segment_is_all_goal
 from a2ml_tamp.decompose.action_types import ActionType
 from a2ml_tamp.decompose.decomposition import Decomposition, decompose
+from a2ml_tamp.decompose.values import goal_domain_faults
 from a2ml_tamp.errors import A2mlError, InputError, Location
 from a2ml_tamp.execution.timing import initial_state, segment_duration
 from a2ml_tamp.language import (
     Action,
     GoalConstraint,
     PathConstraint,
+    Primitive,
     Segment,
     blend,
     parse,
@@ -57,14 +60,15 @@ OPTIMISED_TYPES = frozenset(
 @dataclass(frozen=True, eq=False)
 class SegmentRecord:
     """How one segment was solved: the segment with its T, its notation, the solver that
-    produced the trajectory, every attempt (solver, status), and its times in the action."""
+    produced the trajectory, every attempt (solver, status, its reason in full), and its times
+    in the action."""
 
     index: int
     segment: Segment
     text: str
     backend: str
     result: SegmentResult
-    attempts: tuple[tuple[str, str], ...]
+    attempts: tuple[tuple[str, str, str], ...]
     t_start: float
     t_end: float
 
@@ -162,6 +166,9 @@ def _accept_soft_holds(
     )
 
 
+TIMING_KINDS = frozenset({"velocity_limit", "acceleration_limit", "jerk_limit"})
+
+
 def _slowed_down(
     arm: Arm,
     world: CollisionWorld,
@@ -169,36 +176,102 @@ def _slowed_down(
     segment: Segment,
     soft: frozenset[Any],
 ) -> SegmentResult:
-    """An unsafe segment result whose only fault is a joint-velocity excess — a timing
-    fault (a sampled path whose cubic overshoots a limit between two samples), not a
-    geometric one — slowed down uniformly: the same path in stretched time (t − t0 scaled
-    by c, qd by 1/c, so every velocity by exactly 1/c), c chosen so that the peak is
+    """An unsafe segment result whose only faults are joint velocity, acceleration (or jerk)
+    excesses — timing faults, not geometric ones — stretched in time: the same path with
+    t − t0 scaled by c and qd by 1/c, so every velocity scales by exactly 1/c, every
+    acceleration by 1/c² and every jerk by 1/c³; c is the smallest that brings each ratio to
     SLOWED_PEAK of its limit. Positions do not change, so the position limits and the
-    collisions it passed still hold; the slowed trajectory is validated again. Any other
-    fault, or an end off the segment's target, leaves the result as it was."""
+    collisions it passed still hold; the stretched trajectory is validated again, and the
+    stretch is reported (message and `stats["stretched_by"]`). Any other fault, or an end
+    off the segment's target, leaves the result as it was."""
     trajectory = result.trajectory
     if result.status is not SegmentStatus.UNSAFE or len(trajectory) < 2:
         return result
     if not _on_target(result, segment, soft):
         return result
     report = validate_trajectory(arm, world, trajectory)
-    if report.ok or any(v.kind != "velocity_limit" for v in report.violations):
+    if report.ok or any(v.kind not in TIMING_KINDS for v in report.violations):
         return result
-    factor = report.max_velocity_ratio / SLOWED_PEAK
+    factor = max(
+        1.0,
+        report.max_velocity_ratio / SLOWED_PEAK,
+        math.sqrt(report.max_acceleration_ratio / SLOWED_PEAK),
+    )
+    if report.max_jerk_ratio:
+        factor = max(factor, (report.max_jerk_ratio / SLOWED_PEAK) ** (1.0 / 3.0))
     t0 = trajectory.t_start
     slowed = JointTrajectory(
         t0 + (trajectory.t - t0) * factor, trajectory.q, trajectory.qd / factor
     )
     if not validate_trajectory(arm, world, slowed).ok:
         return result
+    kinds = ", ".join(sorted({v.kind.replace("_limit", "") for v in report.violations}))
     return replace(
         result,
         status=SegmentStatus.REACHED,
         trajectory=slowed,
         message=(
-            f"{result.message}; slowed down by {factor:.3f} (only a velocity limit was "
-            f"exceeded, peak {report.max_velocity_ratio:.3f} of it)"
+            f"{result.message}; duration stretched by {factor:.3f} to {slowed.duration:.2f} s "
+            f"(only timing limits were exceeded: {kinds}; peak velocity ratio "
+            f"{report.max_velocity_ratio:.3f}, acceleration ratio "
+            f"{report.max_acceleration_ratio:.3f})"
         ),
+        stats={**result.stats, "stretched_by": factor},
+    )
+
+
+THRASHING_FACTOR = 5.0
+"""A segment whose joint path ∫|q̇|dt is longer than THRASHING_FACTOR × its straight joint
+distance |q_end − q_start| + THRASHING_SLACK is thrashing: not reached, whatever its end."""
+THRASHING_SLACK = 1.0  # [rad]
+WRIST_DETOUR_FACTOR = 4.0
+"""… and so is one whose wrist travels more than WRIST_DETOUR_FACTOR × its displacement +
+WRIST_DETOUR_SLACK (the room an obstacle detour may take)."""
+WRIST_DETOUR_SLACK = 0.3  # [m]
+
+
+def path_lengths(arm: Arm, trajectory: JointTrajectory) -> dict[str, float]:
+    """The joint path ∫|q̇|dt [rad] (the trapezoid rule on the samples' velocities), the
+    straight joint distance [rad], the wrist's path and displacement [m] (FK at the samples)."""
+    t, q, qd = trajectory.t, trajectory.q, trajectory.qd
+    joint = float(np.trapezoid(np.linalg.norm(qd, axis=1), t)) if len(t) > 1 else 0.0
+    wrist = np.array([arm.pose(qi).P_w for qi in q])
+    return {
+        "joint_path": joint,
+        "joint_straight": float(np.linalg.norm(q[-1] - q[0])),
+        "wrist_path": float(np.sum(np.linalg.norm(np.diff(wrist, axis=0), axis=1))),
+        "wrist_displacement": float(np.linalg.norm(wrist[-1] - wrist[0])),
+    }
+
+
+def _not_thrashing(arm: Arm, world: CollisionWorld, result: SegmentResult) -> SegmentResult:
+    """A reached segment whose joints or wrist travel absurdly far for where it goes
+    (THRASHING_FACTOR, WRIST_DETOUR_FACTOR) is not reached: THRASHING, with the lengths."""
+    if not result.reached or len(result.trajectory) < 2:
+        return result
+    lengths = path_lengths(arm, result.trajectory)
+    joint_bound = THRASHING_FACTOR * lengths["joint_straight"] + THRASHING_SLACK
+    wrist_bound = WRIST_DETOUR_FACTOR * lengths["wrist_displacement"] + WRIST_DETOUR_SLACK
+    faults = []
+    if lengths["joint_path"] > joint_bound:
+        faults.append(
+            f"the joints travel {lengths['joint_path']:.2f} rad for a straight joint distance "
+            f"of {lengths['joint_straight']:.2f} rad (more than {THRASHING_FACTOR:g} × it + "
+            f"{THRASHING_SLACK:g} rad)"
+        )
+    if lengths["wrist_path"] > wrist_bound:
+        faults.append(
+            f"the wrist travels {lengths['wrist_path']:.2f} m for a displacement of "
+            f"{lengths['wrist_displacement']:.3f} m (more than {WRIST_DETOUR_FACTOR:g} × it + "
+            f"{WRIST_DETOUR_SLACK:g} m)"
+        )
+    if not faults:
+        return result
+    return replace(
+        result,
+        status=SegmentStatus.THRASHING,
+        message=f"thrashing: {'; '.join(faults)} ({result.message})",
+        stats={**result.stats, "path_lengths": lengths},
     )
 
 
@@ -295,6 +368,7 @@ def plan_action(
     attempts = 1 if given else max(1, int(decomposition_attempts))
     decomposing = 0.0
     result: ActionResult | None = None
+    failures: list[str] = []
     for attempt in range(attempts):
         attempt_seed = seed + attempt * RESEED
         begun = time.perf_counter()
@@ -303,6 +377,9 @@ def plan_action(
                 arm, world, q_start, action, goal, path, attempt_seed, safety_distance
             )
         assert decomposition is not None
+        refused = _out_of_domain(arm, decomposition)
+        if refused is not None:
+            return refused
         decomposing += time.perf_counter() - begun
         timings = {"decomposition_s": decomposing, "decompositions": float(attempt + 1)}
         result = _refine(
@@ -319,6 +396,8 @@ def plan_action(
             started,
             timings,
         )
+        if not result.ok:
+            failures.append(f"decomposition {attempt + 1} (seed {attempt_seed}): {result.message}")
         if (
             result.ok
             or decomposition.type not in OPTIMISED_TYPES
@@ -329,7 +408,28 @@ def plan_action(
     if result.ok or attempts == 1 or result.timings.get("decompositions", 1.0) == 1.0:
         return result
     count = int(result.timings["decompositions"])
-    return replace(result, message=f"{result.message} (after {count} decompositions)")
+    return replace(result, message=f"after {count} decompositions: " + " | ".join(failures))
+
+
+def _out_of_domain(arm: Arm, decomposition: Decomposition) -> ActionResult | None:
+    """The action refused before any motion when a goal value (of GC(A), or of the explicit
+    segments' goal primitives) lies outside its variable's domain (`goal_domain_faults`)."""
+    primitives: list[Primitive | None] = [decomposition.goal.primary, decomposition.goal.secondary]
+    if decomposition.type is ActionType.I and decomposition.action is not None:
+        for segment in decomposition.action.segments:
+            primitives += [segment.primitive, segment.complement]
+    faults = goal_domain_faults(arm, tuple(primitives))
+    if not faults:
+        return None
+    return ActionResult(
+        "geometric_failure",
+        decomposition,
+        (),
+        JointTrajectory.stationary(np.zeros(7)),
+        None,
+        message=f"refused: {'; '.join(faults)}",
+        cause="unreachable",
+    )
 
 
 def _refine(
@@ -385,7 +485,7 @@ def _refine(
         order = [choice] if choice != "auto" else [_default_backend(timed)]
         if choice == "auto":
             order.append("qp" if order[0] == "rrt" else "rrt")
-        attempts: list[tuple[str, str]] = []
+        attempts: list[tuple[str, str, str]] = []
         result: SegmentResult | None = None
         used = order[0]
         soft = decomposition.soft_hold(index)
@@ -411,7 +511,8 @@ def _refine(
                     status=SegmentStatus.REACHED,
                     message=f"soft path followed as far as it goes ({result.message})",
                 )
-            attempts.append((name, result.status.value))
+            result = _not_thrashing(arm, world, result)
+            attempts.append((name, result.status.value, result.message))
             if result.reached:
                 break
         if result is None:
@@ -432,6 +533,7 @@ def _refine(
                 SegmentStatus.NOT_FOUND: "not_found",
                 SegmentStatus.TIMEOUT: "timeout",
                 SegmentStatus.UNSAFE: "unsafe",
+                SegmentStatus.THRASHING: "thrashing",
             }[result.status]
             blocking = _blocking(world, result.q_final) if cause in ("blocked", "not_found") else ()
             if cause in ("not_found", "unreachable") and not blocking:
@@ -444,7 +546,9 @@ def _refine(
                 tuple(records),
                 trajectory,
                 None,
-                message=f"segment {index + 1} ({used}): {result.message}",
+                message=f"segment {index + 1}: " + "; then ".join(
+                    f"{name}: {status} ({reason})" for name, status, reason in attempts
+                ),
                 cause=cause,
                 blocking=blocking,
                 timings=timings,

@@ -217,6 +217,68 @@ def motion_likeness(arm: Arm, trajectory: JointTrajectory) -> MotionLikeness:
     return likeness_of_series(arm, kinematic_series(arm, trajectory))
 
 
+def segment_likeness(
+    arm: Arm, trajectory: JointTrajectory, variables: Sequence[str]
+) -> dict[str, Any]:
+    """The likeness report of one segment's own trajectory: the motion's measures
+    (`motion_likeness`), the speed profile of each of the segment's variables (`variables`:
+    ascii names, eq. 9 gives each one bell), the normalised jerks against the minimum-jerk
+    profile's (Flash & Hogan 1985: 1.0 is the smoothest point-to-point motion), and the path
+    lengths against the straight distances in joint space [rad] and in the wrist's [m]."""
+    series = kinematic_series(arm, trajectory)
+    data = likeness_of_series(arm, series).to_data()
+    data["variables"] = {
+        symbol: speed_profile(series.t, series.speed(symbol)).to_data() for symbol in variables
+    }
+    for key in ("wrist", "joints"):
+        jerk = data[key]["normalised_jerk"]
+        data[key]["jerk_vs_minimum_jerk"] = (
+            None if jerk is None else jerk / MINIMUM_JERK_NORMALISED_JERK
+        )
+    joint_straight = float(np.linalg.norm(series.q[-1] - series.q[0]))
+    wrist_straight = float(np.linalg.norm(series.P_w[-1] - series.P_w[0]))
+    data["path"] = {
+        "joint_path": data["joints"]["path_length"],
+        "joint_straight": joint_straight,
+        "joint_ratio": _ratio(data["joints"]["path_length"], joint_straight),
+        "wrist_path": data["wrist"]["path_length"],
+        "wrist_straight": wrist_straight,
+        "wrist_ratio": _ratio(data["wrist"]["path_length"], wrist_straight),
+    }
+    return data
+
+
+def _ratio(length: float, straight: float) -> float | None:
+    return None if straight < 1e-9 else length / straight
+
+
+def likeness_summary(segments: Sequence[dict[str, Any]]) -> dict[str, Any]:
+    """The task's summary of its segments' reports (`segment_likeness`): how many have a
+    unimodal wrist speed, and every variable unimodal, the most peaks of one, the largest
+    path ratios and the median normalised jerk of the wrist against the minimum jerk."""
+    moving = [s for s in segments if s["wrist"]["peaks"] > 0 or s["joints"]["peaks"] > 0]
+    jerks = sorted(
+        s["wrist"]["jerk_vs_minimum_jerk"]
+        for s in moving
+        if s["wrist"].get("jerk_vs_minimum_jerk") is not None
+    )
+    ratios = [s["path"]["joint_ratio"] for s in moving if s["path"]["joint_ratio"] is not None]
+    return {
+        "segments": len(segments),
+        "moving_segments": len(moving),
+        "wrist_unimodal": sum(s["wrist"]["peaks"] <= 1 for s in moving),
+        "all_variables_unimodal": sum(
+            s["wrist"]["peaks"] <= 1 and all(v["peaks"] <= 1 for v in s["variables"].values())
+            for s in moving
+        ),
+        "most_wrist_peaks": max((s["wrist"]["peaks"] for s in moving), default=0),
+        "largest_joint_path_ratio": max(ratios, default=None),
+        "median_wrist_jerk_vs_minimum_jerk": (
+            float(np.median(jerks)) if jerks else None
+        ),
+    }
+
+
 def _jerk(value: float | None) -> str:
     return "–" if value is None else f"{value:.1f}"
 

@@ -31,7 +31,7 @@ def _segments_text(result: Any) -> Text:
         text.append(f"{record.backend} ")
         text.append(status, style=style)
         text.append(f"  {record.t_end - record.t_start:.2f} s", style="dim")
-        tried = [f"{b} {s}" for b, s in record.attempts[:-1]]
+        tried = [f"{b} {s}" for b, s, _ in record.attempts[:-1]]
         if tried:
             text.append(f"  (after {', '.join(tried)})", style="dim")
     return text

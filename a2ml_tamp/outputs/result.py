@@ -24,7 +24,12 @@ import numpy as np
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.outputs.kinematics import KinematicSeries, kinematic_series
-from a2ml_tamp.outputs.likeness import DEFINITIONS, likeness_of_series, motion_likeness
+from a2ml_tamp.outputs.likeness import (
+    DEFINITIONS,
+    likeness_of_series,
+    likeness_summary,
+    segment_likeness,
+)
 from a2ml_tamp.outputs.reference import segment_reference_data
 from a2ml_tamp.tamp import TaskResult
 
@@ -47,6 +52,8 @@ def _robot(result: TaskResult) -> dict[str, Any]:
         "lower": arm.lower.tolist(),
         "upper": arm.upper.tolist(),
         "velocity_limit": arm.velocity_limit.tolist(),
+        "acceleration_limit": arm.acceleration_limit.tolist(),
+        "jerk_limit": None if arm.jerk_limit is None else arm.jerk_limit.tolist(),
         "base_frame": arm.descriptor.base_frame,
         "hand_frame": arm.descriptor.hand_frame,
         "shoulder_centre": arm.shoulder_centre.tolist(),
@@ -95,14 +102,28 @@ def _segment(arm: Arm, step: Any, record: Any) -> dict[str, Any]:
     return {
         "a2ml": record.text,
         "backend": record.backend,
-        "attempts": [{"backend": b, "status": s} for b, s in record.attempts],
+        "attempts": [
+            {"backend": b, "status": s, "reason": reason} for b, s, reason in record.attempts
+        ],
+        "message": record.result.message,
         "t_start": step.t_start + record.t_start,
         "t_end": step.t_start + record.t_end,
         "status": record.result.status.value,
         "residuals": dict(record.result.residuals),
         "reference": segment_reference_data(arm, record.segment, own.q[0]),
-        "likeness": motion_likeness(arm, own).to_data(),
+        "likeness": segment_likeness(
+            arm, own, sorted({b.variable.symbol for b in record.segment.basics})
+        ),
+        "stretched_by": record.result.stats.get("stretched_by"),
+        "smoothing": _smoothing(record.result.stats.get("smoothing")),
     }
+
+
+def _smoothing(stats: Any) -> dict[str, Any] | None:
+    """What the sampling backend's smoothing did (`backends.path_timing`), or None."""
+    if not isinstance(stats, dict):
+        return None
+    return {key: _finite(v) if isinstance(v, float) else v for key, v in stats.items()}
 
 
 def _action(arm: Arm, step: Any, series: KinematicSeries) -> dict[str, Any]:
@@ -159,6 +180,8 @@ def result_to_json(result: TaskResult) -> dict[str, Any]:
     verification = dict(result.verification)
     verification["min_clearance"] = _finite(verification.get("min_clearance"))  # type: ignore[arg-type]
     series = kinematic_series(result.arm, trajectory)
+    plan = [_action(result.arm, step, series) for step in result.steps]
+    segments = [segment["likeness"] for action in plan for segment in action["segments"]]
     return {
         "format_version": FORMAT_VERSION,
         "status": result.status,
@@ -170,7 +193,7 @@ def result_to_json(result: TaskResult) -> dict[str, Any]:
         "symbolic_only": result.symbolic_only,
         "robot": _robot(result),
         "scene": _scene(result),
-        "plan": [_action(result.arm, step, series) for step in result.steps],
+        "plan": plan,
         "trajectory": {
             "joint_names": list(result.arm.joint_names),
             "t": trajectory.t.tolist(),
@@ -197,6 +220,7 @@ def result_to_json(result: TaskResult) -> dict[str, Any]:
         "likeness": {
             "definitions": dict(DEFINITIONS),
             "task": likeness_of_series(result.arm, series).to_data(),
+            "summary": likeness_summary(segments),
         },
     }
 

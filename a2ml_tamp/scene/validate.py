@@ -1,4 +1,5 @@
-"""The validator every returned trajectory passes: joint limits, velocity limits, collisions.
+"""The validator every returned trajectory passes: joint limits, velocity and acceleration
+limits (jerk limits when the arm has them), collisions.
 
 A `JointTrajectory` is a cubic Hermite curve through its samples (t, q, qd). The validator
 checks that curve, not only its samples:
@@ -8,6 +9,11 @@ checks that curve, not only its samples:
 * velocity limits: |qd| at the samples, the largest |dq/dt| of each cubic between samples
   (the vertex of its quadratic derivative), and the finite differences |Δq|/Δt between
   samples, so a trajectory cannot claim a small qd while its positions jump;
+* acceleration limits: the cubic's q̈(t) = (6A s + 2B) / h² is linear in s on each sample
+  interval, so its extremes are exactly at the interval's two ends (both sides of every
+  sample: the curve is C¹, its acceleration may jump at a sample);
+* jerk limits (when the arm has them, `Arm.jerk_limit`): the cubic's jerk 6A / h³ is constant
+  on each interval;
 * collisions (and the clearance): at configurations dense enough that no point of the arm
   or of a held object moves more than `resolution` (5 mm) between two checks. With R_i the
   world's motion radii (no point is farther than R_i from joint i's axis) and V_i the largest
@@ -43,7 +49,14 @@ from a2ml_tamp.trajectory import JointTrajectory
 RESOLUTION = 0.005
 """Largest motion [m] of any point of the arm between two collision checks."""
 
-VIOLATION_KINDS = ("position_limit", "velocity_limit", "collision")
+VIOLATION_KINDS = ("position_limit", "velocity_limit", "acceleration_limit", "jerk_limit", "collision")
+_UNITS = {
+    "position_limit": "rad",
+    "velocity_limit": "rad/s",
+    "acceleration_limit": "rad/s²",
+    "jerk_limit": "rad/s³",
+    "collision": "m",
+}
 
 _CHUNK = 4096  # configurations evaluated at once (bounds memory for long trajectories)
 
@@ -52,11 +65,11 @@ _CHUNK = 4096  # configurations evaluated at once (bounds memory for long trajec
 class Violation:
     """One broken constraint: when, what, by how much.
 
-    time [s]; kind: position_limit | velocity_limit | collision; subject: (joint,) or
-    (arm body, other body); value: q [rad], |dq/dt| [rad/s] or the distance [m]; limit: the
-    bound it breaks (the joint limit, the velocity limit, the required clearance); amount:
-    how far beyond the bound (rad, rad/s, m; always > 0); where: 'sample', 'between samples'
-    or 'finite difference'.
+    time [s]; kind: position_limit | velocity_limit | acceleration_limit | jerk_limit |
+    collision; subject: (joint,) or (arm body, other body); value: q [rad], |dq/dt| [rad/s],
+    |d²q/dt²| [rad/s²], |d³q/dt³| [rad/s³] or the distance [m]; limit: the bound it breaks;
+    amount: how far beyond the bound (always > 0); where: 'sample', 'between samples' or
+    'finite difference'.
     """
 
     time: float
@@ -68,7 +81,7 @@ class Violation:
     where: str = "sample"
 
     def __str__(self) -> str:
-        unit = {"position_limit": "rad", "velocity_limit": "rad/s", "collision": "m"}[self.kind]
+        unit = _UNITS[self.kind]
         return (
             f"{self.kind} of {'–'.join(self.subject)} at t = {self.time:.4f} s ({self.where}): "
             f"{self.value:.6g} vs {self.limit:.6g}, by {self.amount:.3g} {unit}"
@@ -93,7 +106,8 @@ class ValidationReport:
     ok: no violation; first_violation: the earliest one (None if ok); violations: the first
     violation of each kind, earliest first; max_limit_violation [rad]: the largest excursion
     beyond a position limit (0 if none); max_velocity_ratio: the largest |dq/dt| / limit;
-    min_clearance [m]: the smallest distance over the checks (inf: nothing watched), with
+    max_acceleration_ratio: the largest |d²q/dt²| / limit; max_jerk_ratio: the largest
+    |d³q/dt³| / limit (None: the arm has no jerk limits); min_clearance [m]: the smallest distance over the checks (inf: nothing watched), with
     its pair and time; checks: configurations checked for collision; clearance [m] and
     resolution [m]: what was asked.
     """
@@ -109,12 +123,15 @@ class ValidationReport:
     checks: int
     clearance: float
     resolution: float
+    max_acceleration_ratio: float = 0.0
+    max_jerk_ratio: float | None = None
 
     def __str__(self) -> str:
         verdict = "ok" if self.ok else f"NOT ok: {self.first_violation}"
         return (
             f"{verdict}; max limit violation {self.max_limit_violation:.3g} rad, max velocity "
-            f"ratio {self.max_velocity_ratio:.3f}, min clearance {self.min_clearance:.4f} m "
+            f"ratio {self.max_velocity_ratio:.3f}, max acceleration ratio "
+            f"{self.max_acceleration_ratio:.3f}, min clearance {self.min_clearance:.4f} m "
             f"({self.checks} checks)"
         )
 
@@ -131,6 +148,8 @@ class ValidationReport:
             ),
             "min_clearance_time": self.min_clearance_time,
             "max_velocity_ratio": self.max_velocity_ratio,
+            "max_acceleration_ratio": self.max_acceleration_ratio,
+            "max_jerk_ratio": self.max_jerk_ratio,
             "checks": self.checks,
             "clearance": self.clearance,
             "resolution": self.resolution,
@@ -324,6 +343,47 @@ def _velocity_checks(
     return ratio
 
 
+def _derivative_checks(
+    arm: Arm,
+    cubics: _Cubics | None,
+    tolerance: float,
+    findings: _Findings,
+) -> tuple[float, float | None]:
+    """Acceleration limits at both ends of every interval (exact: q̈ is linear on each) and
+    jerk limits on every interval (constant on each) when the arm has them; returns the
+    largest |q̈| / limit and |q⃛| / limit (None without jerk limits)."""
+    jerk_limit = arm.jerk_limit
+    if cubics is None:
+        return 0.0, (None if jerk_limit is None else 0.0)
+    names = arm.joint_names
+    h2 = cubics.h[:, None] ** 2
+    checks: list[tuple[str, np.ndarray, np.ndarray, np.ndarray]] = []
+    acceleration_limit = arm.acceleration_limit
+    start = np.abs(2.0 * cubics.B) / h2
+    end = np.abs(6.0 * cubics.A + 2.0 * cubics.B) / h2
+    t_end = np.broadcast_to((cubics.t0 + cubics.h)[:, None], start.shape)
+    t_start = np.broadcast_to(cubics.t0[:, None], start.shape)
+    checks.append(("acceleration_limit", start, t_start, acceleration_limit))
+    checks.append(("acceleration_limit", end, t_end, acceleration_limit))
+    if jerk_limit is not None:
+        jerk = np.abs(6.0 * cubics.A) / (h2 * cubics.h[:, None])
+        middle = np.broadcast_to((cubics.t0 + 0.5 * cubics.h)[:, None], jerk.shape)
+        checks.append(("jerk_limit", jerk, middle, jerk_limit))
+    ratios = {"acceleration_limit": 0.0, "jerk_limit": 0.0}
+    for kind, value, time, limit in checks:
+        ratios[kind] = max(ratios[kind], float(np.max(value / limit)))
+
+        def describe(m: int, j: int, kind=kind, value=value, time=time, limit=limit) -> Violation:
+            return Violation(
+                float(time[m, j]), kind, (names[j],), float(value[m, j]), float(limit[j]),
+                float(value[m, j] - limit[j]), "between samples",
+            )  # fmt: skip
+
+        scale = tolerance * limit  # relative: rounding of (6A s + 2B) / h² at tiny h
+        findings.earliest(kind, time, value - limit - scale, describe)
+    return ratios["acceleration_limit"], (None if jerk_limit is None else ratios["jerk_limit"])
+
+
 def _check_configurations(
     world: CollisionWorld,
     times: np.ndarray,
@@ -418,6 +478,7 @@ def _report(
     state: dict[str, Any],
     clearance: float,
     resolution: float,
+    derivative_ratios: tuple[float, float | None] = (0.0, None),
 ) -> ValidationReport:
     violations = tuple(sorted(findings.first.values(), key=lambda v: (v.time, v.kind)))
     return ValidationReport(
@@ -432,6 +493,8 @@ def _report(
         checks=int(state["checks"]),
         clearance=float(clearance),
         resolution=float(resolution),
+        max_acceleration_ratio=derivative_ratios[0],
+        max_jerk_ratio=derivative_ratios[1],
     )
 
 
@@ -444,10 +507,13 @@ def validate_trajectory(
     position_tolerance: float = 1e-9,
     velocity_tolerance: float = 1e-6,
     resolution: float = RESOLUTION,
+    acceleration_tolerance: float = 1e-6,
 ) -> ValidationReport:
-    """Check `trajectory` (its Hermite curve) against the arm's position and velocity limits
-    and the world's collisions (distance < `clearance` [m] is a collision), with no point
-    moving more than `resolution` [m] between collision checks. Tolerances: [rad], [rad/s]."""
+    """Check `trajectory` (its Hermite curve) against the arm's position, velocity and
+    acceleration limits (and jerk limits, if any) and the world's collisions (distance <
+    `clearance` [m] is a collision), with no point moving more than `resolution` [m] between
+    collision checks. Tolerances: [rad], [rad/s], and a fraction of the acceleration (and
+    jerk) limit."""
     _check_arguments(
         arm,
         world,
@@ -455,6 +521,7 @@ def validate_trajectory(
             "clearance": clearance,
             "position_tolerance": position_tolerance,
             "velocity_tolerance": velocity_tolerance,
+            "acceleration_tolerance": acceleration_tolerance,
         },
     )
     if not (isinstance(resolution, (int, float)) and math.isfinite(resolution) and resolution > 0):
@@ -465,9 +532,12 @@ def validate_trajectory(
     findings = _Findings()
     limit_violation = _position_checks(arm, trajectory, cubics, position_tolerance, findings)
     velocity_ratio = _velocity_checks(arm, trajectory, cubics, velocity_tolerance, findings)
+    derivative_ratios = _derivative_checks(arm, cubics, acceleration_tolerance, findings)
     limits = (clearance, resolution, position_tolerance, velocity_tolerance)
     state = _grid_checks(arm, world, trajectory, cubics, limits, findings)
-    return _report(findings, limit_violation, velocity_ratio, state, clearance, resolution)
+    return _report(
+        findings, limit_violation, velocity_ratio, state, clearance, resolution, derivative_ratios
+    )
 
 
 def validate_configuration(

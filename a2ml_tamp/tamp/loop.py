@@ -126,6 +126,7 @@ def _verification(steps: list[StepRecord]) -> dict[str, object]:
     return {
         "max_limit_violation": max(r.max_limit_violation for r in reports),
         "max_velocity_ratio": max(r.max_velocity_ratio for r in reports),
+        "max_acceleration_ratio": max(r.max_acceleration_ratio for r in reports),
         "min_clearance": min(clearances) if clearances else None,
         "ok": all(r.ok for r in reports),
         "checks": sum(r.checks for r in reports),
