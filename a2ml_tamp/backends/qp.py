@@ -20,8 +20,9 @@ At every control step (fixed rate 1/dt) it solves
   κ_q (q_max − q̃)), with q̃ the look-ahead of `qp_integration` and κ_q = `limit_gain`,
   κ_q·dt ≤ 1: no point of the trajectory can cross a limit, ever; intersected with
   q'_k ± q''_max dt (the arm's acceleration limits: the trapezoid rule's acceleration is
-  constant on each step, so this bounds the validated curve's exactly), except for a joint
-  where the two contradict (braking at a position limit: the position bound wins);
+  constant on each step, so this bounds the validated curve's exactly), and towards a
+  position limit |q'| ≤ √(2 · 0.8 q''_max · gap) so that every joint can brake before its
+  limit; where the bounds still contradict, the position bound wins;
 - dampers (Faverjon–Tournassoud, refs. [46, 53]): for every link–obstacle or self pair
   closer than `influence_distance`, ḋ = J_d Q' ≥ −κ_d max(d̃ − d_s, 0) (the rows
   C_col = −J_d, Δ'_max = κ_d max(d̃ − d_s, 0)), d̃ = d + ḋ_k·dt/2 the look-ahead distance,
@@ -86,6 +87,8 @@ AT_LIMIT = 1e-3
 NEAR_SAFETY = 2e-3
 """[m] A pair within d_s + this at the end is reported as what stopped the arm."""
 _CLOCK_EVERY = 8  # steps between two looks at the clock
+BRAKING_SHARE = 0.8
+"""Share of a joint's acceleration limit its braking distance to a position limit assumes."""
 
 
 @dataclass(frozen=True)
@@ -235,6 +238,9 @@ class _Run:
         negative_speed = -speed
         change = np.asarray(arm.acceleration_limit, dtype=float) * options.dt
         reach_lower, reach_upper = np.empty(7), np.empty(7)
+        box_lower, box_upper = np.empty(7), np.empty(7)
+        braking = np.empty((2, 7))
+        braking_gain = 2.0 * BRAKING_SHARE * np.asarray(arm.acceleration_limit, dtype=float)
         gaps = np.empty((2, 7))
         gap_lower, gap_upper = gaps[0], gaps[1]
         lower, upper = backend.box[0], backend.box[1]
@@ -277,6 +283,15 @@ class _Run:
             # |q'_{k+1} − q'_k| ≤ a_max dt: the trapezoid rule's acceleration is constant on
             # a step, so this bounds the Hermite curve's exactly; where it contradicts the
             # position/velocity box (a joint braking at a limit), the box wins
+            # a joint must be able to brake to rest before its limit at the acceleration
+            # limit: |q'| ≤ √(2 a_brake gap) towards it (a_brake = BRAKING_SHARE × a_max)
+            np.subtract(limits, recorder.lookahead, out=braking)
+            np.abs(braking, out=braking)
+            braking *= braking_gain
+            np.sqrt(braking, out=braking)
+            np.maximum(lower, -braking[0], out=lower)
+            np.minimum(upper, braking[1], out=upper)
+            box_lower[:], box_upper[:] = lower, upper
             np.subtract(recorder.qd, change, out=reach_lower)
             np.add(recorder.qd, change, out=reach_upper)
             np.maximum(lower, reach_lower, out=reach_lower)
@@ -300,6 +315,12 @@ class _Run:
                     if count > rows_max:
                         rows_max = count
             solution = backend.solve(hessian, linear, rows, bound)
+            if solution is None and rows is not None:
+                # the dampers cannot be met within one step's velocity change (the arm
+                # moves too fast towards a body to stop in time): safety first, the
+                # acceleration bound gives way for this step (the validator reports it)
+                lower[:], upper[:] = box_lower, box_upper
+                solution = backend.solve(hessian, linear, rows, bound)
             velocity = recorder.slot()
             np.minimum(zero if solution is None else solution, upper, out=velocity)
             np.maximum(velocity, lower, out=velocity)

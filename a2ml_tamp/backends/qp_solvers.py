@@ -40,6 +40,7 @@ import qpsolvers.solvers
 from a2ml_tamp.errors import DependencyError, UnknownNameError
 
 INFINITY = 1e20
+MAX_ITERATIONS = 1000  # ProxQP iterations (outer and inner) before a step counts as failed
 """What stands for an infinite bound in the solvers' arrays."""
 
 
@@ -178,6 +179,10 @@ class _Proxqp(QpBackend):
         qp.settings.eps_abs = 1e-9
         qp.settings.eps_rel = 0.0
         qp.settings.verbose = False
+        # a 7-variable QP converges in tens of iterations; an infeasible one (dampers no
+        # step's velocity change can meet) must be given up quickly, not after 10⁴
+        qp.settings.max_iter = MAX_ITERATIONS
+        qp.settings.max_iter_in = MAX_ITERATIONS
         qp.settings.initial_guess = proxqp.InitialGuess.WARM_START_WITH_PREVIOUS_RESULT
         self._capacity = capacity
         self._C = np.zeros((capacity, self.n))

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
+from scipy.interpolate import CubicSpline, PchipInterpolator
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends import ompl_adapter
@@ -191,7 +191,12 @@ class RrtSolver:
             )
         if trajectory is None:
             dense = self._dense(result.path, space, radii, q_start)
-            trajectory = self._time_parameterise(arm, dense, space, float(segment.duration))  # type: ignore[arg-type]
+            if space is not None:
+                trajectory = self._bell_on_dense(
+                    arm, world, dense, float(segment.duration), stats  # type: ignore[arg-type]
+                )
+            if trajectory is None:
+                trajectory = self._time_parameterise(arm, dense, space, float(segment.duration))  # type: ignore[arg-type]
             checked = len(dense.q)
         else:
             checked = len(trajectory)
@@ -395,6 +400,40 @@ class RrtSolver:
         return self._step_keys(space, qa, space.key_points(qa), qb) is not None
 
     # -- post-processing ---------------------------------------------------------------
+    def _bell_on_dense(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        dense: _DensePath,
+        nominal: float,
+        stats: dict[str, Any],
+    ) -> JointTrajectory | None:
+        """A constrained path (its tracked configurations, no point more than `resolution`
+        apart, each on the constraint) timed with one bell within the velocity and
+        acceleration limits on the cubic spline through them (`path_timing.bell_timed`);
+        None unless the result passes the validator (the caller then times the
+        configurations as before)."""
+        began = time.perf_counter()
+        points = np.array(dense.q)
+        keep = np.concatenate([[True], np.linalg.norm(np.diff(points, axis=0), axis=1) > 1e-9])
+        points = points[keep]
+        if len(points) < 3:
+            return None
+        steps = np.sqrt(np.linalg.norm(np.diff(points, axis=0), axis=1))
+        knots = np.concatenate([[0.0], np.cumsum(steps)])
+        spline = CubicSpline(knots / knots[-1], points, axis=0)
+        timing = bell_timed(arm, spline, nominal, self.dt, self.velocity_fraction)
+        ok = validate_trajectory(arm, world, timing.trajectory).ok
+        stats["smoothing"] = {
+            "spline": ok,
+            "through": "the tracked configurations of the constrained path",
+            "duration": timing.duration,
+            "duration_bound": timing.bound,
+            "wrist_share": timing.wrist_share,
+            "seconds": time.perf_counter() - began,
+        }
+        return timing.trajectory if ok else None
+
     def _smooth_trajectory(
         self,
         arm: Arm,

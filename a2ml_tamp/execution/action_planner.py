@@ -228,6 +228,8 @@ WRIST_DETOUR_FACTOR = 4.0
 """… and so is one whose wrist travels more than WRIST_DETOUR_FACTOR × its displacement +
 WRIST_DETOUR_SLACK (the room an obstacle detour may take)."""
 WRIST_DETOUR_SLACK = 0.3  # [m]
+THRASHING_RESEARCHES = 2
+"""Further searches (other seeds) a sampling backend gets after a thrashing path."""
 
 
 def path_lengths(arm: Arm, trajectory: JointTrajectory) -> dict[str, float]:
@@ -490,7 +492,9 @@ def _refine(
         used = order[0]
         soft = decomposition.soft_hold(index)
         soft_path = decomposition.soft_path and index == 0
-        for name in order:
+        tries = [(name, 0) for name in order]
+        while tries:
+            name, reseed = tries.pop(0)
             remaining = min(deadline - time.perf_counter(), segment_budget)
             if remaining <= 0.05:
                 break
@@ -498,7 +502,7 @@ def _refine(
             if name == "rrt" and soft:
                 target = _relax_soft_holds(arm, world, timed, soft, q, safety_distance) or timed
             result = solver(name, soft).solve(
-                arm, world, target, q, time_budget=remaining, seed=seed + index
+                arm, world, target, q, time_budget=remaining, seed=seed + index + reseed * RESEED
             )
             used = name
             result = _slowed_down(arm, world, result, target, soft)
@@ -515,6 +519,9 @@ def _refine(
             attempts.append((name, result.status.value, result.message))
             if result.reached:
                 break
+            if result.status is SegmentStatus.THRASHING and name == "rrt":
+                if reseed < THRASHING_RESEARCHES:  # another search may find a shorter way
+                    tries.insert(0, (name, reseed + 1))
         if result is None:
             return _timeout(decomposition, records, pieces, q_start, timings, started)
         duration = result.trajectory.duration

@@ -29,14 +29,18 @@ def test_the_gpm_tracks_a_free_line(arm):
     q0 = _between_home_and_median(arm)
     world = CollisionWorld(arm)
     result = GpmSolver().solve(arm, world, parse(LINE), q0, time_budget=30)
-    assert result.status is SegmentStatus.REACHED, result.message
+    # the GPM limits nothing: from rest, its null-space term acts at once and may exceed the
+    # joint acceleration limits at the start (on Centauro it does); nothing else breaks
+    report = validate_trajectory(arm, world, result.trajectory)
+    assert {v.kind for v in report.violations} <= {"acceleration_limit"}, report
+    expected = SegmentStatus.REACHED if report.ok else SegmentStatus.UNSAFE
+    assert result.status is expected, result.message
     assert result.backend == "gpm"
     start = arm.cpsa(q0)
     for q in result.trajectory.q:
         offset = arm.cpsa(q).P_w - start.P_w
         assert np.linalg.norm(offset[0:2]) < 1e-3 and -1e-3 < offset[2] < 0.1 + 1e-3
     assert result.residuals["Pw"] < 1e-3 and result.residuals["Ow"] < 1e-2
-    assert validate_trajectory(arm, world, result.trajectory).ok
 
 
 def test_a_joint_limit_in_the_way_is_crossed_and_reported(arm):
@@ -53,6 +57,7 @@ def test_a_joint_limit_in_the_way_is_crossed_and_reported(arm):
     assert result.stats["first_violation"]["kind"] in (
         "position_limit",
         "velocity_limit",
+        "acceleration_limit",
         "collision",
     )
     assert result.residuals["Pw"] < 1e-3  # the wrist itself got there
@@ -72,7 +77,10 @@ def test_an_explicit_wrist_path_is_tracked(arm):
     path = WristPath.from_function(wrist, 2.0, dt=0.05)
     world = CollisionWorld(arm)
     result = GpmSolver().track(arm, world, path, q0, time_budget=30)
-    assert result.status is SegmentStatus.REACHED, result.message
+    report = validate_trajectory(arm, world, result.trajectory)  # see the free line's test
+    assert {v.kind for v in report.violations} <= {"acceleration_limit"}, report
+    expected = SegmentStatus.REACHED if report.ok else SegmentStatus.UNSAFE
+    assert result.status is expected, result.message
     assert set(result.residuals) == {"Pw", "Ow"}
     for t, q in zip(result.trajectory.t, result.trajectory.q, strict=True):
         if t <= 2.0:

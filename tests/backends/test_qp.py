@@ -172,11 +172,15 @@ def test_an_obstacle_on_the_path_is_never_penetrated(arm):
     assert not result.trajectory.qd[-1].any()
 
 
-def test_the_goal_weights_dip_lets_the_goal_leave_its_path_mid_motion(arm):
+def test_the_goal_weights_dip_lets_the_goal_leave_its_path_mid_motion(arm, monkeypatch):
     """Sec. 5.3.1: a P_w line with O_w and θ_sw goals, so fast that the reference needs 1.6×
     the joint velocity limits at its peak (T/2): eq. 7 cannot track all of it. With equal
     base weights, a constant W spreads the error over P_w and the goals; the dipping goal
-    weights keep P_w on its line and let the goals lag mid-motion; both end on the goal."""
+    weights keep P_w on its line and let the goals lag mid-motion; both end on the goal.
+    The velocity limits are what binds here: the acceleration limits (20 rad/s², which a
+    reference this fast breaks too, and which then dominate the lag on Centauro) are lifted
+    for this test of the weights."""
+    monkeypatch.setattr(arm, "acceleration_limit", np.full(7, 1e4))
     q0 = np.array(arm.home)
     start = arm.cpsa(q0)
     turn = np.array([[math.cos(0.5), -math.sin(0.5), 0.0], [math.sin(0.5), math.cos(0.5), 0.0]])
