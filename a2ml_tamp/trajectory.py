@@ -21,6 +21,19 @@ def frozen_array(array: np.ndarray) -> np.ndarray:
     return array
 
 
+def hermite_accelerations(t: np.ndarray, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
+    """q̈ [rad/s²] of the cubic Hermite curve through samples (t, q, qd) at both ends of each
+    sample interval, (K, 2, n) for K intervals: [:, 0] at its start, [:, 1] at its end. On an
+    interval q̈ is linear in time, so these are its extremes; at an inner sample the two
+    sides may differ (the curve is C¹)."""
+    t, q, qd = np.asarray(t, float), np.asarray(q, float), np.asarray(qd, float)
+    h = np.diff(t)[:, None]
+    v0, v1 = qd[:-1] * h, qd[1:] * h
+    a = 2 * q[:-1] + v0 - 2 * q[1:] + v1
+    b = -3 * q[:-1] - 2 * v0 + 3 * q[1:] - v1
+    return np.stack([2 * b / h**2, (6 * a + 2 * b) / h**2], axis=1)
+
+
 @dataclass(frozen=True, eq=False)
 class JointTrajectory:
     """Samples (t, q, qd) of a 7-joint (or n-joint) motion; arrays are read-only."""

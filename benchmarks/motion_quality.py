@@ -39,6 +39,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 import harness  # noqa: E402
 
+from a2ml_tamp.trajectory import hermite_accelerations  # noqa: E402
+
 ROBOTS = ("coman_right_arm", "centauro_right_arm")
 PROBLEMS = (
     "push_box/paper_task",
@@ -53,15 +55,6 @@ BEFORE = Path(__file__).resolve().parent / "motion_quality_before.json"
 AFTER = Path(__file__).resolve().parent / "motion_quality_after.json"
 THRASH_FACTOR, THRASH_SLACK = 5.0, 1.0  # the issue's measure: > 5 × straight + 1 rad
 TIMEOUT_S = 120.0
-
-
-def hermite_accelerations(t: np.ndarray, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
-    """q̈ at both ends of every sample interval of the cubic Hermite curve, (2(K), n)."""
-    h = np.diff(t)[:, None]
-    q0, q1, v0, v1 = q[:-1], q[1:], qd[:-1] * h, qd[1:] * h
-    a = 2 * q0 + v0 - 2 * q1 + v1
-    b = -3 * q0 - 2 * v0 + 3 * q1 - v1
-    return np.concatenate([2 * b / h**2, (6 * a + 2 * b) / h**2])
 
 
 def joint_path_length(t: np.ndarray, qd: np.ndarray) -> float:
@@ -86,7 +79,7 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
     if len(traj) > 1:
         dt = np.diff(traj.t)[:, None]
         row["max_acc_fd"] = float(np.max(np.abs(np.diff(traj.qd, axis=0)) / dt))
-        exact = np.abs(hermite_accelerations(traj.t, traj.q, traj.qd))
+        exact = np.abs(hermite_accelerations(traj.t, traj.q, traj.qd)).reshape(-1, traj.dof)
         row["max_acc_exact"] = float(np.max(exact))
         limits = getattr(arm, "acceleration_limit", None)
         row["max_acc_ratio"] = (

@@ -379,9 +379,17 @@ def plan_action(
                 arm, world, q_start, action, goal, path, attempt_seed, safety_distance
             )
         assert decomposition is not None
-        refused = _out_of_domain(arm, decomposition)
+        refused, computed = _out_of_domain(arm, decomposition)
         if refused is not None:
-            return refused
+            decomposing += time.perf_counter() - begun
+            result = replace(
+                refused,
+                timings={"decomposition_s": decomposing, "decompositions": float(attempt + 1)},
+            )
+            if not computed or given:
+                return result  # GC(A) itself asks for it: no decomposition can help
+            failures.append(f"decomposition {attempt + 1} (seed {attempt_seed}): {refused.message}")
+            continue  # a computed goal value out of its domain: decompose again
         decomposing += time.perf_counter() - begun
         timings = {"decomposition_s": decomposing, "decompositions": float(attempt + 1)}
         result = _refine(
@@ -413,17 +421,24 @@ def plan_action(
     return replace(result, message=f"after {count} decompositions: " + " | ".join(failures))
 
 
-def _out_of_domain(arm: Arm, decomposition: Decomposition) -> ActionResult | None:
-    """The action refused before any motion when a goal value (of GC(A), or of the explicit
-    segments' goal primitives) lies outside its variable's domain (`goal_domain_faults`)."""
-    primitives: list[Primitive | None] = [decomposition.goal.primary, decomposition.goal.secondary]
-    if decomposition.type is ActionType.I and decomposition.action is not None:
+def _out_of_domain(
+    arm: Arm, decomposition: Decomposition
+) -> tuple[ActionResult | None, bool]:
+    """The action refused before any motion when a goal value lies outside its variable's
+    domain (`goal_domain_faults`), and whether the value was computed by the decomposition
+    for its segments (True: another decomposition may do better) rather than given in GC(A)
+    or in explicit segments (False). (None, False) when every goal value is in its domain."""
+    faults = goal_domain_faults(arm, (decomposition.goal.primary, decomposition.goal.secondary))
+    computed = False
+    if not faults and decomposition.action is not None:
+        primitives: list[Primitive | None] = []
         for segment in decomposition.action.segments:
             primitives += [segment.primitive, segment.complement]
-    faults = goal_domain_faults(arm, tuple(primitives))
+        faults = goal_domain_faults(arm, tuple(primitives))
+        computed = decomposition.type is not ActionType.I
     if not faults:
-        return None
-    return ActionResult(
+        return None, False
+    refused = ActionResult(
         "geometric_failure",
         decomposition,
         (),
@@ -432,6 +447,7 @@ def _out_of_domain(arm: Arm, decomposition: Decomposition) -> ActionResult | Non
         message=f"refused: {'; '.join(faults)}",
         cause="unreachable",
     )
+    return refused, computed
 
 
 def _refine(

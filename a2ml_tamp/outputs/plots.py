@@ -5,6 +5,9 @@
 - `joints.png` — every joint's angle [deg] over the task with its position limits (dashed)
   and the action boundaries (shaded spans, labelled A1, A2, …), as the paper's fig. 13 d–e;
 - `joint_velocities.png` — every joint's velocity [deg/s] with its velocity limits;
+- `joint_accelerations.png` — every joint's acceleration [deg/s²] on the trajectory's own
+  interpolation (the cubic Hermite curve's q̈, linear on each sample interval and drawn
+  exactly so: both ends of every interval) with its acceleration limits;
 - `swivel_elbow.png` — the swivel angle θ_sw and the elbow angle α [deg] over the task;
 - `wrist_path.png` — the wrist centre's path P_w in 3D (relative to the shoulder centre S,
   base frame), coloured by action, with each segment's reference: the eq. 9 line of its P_w
@@ -35,7 +38,7 @@ from matplotlib.figure import Figure
 from a2ml_tamp.outputs.kinematics import KinematicSeries, kinematic_series
 from a2ml_tamp.outputs.reference import bell_speed
 from a2ml_tamp.outputs.result_arm import arm_of_result
-from a2ml_tamp.trajectory import JointTrajectory
+from a2ml_tamp.trajectory import JointTrajectory, hermite_accelerations
 
 DPI = 110
 VARIABLE_COLOURS = {
@@ -147,6 +150,30 @@ def plot_joint_velocities(data: dict[str, Any], path: Path) -> Path:
     limit = np.degrees(np.asarray(data["robot"]["velocity_limit"], dtype=float))
     title = f"Joint velocities, limits dashed — {_title(data)}"
     fig = _joint_grid(data, qd, np.asarray(trajectory["t"]), -limit, limit, "deg/s", title)
+    return _save(fig, path)
+
+
+def _accelerations(trajectory: JointTrajectory) -> tuple[np.ndarray, np.ndarray]:
+    """(t, q̈) at both ends of every sample interval, in time order (t repeats at each inner
+    sample, where q̈ may jump): (2K,), (2K, n)."""
+    t = trajectory.t
+    if len(t) < 2:
+        return t.copy(), np.zeros_like(trajectory.q)
+    ends = hermite_accelerations(t, trajectory.q, trajectory.qd)
+    times = np.column_stack([t[:-1], t[1:]]).reshape(-1)
+    return times, ends.reshape(-1, trajectory.dof)
+
+
+def plot_joint_accelerations(data: dict[str, Any], path: Path) -> Path:
+    """`joint_accelerations.png`: joint accelerations with their limits (module docstring)."""
+    times, values = _accelerations(_trajectory(data))
+    robot = data["robot"]
+    limits = robot.get("acceleration_limit")
+    if limits is None:  # a result written before acceleration limits existed
+        limits = np.max(np.abs(values), axis=0) if len(values) else np.ones(7)
+    limit = np.degrees(np.asarray(limits, dtype=float))
+    title = f"Joint accelerations, limits dashed — {_title(data)}"
+    fig = _joint_grid(data, np.degrees(values), times, -limit, limit, "deg/s²", title)
     return _save(fig, path)
 
 
@@ -303,6 +330,7 @@ def write_plots(data: dict[str, Any], directory: Path) -> list[Path]:
     written = [
         plot_joints(data, directory / "joints.png"),
         plot_joint_velocities(data, directory / "joint_velocities.png"),
+        plot_joint_accelerations(data, directory / "joint_accelerations.png"),
         plot_swivel_elbow(data, series, directory / "swivel_elbow.png"),
         plot_wrist_path(data, series, directory / "wrist_path.png"),
     ]

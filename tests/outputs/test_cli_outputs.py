@@ -26,8 +26,8 @@ def test_solve_writes_the_csv_and_the_plots(tmp_path):
     assert code == 0, out.getvalue()
     lines = (tmp_path / "plan.csv").read_text(encoding="utf-8").splitlines()
     assert lines[0].startswith("t,q1,") and len(lines) > 100
-    assert "wrote 5 plots" in out.getvalue()
-    assert len(list((tmp_path / "plots").glob("*.png"))) == 5
+    assert "wrote 6 plots" in out.getvalue()
+    assert len(list((tmp_path / "plots").glob("*.png"))) == 6
 
 
 def test_plot_and_view_read_a_saved_result(tiny_data, tmp_path):
@@ -36,7 +36,7 @@ def test_plot_and_view_read_a_saved_result(tiny_data, tmp_path):
     out = io.StringIO()
     assert main(["plot", str(saved), str(tmp_path / "figures")], out) == 0
     listed = out.getvalue().split()
-    assert len(listed) == 5 and all(name.endswith(".png") for name in listed)
+    assert len(listed) == 6 and all(name.endswith(".png") for name in listed)
     out = io.StringIO()
     assert main(["view", str(saved)], out) == 0
     page = tmp_path / "plan.html"

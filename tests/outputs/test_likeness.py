@@ -99,7 +99,12 @@ def qp_and_gpm():
     results = {}
     for name in ("qp", "gpm"):
         result = get_solver(name).solve(arm, world, parse(LINE), q0, time_budget=30)
-        assert result.status is SegmentStatus.REACHED, result.message
+        if name == "gpm" and result.status is SegmentStatus.UNSAFE:
+            # the GPM limits nothing: its start jolt (below) breaks the acceleration limits
+            assert result.stats["first_violation"]["kind"] == "acceleration_limit"
+            assert result.stats["first_violation"]["time"] == 0.0
+        else:
+            assert result.status is SegmentStatus.REACHED, result.message
         results[name] = motion_likeness(arm, result.trajectory)
     return arm, results
 

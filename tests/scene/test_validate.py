@@ -233,8 +233,10 @@ def test_a_trajectory_cannot_hide_its_speed_in_qd(arm):
     trajectory = JointTrajectory(np.array([0.0, h]), np.array([arm.home, q_to]), np.zeros((2, 7)))
     report = validate_trajectory(arm, _unobstructed(arm), trajectory, position_tolerance=10.0)
     assert report.max_velocity_ratio == pytest.approx(3.0)
-    violation = report.first_violation
-    assert violation.kind == "velocity_limit" and violation.subject == (arm.joint_names[1],)
+    # from rest to 3× the velocity limit in h/2: the acceleration limit breaks first (t = 0)
+    assert report.first_violation.kind == "acceleration_limit"
+    violation = next(v for v in report.violations if v.kind == "velocity_limit")
+    assert violation.subject == (arm.joint_names[1],)
     # |dq/dt| = 6 |Δq| s (1 − s) / h reaches the limit at s (1 − s) = 1/12
     assert violation.time == pytest.approx(h * (1 - np.sqrt(2 / 3)) / 2, abs=0.01 * h)
 

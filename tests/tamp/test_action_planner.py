@@ -1,5 +1,6 @@
 """Two repairs of the executor (a2ml_tamp.execution.action_planner) on trajectories built by
-hand: a velocity-only fault is slowed away, and near-duplicate sample times are merged."""
+hand: a timing-only fault (velocity, acceleration) is stretched away, and near-duplicate sample
+times are merged."""
 
 from __future__ import annotations
 
@@ -32,7 +33,9 @@ def cosine_motion(arm, q0, q1, duration, samples=201):
     return JointTrajectory(t, q0 + s[:, None] * dq, rate[:, None] * dq)
 
 
-def test_a_velocity_only_fault_is_slowed_down(arm) -> None:
+def test_a_timing_only_fault_is_stretched(arm) -> None:
+    """Too fast for the velocity limits (1.2×) and hence the acceleration limits: stretched by
+    c = max(v / 0.95, √(a / 0.95)) — velocities scale by 1/c, accelerations by 1/c²."""
     world = CollisionWorld(arm, Scene())
     q0 = np.array(arm.home)
     q1 = q0.copy()
@@ -41,15 +44,39 @@ def test_a_velocity_only_fault_is_slowed_down(arm) -> None:
     duration = 2 * 0.3 / (1.2 * limit)  # peaks at 1.2 of its limit
     fast = cosine_motion(arm, q0, q1, duration)
     report = validate_trajectory(arm, world, fast)
-    assert {v.kind for v in report.violations} == {"velocity_limit"}
+    assert {v.kind for v in report.violations} == {"velocity_limit", "acceleration_limit"}
     unsafe = SegmentResult(SegmentStatus.UNSAFE, "rrt", fast, message="too fast")
     slowed = _slowed_down(arm, world, unsafe, SEGMENT, frozenset())
     assert slowed.status is SegmentStatus.REACHED
     np.testing.assert_array_equal(slowed.trajectory.q, fast.q)  # the same path
-    factor = report.max_velocity_ratio / SLOWED_PEAK
+    factor = max(
+        report.max_velocity_ratio / SLOWED_PEAK,
+        math.sqrt(report.max_acceleration_ratio / SLOWED_PEAK),
+    )
     assert slowed.trajectory.duration == pytest.approx(duration * factor)
+    assert slowed.stats["stretched_by"] == pytest.approx(factor)
+    assert "duration stretched by" in slowed.message
     again = validate_trajectory(arm, world, slowed.trajectory)
-    assert again.ok and again.max_velocity_ratio == pytest.approx(SLOWED_PEAK, rel=1e-3)
+    assert again.ok
+    ratios = (again.max_velocity_ratio, again.max_acceleration_ratio)
+    assert max(ratios) == pytest.approx(SLOWED_PEAK, rel=1e-3)
+
+
+def test_an_acceleration_only_fault_is_stretched_by_its_square_root(arm) -> None:
+    world = CollisionWorld(arm, Scene())
+    q0 = np.array(arm.home)
+    q1 = q0.copy()
+    q1[3] += 0.01  # 1 cm·rad in 50 ms: peak speed 0.4 rad/s, peak acceleration 2π·0.01/T²
+    fast = cosine_motion(arm, q0, q1, 0.05)
+    report = validate_trajectory(arm, world, fast)
+    assert {v.kind for v in report.violations} == {"acceleration_limit"}
+    unsafe = SegmentResult(SegmentStatus.UNSAFE, "rrt", fast, message="too brisk")
+    slowed = _slowed_down(arm, world, unsafe, SEGMENT, frozenset())
+    assert slowed.status is SegmentStatus.REACHED
+    factor = math.sqrt(report.max_acceleration_ratio / SLOWED_PEAK)
+    assert slowed.trajectory.duration == pytest.approx(0.05 * factor)
+    again = validate_trajectory(arm, world, slowed.trajectory)
+    assert again.ok and again.max_acceleration_ratio == pytest.approx(SLOWED_PEAK, rel=1e-3)
 
 
 def test_other_faults_are_left_alone(arm) -> None:
