@@ -15,8 +15,10 @@ Per (problem, robot), one solve (seed 0) with the problem's own scene and the ro
   than one, "worst" is the most peaks of one segment;
 - thrashing segments: joint path ∫|q̇|dt > 5 × the straight joint distance |q_end − q_start|
   + 1 rad;
-- normalised jerk of the wrist over the whole task (Hogan & Sternad; min-jerk 18.97) and the
-  trajectory's duration [s].
+- the median over the segments of the wrist's normalised jerk (Hogan & Sternad; eq. 9's bell
+  19.74, minimum jerk 18.97) and the trajectory's duration [s];
+- the time the sampling backend's smoothing took (`stats["smoothing"]["seconds"]` of the
+  segments: spline, state checks, bell timing) and its share of the solve time.
 
 The "before" figures (this script on the tree before acceleration limits, smoothing and the
 thrashing checks) are kept in benchmarks/motion_quality_before.json; the suite prints both.
@@ -37,9 +39,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-import harness  # noqa: E402
+import harness
 
-from a2ml_tamp.trajectory import hermite_accelerations  # noqa: E402
+from a2ml_tamp.trajectory import hermite_accelerations
 
 ROBOTS = ("coman_right_arm", "centauro_right_arm")
 PROBLEMS = (
@@ -89,11 +91,16 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
         row["wrist_nj"] = motion_likeness(arm, traj).wrist.normalised_jerk
     row["max_velocity_ratio"] = result.verification.get("max_velocity_ratio")
     segments = []
+    smoothing = 0.0
+    stretched = 0
     for step in result.steps:
         if step.result is None:
             continue
         for record in step.result.segments:
             own = record.result.trajectory
+            stats = record.result.stats
+            smoothing += float((stats.get("smoothing") or {}).get("seconds", 0.0))
+            stretched += stats.get("stretched_by") is not None
             if len(own) < 2:
                 continue
             likeness = motion_likeness(arm, own)
@@ -111,6 +118,8 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
                 }
             )
     row["segments"] = segments
+    row["smoothing_s"] = smoothing
+    row["stretched"] = stretched
     row["multi_peaked"] = sum(s["wrist_peaks"] > 1 for s in segments)
     row["worst_peaks"] = max((s["wrist_peaks"] for s in segments), default=0)
     row["thrashing"] = sum(s["thrashing"] for s in segments)
@@ -140,10 +149,22 @@ COLUMNS = (
     "q̇ / limit",
     "multi-peaked segments (worst)",
     "thrashing",
-    "wrist NJ",
+    "median segment wrist NJ",
     "T [s]",
     "solve [s]",
+    "smoothing [s] (share)",
 )
+
+
+def _smoothing_cell(row: dict[str, Any]) -> str:
+    if row.get("smoothing_s") is None or not row.get("solve_s"):
+        return harness.NO_VALUE
+    return f"{row['smoothing_s']:.2f} ({100 * row['smoothing_s'] / row['solve_s']:.0f} %)"
+
+
+def _median_nj(row: dict[str, Any]) -> float | None:
+    values = sorted(s["wrist_nj"] for s in row.get("segments", []) if s.get("wrist_nj"))
+    return float(np.median(values)) if values else None
 
 
 def table(title: str, rows: dict[str, Any]) -> harness.Table:
@@ -158,9 +179,10 @@ def table(title: str, rows: dict[str, Any]) -> harness.Table:
             _cell(r.get("max_velocity_ratio")),
             f"{r.get('multi_peaked', 0)} of {segments} ({r.get('worst_peaks', 0)})",
             r.get("thrashing", 0),
-            _cell(r.get("wrist_nj"), ".1f"),
+            _cell(_median_nj(r), ".1f"),
             _cell(r.get("duration_s"), ".1f"),
             _cell(r.get("solve_s"), ".1f"),
+            _smoothing_cell(r),
         )
     return out
 

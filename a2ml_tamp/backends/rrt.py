@@ -10,12 +10,18 @@ fraction of the space's extent and misses thin bars. In the constrained space a 
 subdivided through the IK until consecutive configurations are that close; an IK branch
 jump shows up as a step that never gets small, and makes the motion invalid.
 
-The path found is shortcut and its corners rounded (`path_smoothing`: each new motion
-through the same motion check, so both keep the path constraint; without the rounding each
-corner is a jump of the joint velocities), made dense, and time-parameterised with eq. 9's
-cosine profile along its length (one bell-shaped speed profile), slowed until every joint
-stays within `velocity_fraction` of its velocity limit. The trajectory passes the validator
-before it is returned as reached.
+A joint-space path is simplified by OMPL's own PathSimplifier (with the same motion check),
+then made a smooth cubic spline whose every piece passes the state check at the validator's
+resolution and timed with eq. 9's bell along it at the shortest duration within
+`velocity_fraction` of the joint velocity and acceleration limits (`path_timing`). A
+constrained-space path is shortcut and its corners rounded (`path_smoothing`: each new
+motion through the same motion check, so both keep the path constraint), made dense, and
+timed with the bell on the spline through its configurations; should that spline fail the
+validator, or no spline through a joint-space path pass the state check, the dense path is
+time-parameterised with eq. 9's cosine profile along its length, slowed until every joint
+stays within `velocity_fraction` of its velocity limit (the executor then stretches it for
+the acceleration limits). The trajectory passes the validator before it is returned as
+reached.
 """
 
 from __future__ import annotations
@@ -184,19 +190,16 @@ class RrtSolver:
             return SegmentResult(
                 status, self.name, JointTrajectory.stationary(q_start), message=message, stats=stats
             )
+        nominal = float(segment.duration)  # type: ignore[arg-type]
         trajectory = None
         if space is None:
-            trajectory = self._smooth_trajectory(
-                arm, result.path, problem, radii, float(segment.duration), stats  # type: ignore[arg-type]
-            )
+            trajectory = self._smooth_trajectory(arm, result.path, problem, radii, nominal, stats)
         if trajectory is None:
             dense = self._dense(result.path, space, radii, q_start)
             if space is not None:
-                trajectory = self._bell_on_dense(
-                    arm, world, dense, float(segment.duration), stats  # type: ignore[arg-type]
-                )
+                trajectory = self._bell_on_dense(arm, world, dense, nominal, stats)
             if trajectory is None:
-                trajectory = self._time_parameterise(arm, dense, space, float(segment.duration))  # type: ignore[arg-type]
+                trajectory = self._time_parameterise(arm, dense, space, nominal)
             checked = len(dense.q)
         else:
             checked = len(trajectory)
@@ -447,6 +450,7 @@ class RrtSolver:
         the velocity and acceleration limits (`path_timing`); None when no spline through
         the path passes the state check (the polyline is then timed as before)."""
         began = time.perf_counter()
+
         def valid(q: np.ndarray) -> bool:
             return arm.within_limits(q) and bool(problem.is_valid(q))
 

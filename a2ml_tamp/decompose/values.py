@@ -98,12 +98,13 @@ def goal_domain_faults(arm: Arm, primitives: tuple[Primitive | None, ...]) -> li
             continue
         for basic in primitive.basics:
             goal = basic.goal
-            if basic.variable is StateVariable.THETA_E and isinstance(goal, int | float):
-                if not 0.0 < float(goal) <= math.pi:
-                    faults.append(
-                        f"theta_e goal {float(goal):.4g} rad is outside its domain (0, pi] "
-                        "(the elbow angle of the arm triangle)"
-                    )
+            angle = float(goal) if isinstance(goal, int | float) else None
+            elbow = basic.variable is StateVariable.THETA_E and angle is not None
+            if elbow and not 0.0 < angle <= math.pi:  # type: ignore[operator]
+                faults.append(
+                    f"theta_e goal {angle:.4g} rad is outside its domain (0, pi] "
+                    "(the elbow angle of the arm triangle)"
+                )
             if basic.variable is StateVariable.P_W and isinstance(goal, Position):
                 distance = float(np.linalg.norm(goal.array))
                 if not reach[0] - REACH_TOLERANCE <= distance <= reach[1] + REACH_TOLERANCE:

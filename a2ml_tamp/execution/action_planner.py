@@ -421,9 +421,7 @@ def plan_action(
     return replace(result, message=f"after {count} decompositions: " + " | ".join(failures))
 
 
-def _out_of_domain(
-    arm: Arm, decomposition: Decomposition
-) -> tuple[ActionResult | None, bool]:
+def _out_of_domain(arm: Arm, decomposition: Decomposition) -> tuple[ActionResult | None, bool]:
     """The action refused before any motion when a goal value lies outside its variable's
     domain (`goal_domain_faults`), and whether the value was computed by the decomposition
     for its segments (True: another decomposition may do better) rather than given in GC(A)
@@ -535,9 +533,9 @@ def _refine(
             attempts.append((name, result.status.value, result.message))
             if result.reached:
                 break
-            if result.status is SegmentStatus.THRASHING and name == "rrt":
-                if reseed < THRASHING_RESEARCHES:  # another search may find a shorter way
-                    tries.insert(0, (name, reseed + 1))
+            thrashing = result.status is SegmentStatus.THRASHING and name == "rrt"
+            if thrashing and reseed < THRASHING_RESEARCHES:  # another search may do better
+                tries.insert(0, (name, reseed + 1))
         if result is None:
             return _timeout(decomposition, records, pieces, q_start, timings, started)
         duration = result.trajectory.duration
@@ -569,7 +567,8 @@ def _refine(
                 tuple(records),
                 trajectory,
                 None,
-                message=f"segment {index + 1}: " + "; then ".join(
+                message=f"segment {index + 1}: "
+                + "; then ".join(
                     f"{name}: {status} ({reason})" for name, status, reason in attempts
                 ),
                 cause=cause,

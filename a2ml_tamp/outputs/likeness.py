@@ -273,9 +273,7 @@ def likeness_summary(segments: Sequence[dict[str, Any]]) -> dict[str, Any]:
         ),
         "most_wrist_peaks": max((s["wrist"]["peaks"] for s in moving), default=0),
         "largest_joint_path_ratio": max(ratios, default=None),
-        "median_wrist_jerk_vs_minimum_jerk": (
-            float(np.median(jerks)) if jerks else None
-        ),
+        "median_wrist_jerk_vs_minimum_jerk": (float(np.median(jerks)) if jerks else None),
     }
 
 

@@ -49,7 +49,13 @@ from a2ml_tamp.trajectory import JointTrajectory
 RESOLUTION = 0.005
 """Largest motion [m] of any point of the arm between two collision checks."""
 
-VIOLATION_KINDS = ("position_limit", "velocity_limit", "acceleration_limit", "jerk_limit", "collision")
+VIOLATION_KINDS = (
+    "position_limit",
+    "velocity_limit",
+    "acceleration_limit",
+    "jerk_limit",
+    "collision",
+)
 _UNITS = {
     "position_limit": "rad",
     "velocity_limit": "rad/s",
@@ -107,9 +113,9 @@ class ValidationReport:
     violation of each kind, earliest first; max_limit_violation [rad]: the largest excursion
     beyond a position limit (0 if none); max_velocity_ratio: the largest |dq/dt| / limit;
     max_acceleration_ratio: the largest |d²q/dt²| / limit; max_jerk_ratio: the largest
-    |d³q/dt³| / limit (None: the arm has no jerk limits); min_clearance [m]: the smallest distance over the checks (inf: nothing watched), with
-    its pair and time; checks: configurations checked for collision; clearance [m] and
-    resolution [m]: what was asked.
+    |d³q/dt³| / limit (None: the arm has no jerk limits); min_clearance [m]: the smallest
+    distance over the checks (inf: nothing watched), with its pair and time; checks:
+    configurations checked for collision; clearance [m] and resolution [m]: what was asked.
     """
 
     ok: bool

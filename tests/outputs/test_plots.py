@@ -11,7 +11,14 @@ from a2ml_tamp.errors import InputError
 from a2ml_tamp.outputs.plots import write_plots
 from a2ml_tamp.outputs.result_arm import arm_of_result
 
-PLOTS = ("joints", "joint_velocities", "joint_accelerations", "swivel_elbow", "wrist_path", "speed_profiles")
+PLOTS = (
+    "joints",
+    "joint_velocities",
+    "joint_accelerations",
+    "swivel_elbow",
+    "wrist_path",
+    "speed_profiles",
+)
 
 
 def _ink(path) -> float:
