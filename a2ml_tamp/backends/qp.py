@@ -256,6 +256,8 @@ class _Run:
         states, velocities, weights = self.states, self.velocities, self.weights
         watch_pairs, deadline = self.watch_pairs, self.deadline
         q = recorder.q
+        hat = self.space is Space.HAT
+        held_l: tuple[float, float, float] | None = None
         for k in range(track + settle):
             started = perf_counter()
             if k % _CLOCK_EVERY == 0 and started > deadline:
@@ -266,6 +268,8 @@ class _Run:
             else:
                 reference, v_ref, w = self.end_state, zero_velocity, end_weights
             kinematics.update(q, w)  # system[0:7] = W J
+            if hat:
+                held_l = _hold_arm_plane_normal(kinematics, held_l)
             error = kinematics.error(reference)
             if k >= track:
                 if within_tolerance(residuals(self.space, error), position_tol, angle_tol):
@@ -398,6 +402,30 @@ class _Run:
             for d, pair in zip(distance.tolist(), pairs, strict=True):
                 reasons.append(f"{pair} at {1e3 * d:.2f} mm")
         return "; ".join(reasons) if reasons else "no limit or obstacle binds: a local minimum"
+
+
+def _hold_arm_plane_normal(
+    kinematics: Any, previous: tuple[float, float, float] | None
+) -> tuple[float, float, float]:
+    """The HAT state's arm-plane normal l held continuous through α = π (the arm straight).
+
+    l = ±z_4 with the sign of sin ψ (`arm.evaluator`): where the elbow passes straight, l
+    flips, O_s = [r, l, r × l] turns by π about r and θ_sw jumps, and the joints would chase
+    it. l cannot turn by more than a right angle in one control step, so a step where it
+    points against its previous value is that flip: l (and r × l) keep their previous
+    sense, α continues beyond π (2π − |ψ|) and θ_e's Jacobian row changes sign with l —
+    one continuous chart through the singularity. Returns the l used."""
+    state = kinematics.state
+    current = (state[1], state[4], state[7])
+    if previous is None or (
+        current[0] * previous[0] + current[1] * previous[1] + current[2] * previous[2] >= 0.0
+    ):
+        return current
+    for i in (1, 4, 7, 2, 5, 8):  # l and r × l: the 2nd and 3rd columns of O_s
+        state[i] = -state[i]
+    state[9] = 2.0 * math.pi - state[9]
+    kinematics.jacobian[3, 3] = -kinematics.jacobian[3, 3]
+    return (state[1], state[4], state[7])
 
 
 def _max_errors(space: Space, tracking: np.ndarray) -> dict[str, float]:

@@ -301,3 +301,28 @@ def test_the_registry_builds_it_with_options():
     assert isinstance(solver, QpSolver) and solver.name == "qp"
     assert solver.weights == WeightSchedule(variables={"Pw": 5.0})
     assert solver.dt == 0.02 and solver.solver == "daqp"
+
+
+def test_the_arm_plane_normal_is_held_through_the_straight_arm(arm):
+    """At α = π (the elbow straight) the evaluator's l = ±z_4 flips with the sign of sin ψ;
+    the QP holds it: l keeps its sense, α continues beyond π, θ_e's row changes sign."""
+    from a2ml_tamp.backends.qp import _hold_arm_plane_normal
+
+    evaluator = arm.evaluator("hat")
+    q = np.array(arm.home, dtype=float)
+    straight = math.pi - evaluator._elbow_offset  # q_4 where ψ = π
+    samples = []
+    held = None
+    for q4 in (straight - 0.01, straight + 0.01):
+        q[3] = q4
+        evaluator.update(q)
+        raw = (evaluator.state[1], evaluator.state[4], evaluator.state[7])
+        row = evaluator.jacobian[3, 3]
+        held = _hold_arm_plane_normal(evaluator, held)
+        samples.append((np.array(raw), np.array(held), evaluator.state[9], row))
+    (raw0, held0, alpha0, row0), (raw1, held1, alpha1, row1) = samples
+    assert raw0 @ raw1 < 0.0  # the evaluator's l flipped ...
+    assert held0 @ held1 > 0.99  # ... the held one did not
+    assert alpha0 == pytest.approx(math.pi - 0.01, abs=1e-9)
+    assert alpha1 == pytest.approx(math.pi + 0.01, abs=1e-9)  # continuous through π
+    assert evaluator.jacobian[3, 3] == pytest.approx(-row1) and row0 == pytest.approx(-row1)
