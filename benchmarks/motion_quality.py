@@ -198,25 +198,47 @@ def totals(rows: dict[str, Any]) -> str:
     )
 
 
-def run(quick: bool, count: int = 1) -> harness.SuiteResult:
-    rows = measure_all(ROBOTS, PROBLEMS)
-    AFTER.write_text(json.dumps(rows, indent=1, default=float) + "\n")
+def suite_of(rows: dict[str, Any]) -> harness.SuiteResult:
+    """The suite's section from measured rows (and the saved "before" rows, if any)."""
     suite = harness.SuiteResult("motion", "Motion quality: accelerations, bells, thrashing")
     suite.tables.append(table("Now (one solve each, seed 0)", rows))
     if BEFORE.is_file():
         before = json.loads(BEFORE.read_text())
-        suite.tables.append(table("Before (the tree before issue 13's work)", before))
+        suite.tables.append(
+            table("Before issue 13 (the same script on the tree before it)", before)
+        )
         suite.notes.append(f"**Before:** {totals(before)}.")
     suite.notes.append(f"**Now:** {totals(rows)}.")
+    suite.notes.append(
+        "Acceleration limits: 20 rad/s² per joint on both arms (the descriptor default). "
+        "*q̈ FD* is the largest |Δq̇|/Δt between samples, *exact* the largest |q̈| of the "
+        "trajectory's own cubic Hermite curve (both ends of every interval). Multi-peaked: "
+        "segments whose wrist speed has more than one peak of prominence ≥ 5 % (the likeness "
+        "rule), worst in parentheses. Thrashing: joint path > 5 × straight + 1 rad. Solve "
+        "times are wall times on a shared 2-core machine under load; the smoothing share is "
+        "measured inside the same solve."
+    )
     for key, r in rows.items():
-        if r.get("solve_s") is not None:
+        if key.startswith("push_box/paper_task") and r.get("solve_s") is not None:
+            label = key.replace("_right_arm", "")
             suite.rows.append(
-                harness.Row(
-                    f"motion quality: solve {key.replace('_right_arm', '')}",
-                    harness.Timing.of([r["solve_s"]]),
-                )
+                harness.Row(f"motion quality: solve {label}", harness.Timing.of([r["solve_s"]]))
             )
+            if r.get("smoothing_s") is not None:
+                suite.rows.append(
+                    harness.Row(
+                        f"motion quality: RRT smoothing within that solve ({label})",
+                        harness.Timing.of([r["smoothing_s"]]),
+                        note=f"{100 * r['smoothing_s'] / r['solve_s']:.0f} % of the solve",
+                    )
+                )
     return suite
+
+
+def run(quick: bool, count: int = 1) -> harness.SuiteResult:
+    rows = measure_all(ROBOTS, PROBLEMS)
+    AFTER.write_text(json.dumps(rows, indent=1, default=float) + "\n")
+    return suite_of(rows)
 
 
 def main(argv: list[str] | None = None) -> None:

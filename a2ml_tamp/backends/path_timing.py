@@ -30,6 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.interpolate import CubicSpline
+from scipy.signal import find_peaks
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.trajectory import JointTrajectory
@@ -41,7 +42,13 @@ WRIST_SHARES = (0.95, 0.8, 0.6, 0.3, 0.0)
 joints' have the rest), most wrist-like first; 1.0 would make the wrist speed exactly the
 bell but let the joints race wherever the wrist barely moves."""
 SHARE_SLOWDOWN = 1.5
-"""A share is taken when its bell is at most this factor slower than the fastest share's."""
+"""Without a unimodal candidate, the most wrist-like share at most this factor slower than
+the fastest share's is taken."""
+UNIMODAL_SLOWDOWN = 3.0
+"""The fastest share whose wrist speed is one bell (`wrist_peaks`) is taken when it is at
+most this factor slower than the fastest share's."""
+PEAK_PROMINENCE = 0.05
+"""The likeness rule's peak prominence, a fraction of the highest speed."""
 MIN_WRIST_TRAVEL = 0.01
 """[m] below this wrist travel the path parameter is the joints' arc length alone."""
 GRID = 2000
@@ -127,9 +134,12 @@ def smooth_path(
     return None
 
 
-def _bell_parameter(arm: Arm, spline: CubicSpline) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _bell_parameter(
+    arm: Arm, spline: CubicSpline
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """`PARAMETER_POINTS` configurations q of the u-spline with their joints' and wrist's
-    arc-length fractions (FK at each; the wrist's None-like zeros when it barely moves)."""
+    arc-length fractions (FK at each; the wrist's is the joints' when it barely moves), and
+    the wrist's arc length [m] along them."""
     u = np.linspace(0.0, 1.0, PARAMETER_POINTS)
     q = spline(u)
     joint_length = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(q, axis=0), axis=1))])
@@ -139,8 +149,28 @@ def _bell_parameter(arm: Arm, spline: CubicSpline) -> tuple[np.ndarray, np.ndarr
     )
     joints = joint_length / joint_length[-1]
     if wrist_length[-1] < MIN_WRIST_TRAVEL:
-        return q, joints, joints
-    return q, joints, wrist_length / wrist_length[-1]
+        return q, joints, joints, wrist_length
+    return q, joints, wrist_length / wrist_length[-1], wrist_length
+
+
+def wrist_peaks(s: np.ndarray, wrist_length: np.ndarray) -> int:
+    """The peaks of the wrist speed of the bell timing along the path parameter s (the
+    likeness rule: prominence ≥ `PEAK_PROMINENCE` of the highest, zero speed before and
+    after; scipy's `find_peaks`). The speed's shape does not depend on T:
+    |P_w'| = |dP_w/ds| σ'(τ) / T, |dP_w/ds| from the wrist's arc length per step of s."""
+    keep = np.diff(s) > 1e-12
+    middle = 0.5 * (s[:-1] + s[1:])[keep]
+    rate = (np.diff(wrist_length)[keep]) / np.diff(s)[keep]
+    tau = np.linspace(0.0, 1.0, GRID // 4)
+    phase = 2.0 * math.pi * tau
+    sigma = tau - np.sin(phase) / (2.0 * math.pi)
+    speed = np.interp(sigma, middle, rate) * (1.0 - np.cos(phase))
+    top = float(np.max(speed))
+    if not top > 0.0:
+        return 0
+    padded = np.concatenate([[0.0], speed, [0.0]])
+    peaks, _ = find_peaks(padded, prominence=PEAK_PROMINENCE * top)
+    return len(peaks)
 
 
 def _path_in(q: np.ndarray, s: np.ndarray) -> CubicSpline:
@@ -181,22 +211,29 @@ def bell_timed(
     T ≥ `nominal` at which every joint stays within `limit_fraction` of its velocity and
     acceleration limits; samples every ≤ `dt` seconds (exact velocities).
 
-    The wrist's share of the path parameter is the largest of `WRIST_SHARES` whose T is
-    within `SHARE_SLOWDOWN` of the fastest share's (a wrist that follows the bell exactly
-    can make the joints race where it barely moves)."""
-    q, joints, wrist = _bell_parameter(arm, spline)
+    The wrist's share of the path parameter is, of `WRIST_SHARES`, the fastest whose wrist
+    speed has one bell (within `UNIMODAL_SLOWDOWN` of the fastest share's T), else the most
+    wrist-like within `SHARE_SLOWDOWN` (a wrist that follows the bell exactly can make the
+    joints race where it barely moves)."""
+    q, joints, wrist, wrist_length = _bell_parameter(arm, spline)
     candidates = []
     for share in WRIST_SHARES:
-        path = _path_in(q, share * wrist + (1.0 - share) * joints)
+        s = share * wrist + (1.0 - share) * joints
+        path = _path_in(q, s)
         by_velocity, by_acceleration, speed, push = _shortest_bell(arm, path, limit_fraction)
         duration = max(nominal, by_velocity, by_acceleration, 4 * dt)
-        candidates.append((duration, share, path, by_velocity, by_acceleration, speed, push))
+        peaks = wrist_peaks(s, wrist_length)
+        candidates.append((duration, share, path, by_velocity, by_acceleration, speed, push, peaks))
         if np.array_equal(wrist, joints):
             break
     fastest = min(c[0] for c in candidates)
-    duration, share, path, by_velocity, by_acceleration, speed, push = next(
-        c for c in candidates if c[0] <= SHARE_SLOWDOWN * fastest
+    unimodal = [c for c in candidates if c[7] <= 1 and c[0] <= UNIMODAL_SLOWDOWN * fastest]
+    chosen = (
+        min(unimodal, key=lambda c: c[0])
+        if unimodal
+        else next(c for c in candidates if c[0] <= SHARE_SLOWDOWN * fastest)
     )
+    duration, share, path, by_velocity, by_acceleration, speed, push, _ = chosen
     bound = "nominal"
     if duration == by_velocity:
         bound = "velocity"
