@@ -38,6 +38,8 @@ class SegmentStatus(str, Enum):
     TIMEOUT = "timeout"  # the time budget ran out
     UNSAFE = "unsafe"  # a trajectory was produced but breaks limits or collides
     THRASHING = "thrashing"  # within every limit, but the joints or wrist travel absurdly far
+    FOLLOWED = "followed"  # a soft path followed as far as it goes (types V, VII, sec. 5.2):
+    # its goals are left above tolerance for the next segment to reach
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,6 +65,11 @@ class SegmentResult:
     @property
     def reached(self) -> bool:
         return self.status is SegmentStatus.REACHED
+
+    @property
+    def done(self) -> bool:
+        """Whether the action may go on from here: reached, or a soft path followed."""
+        return self.status in (SegmentStatus.REACHED, SegmentStatus.FOLLOWED)
 
 
 @runtime_checkable

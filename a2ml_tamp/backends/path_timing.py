@@ -69,6 +69,8 @@ class BellTiming:
     velocity_ratio: float
     acceleration_ratio: float
     wrist_share: float
+    parameter: np.ndarray
+    """The spline's own parameter u ∈ [0, 1] at each sample."""
 
 
 def _centripetal(points: np.ndarray) -> np.ndarray:
@@ -216,6 +218,7 @@ def bell_timed(
     wrist-like within `SHARE_SLOWDOWN` (a wrist that follows the bell exactly can make the
     joints race where it barely moves)."""
     q, joints, wrist, wrist_length = _bell_parameter(arm, spline)
+    u_grid = np.linspace(0.0, 1.0, PARAMETER_POINTS)
     candidates = []
     for share in WRIST_SHARES:
         s = share * wrist + (1.0 - share) * joints
@@ -223,7 +226,9 @@ def bell_timed(
         by_velocity, by_acceleration, speed, push = _shortest_bell(arm, path, limit_fraction)
         duration = max(nominal, by_velocity, by_acceleration, 4 * dt)
         peaks = wrist_peaks(s, wrist_length)
-        candidates.append((duration, share, path, by_velocity, by_acceleration, speed, push, peaks))
+        candidates.append(
+            (duration, share, path, by_velocity, by_acceleration, speed, push, peaks, s)
+        )
         if np.array_equal(wrist, joints):
             break
     fastest = min(c[0] for c in candidates)
@@ -233,7 +238,7 @@ def bell_timed(
         if unimodal
         else next(c for c in candidates if c[0] <= SHARE_SLOWDOWN * fastest)
     )
-    duration, share, path, by_velocity, by_acceleration, speed, push, _ = chosen
+    duration, share, path, by_velocity, by_acceleration, speed, push, _, s_grid = chosen
     bound = "nominal"
     if duration == by_velocity:
         bound = "velocity"
@@ -256,6 +261,7 @@ def bell_timed(
         speed / duration,
         push / duration**2,
         share,
+        np.interp(sigma_t, s_grid, u_grid),
     )
 
 

@@ -385,6 +385,7 @@ class _Run:
             stats=stats,
             stalled_because=self._what_stopped(),
             timed_out=timed_out,
+            stretch_for_timing=True,
         )
 
     def _what_stopped(self) -> str:

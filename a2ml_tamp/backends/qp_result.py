@@ -22,6 +22,7 @@ from a2ml_tamp.backends.qp_integration import TrapezoidRecorder
 from a2ml_tamp.errors import A2mlError, OutOfLimitsError
 from a2ml_tamp.language import StateVariable
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
+from a2ml_tamp.scene.validate import stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
 
 
@@ -77,17 +78,26 @@ def conclude(
     stalled_because: str,
     timed_out: bool,
     ignore: Iterable[str] = (),
+    stretch_for_timing: bool = False,
 ) -> SegmentResult:
     """Validate the recorded motion and say how it ended.
 
     UNSAFE if the validator finds a violation (its first one in the message; `stats` gets
     `first_violation` and `limit_excess` per joint); else TIMEOUT if the budget ran out;
     REACHED if every residual in `final` (per variable, [m] or [rad]; except the `ignore`d
-    ones) is within tolerance; STALLED with `stalled_because` otherwise.
-    """
+    ones) is within tolerance; STALLED with `stalled_because` otherwise. With
+    `stretch_for_timing`, a motion whose only faults are timing ones (velocity,
+    acceleration) is first stretched in time (`stretched_for_limits`; `stats["stretched_by"]`
+    and the message say so)."""
     trajectory = recorder.trajectory()
     clock = perf_counter()
     report = validate_trajectory(arm, world, trajectory)
+    if stretch_for_timing:
+        stretch = stretched_for_limits(arm, world, trajectory, report)
+        if stretch is not None:  # the bells could not be followed within the limits
+            trajectory, report = stretch.trajectory, stretch.after
+            stats["stretched_by"] = stretch.factor
+            stats["stretch"] = stretch.describe()
     stats["validation_s"] = perf_counter() - clock
     stats["min_clearance"] = report.min_clearance
     stats["max_velocity_ratio"] = report.max_velocity_ratio
@@ -114,6 +124,8 @@ def conclude(
         status, message = SegmentStatus.REACHED, f"reached; residuals {text}"
     else:
         status, message = SegmentStatus.STALLED, f"stalled ({stalled_because}); residuals {text}"
+    if "stretch" in stats and status is not SegmentStatus.UNSAFE:
+        message = f"{message}; {stats['stretch']}"
     return SegmentResult(
         status=status,
         backend=backend,

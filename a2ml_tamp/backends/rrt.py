@@ -45,6 +45,7 @@ from a2ml_tamp.decompose.values import goal_value, residuals, state_of, state_va
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Segment, progress
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
+from a2ml_tamp.scene.validate import stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
 
 _MAX_DEPTH = 24
@@ -197,13 +198,18 @@ class RrtSolver:
         if trajectory is None:
             dense = self._dense(result.path, space, radii, q_start)
             if space is not None:
-                trajectory = self._bell_on_dense(arm, world, dense, nominal, stats)
+                trajectory = self._bell_on_dense(arm, world, dense, space, nominal, stats)
             if trajectory is None:
                 trajectory = self._time_parameterise(arm, dense, space, nominal)
             checked = len(dense.q)
         else:
             checked = len(trajectory)
         report = validate_trajectory(arm, world, trajectory)
+        stretch = stretched_for_limits(arm, world, trajectory, report)
+        if stretch is not None:  # a timing fault only: the same path, slower
+            trajectory, report = stretch.trajectory, stretch.after
+            stats["stretched_by"] = stretch.factor
+            stats["stretch"] = stretch.describe()
         stats["validation"] = report.to_data()
         stats["solve_time"] = time.perf_counter() - started
         residuals = self._residuals(arm, segment, space, trajectory.q[-1])
@@ -220,7 +226,8 @@ class RrtSolver:
             SegmentStatus.REACHED,
             self.name,
             trajectory,
-            message=f"path found in {mode} ({checked} configurations)",
+            message=f"path found in {mode} ({checked} configurations)"
+            + (f"; {stats['stretch']}" if "stretch" in stats else ""),
             residuals=residuals,
             stats=stats,
         )
@@ -408,6 +415,7 @@ class RrtSolver:
         arm: Arm,
         world: CollisionWorld,
         dense: _DensePath,
+        space: ConstrainedSpace,
         nominal: float,
         stats: dict[str, Any],
     ) -> JointTrajectory | None:
@@ -420,22 +428,40 @@ class RrtSolver:
         points = np.array(dense.q)
         keep = np.concatenate([[True], np.linalg.norm(np.diff(points, axis=0), axis=1) > 1e-9])
         points = points[keep]
-        if len(points) < 3:
+        if len(points) < 3 or dense.x is None:
             return None
+        xs = [x for x, k in zip(dense.x, keep, strict=True) if k]
         steps = np.sqrt(np.linalg.norm(np.diff(points, axis=0), axis=1))
         knots = np.concatenate([[0.0], np.cumsum(steps)])
-        spline = CubicSpline(knots / knots[-1], points, axis=0)
+        knots /= knots[-1]
+        spline = CubicSpline(knots, points, axis=0)
         timing = bell_timed(arm, spline, nominal, self.dt, self.velocity_fraction)
-        ok = validate_trajectory(arm, world, timing.trajectory).ok
+        # each inner sample back onto the constraint: its x between the tracked states, the
+        # IK solution nearest the spline's configuration (as `_sample` does)
+        positions = np.array(timing.trajectory.q)
+        index = np.clip(np.searchsorted(knots, timing.parameter, side="right") - 1, 0, len(xs) - 2)
+        for j in range(1, len(positions) - 1):
+            k = int(index[j])
+            fraction = (timing.parameter[j] - knots[k]) / (knots[k + 1] - knots[k])
+            x = space.interpolate(xs[k], xs[k + 1], float(min(max(fraction, 0.0), 1.0)))
+            q = space.configuration(x, positions[j])
+            if q is not None and float(np.max(np.abs(q - positions[j]))) < 0.05:
+                positions[j] = q
+        trajectory = JointTrajectory(timing.trajectory.t, positions, timing.trajectory.qd)
+        report = validate_trajectory(arm, world, trajectory)
+        stretch = stretched_for_limits(arm, world, trajectory, report)
+        if stretch is not None:  # the spline's bell a little beyond a limit somewhere
+            trajectory, report = stretch.trajectory, stretch.after
+        ok = report.ok
         stats["smoothing"] = {
             "spline": ok,
             "through": "the tracked configurations of the constrained path",
-            "duration": timing.duration,
-            "duration_bound": timing.bound,
+            "duration": trajectory.duration,
+            "duration_bound": timing.bound if stretch is None else "stretched",
             "wrist_share": timing.wrist_share,
             "seconds": time.perf_counter() - began,
         }
-        return timing.trajectory if ok else None
+        return trajectory if ok else None
 
     def _smooth_trajectory(
         self,

@@ -16,7 +16,6 @@ sequential join. Nothing is called solved unless the whole trajectory passes the
 
 from __future__ import annotations
 
-import math
 import re
 import time
 from collections.abc import Sequence
@@ -44,6 +43,7 @@ from a2ml_tamp.language import (
     to_text,
 )
 from a2ml_tamp.scene import CollisionWorld, ValidationReport, validate_trajectory
+from a2ml_tamp.scene.validate import stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
 
 BACKENDS = ("auto", "qp", "rrt")
@@ -166,9 +166,6 @@ def _accept_soft_holds(
     )
 
 
-TIMING_KINDS = frozenset({"velocity_limit", "acceleration_limit", "jerk_limit"})
-
-
 def _slowed_down(
     arm: Arm,
     world: CollisionWorld,
@@ -177,46 +174,25 @@ def _slowed_down(
     soft: frozenset[Any],
 ) -> SegmentResult:
     """An unsafe segment result whose only faults are joint velocity, acceleration (or jerk)
-    excesses — timing faults, not geometric ones — stretched in time: the same path with
-    t − t0 scaled by c and qd by 1/c, so every velocity scales by exactly 1/c, every
-    acceleration by 1/c² and every jerk by 1/c³; c is the smallest that brings each ratio to
-    SLOWED_PEAK of its limit. Positions do not change, so the position limits and the
-    collisions it passed still hold; the stretched trajectory is validated again, and the
-    stretch is reported (message and `stats["stretched_by"]`). Any other fault, or an end
-    off the segment's target, leaves the result as it was."""
+    excesses — timing faults, not geometric ones — stretched in time
+    (`stretched_for_limits`: the same path, every ratio brought to SLOWED_PEAK of its
+    limit), validated again and reported (message and `stats["stretched_by"]`). Any other
+    fault, or an end off the segment's target, leaves the result as it was."""
     trajectory = result.trajectory
     if result.status is not SegmentStatus.UNSAFE or len(trajectory) < 2:
         return result
     if not _on_target(result, segment, soft):
         return result
     report = validate_trajectory(arm, world, trajectory)
-    if report.ok or any(v.kind not in TIMING_KINDS for v in report.violations):
+    stretch = stretched_for_limits(arm, world, trajectory, report, SLOWED_PEAK)
+    if stretch is None:
         return result
-    factor = max(
-        1.0,
-        report.max_velocity_ratio / SLOWED_PEAK,
-        math.sqrt(report.max_acceleration_ratio / SLOWED_PEAK),
-    )
-    if report.max_jerk_ratio:
-        factor = max(factor, (report.max_jerk_ratio / SLOWED_PEAK) ** (1.0 / 3.0))
-    t0 = trajectory.t_start
-    slowed = JointTrajectory(
-        t0 + (trajectory.t - t0) * factor, trajectory.q, trajectory.qd / factor
-    )
-    if not validate_trajectory(arm, world, slowed).ok:
-        return result
-    kinds = ", ".join(sorted({v.kind.replace("_limit", "") for v in report.violations}))
     return replace(
         result,
         status=SegmentStatus.REACHED,
-        trajectory=slowed,
-        message=(
-            f"{result.message}; duration stretched by {factor:.3f} to {slowed.duration:.2f} s "
-            f"(only timing limits were exceeded: {kinds}; peak velocity ratio "
-            f"{report.max_velocity_ratio:.3f}, acceleration ratio "
-            f"{report.max_acceleration_ratio:.3f})"
-        ),
-        stats={**result.stats, "stretched_by": factor},
+        trajectory=stretch.trajectory,
+        message=f"{result.message}; {stretch.describe()}",
+        stats={**result.stats, "stretched_by": stretch.factor},
     )
 
 
@@ -249,7 +225,7 @@ def path_lengths(arm: Arm, trajectory: JointTrajectory) -> dict[str, float]:
 def _not_thrashing(arm: Arm, world: CollisionWorld, result: SegmentResult) -> SegmentResult:
     """A reached segment whose joints or wrist travel absurdly far for where it goes
     (THRASHING_FACTOR, WRIST_DETOUR_FACTOR) is not reached: THRASHING, with the lengths."""
-    if not result.reached or len(result.trajectory) < 2:
+    if not result.done or len(result.trajectory) < 2:
         return result
     lengths = path_lengths(arm, result.trajectory)
     joint_bound = THRASHING_FACTOR * lengths["joint_straight"] + THRASHING_SLACK
@@ -274,6 +250,21 @@ def _not_thrashing(arm: Arm, world: CollisionWorld, result: SegmentResult) -> Se
         status=SegmentStatus.THRASHING,
         message=f"thrashing: {'; '.join(faults)} ({result.message})",
         stats={**result.stats, "path_lengths": lengths},
+    )
+
+
+def _on_target_or_stalled(
+    result: SegmentResult, segment: Segment, soft: frozenset[Any]
+) -> SegmentResult:
+    """A REACHED result whose goals or user paths end above the solver's tolerances is not
+    reached (whatever the solver said): STALLED, with the residuals."""
+    if not result.reached or _on_target(result, segment, soft):
+        return result
+    text = ", ".join(f"{name} {value:.3g}" for name, value in sorted(result.residuals.items()))
+    return replace(
+        result,
+        status=SegmentStatus.STALLED,
+        message=f"residuals above tolerance ({text}): not reached ({result.message})",
     )
 
 
@@ -526,12 +517,13 @@ def _refine(
                 # next segment takes the arm to G1 from where it stopped
                 result = replace(
                     result,
-                    status=SegmentStatus.REACHED,
+                    status=SegmentStatus.FOLLOWED,
                     message=f"soft path followed as far as it goes ({result.message})",
                 )
+            result = _on_target_or_stalled(result, timed, soft)
             result = _not_thrashing(arm, world, result)
             attempts.append((name, result.status.value, result.message))
-            if result.reached:
+            if result.done:
                 break
             thrashing = result.status is SegmentStatus.THRASHING and name == "rrt"
             if thrashing and reseed < THRASHING_RESEARCHES:  # another search may do better
@@ -546,7 +538,7 @@ def _refine(
         )
         pieces.append(result.trajectory)
         clock += duration
-        if not result.reached:
+        if not result.done:
             trajectory = _join(pieces)
             cause = {
                 SegmentStatus.STALLED: "blocked",

@@ -26,7 +26,7 @@ def _segments_text(result: Any) -> Text:
     text = Text()
     for record in result.segments:
         status = record.result.status.value
-        style = "green" if record.result.reached else "red"
+        style = "green" if record.result.done else "red"
         text.append(f"\n     segment {record.index + 1}: ", style="dim")
         text.append(f"{record.backend} ")
         text.append(status, style=style)

@@ -565,3 +565,61 @@ def validate_configuration(
     limits = (clearance, RESOLUTION, position_tolerance, 0.0)
     state = _grid_checks(arm, world, trajectory, None, limits, findings)
     return _report(findings, limit_violation, 0.0, state, clearance, RESOLUTION)
+
+
+TIMING_KINDS = frozenset({"velocity_limit", "acceleration_limit", "jerk_limit"})
+"""The violations a slower timing of the same path mends."""
+
+
+@dataclass(frozen=True)
+class Stretch:
+    """A trajectory stretched in time for its timing limits (`stretched_for_limits`)."""
+
+    trajectory: JointTrajectory
+    factor: float
+    before: ValidationReport
+    after: ValidationReport
+
+    def describe(self) -> str:
+        kinds = ", ".join(sorted({v.kind.replace("_limit", "") for v in self.before.violations}))
+        return (
+            f"duration stretched by {self.factor:.3f} to {self.trajectory.duration:.2f} s "
+            f"(only timing limits were exceeded: {kinds}; peak velocity ratio "
+            f"{self.before.max_velocity_ratio:.3f}, acceleration ratio "
+            f"{self.before.max_acceleration_ratio:.3f})"
+        )
+
+
+def stretched_for_limits(
+    arm: Arm,
+    world: CollisionWorld,
+    trajectory: JointTrajectory,
+    report: ValidationReport,
+    peak: float = 0.95,
+) -> Stretch | None:
+    """`trajectory`, whose `report` shows only timing faults (velocity, acceleration, jerk),
+    stretched in time: the same path with t − t0 scaled by c and qd by 1/c, so velocities
+    scale by exactly 1/c, accelerations by 1/c² and jerks by 1/c³; c the smallest that
+    brings each ratio to `peak` of its limit. Positions do not change, so the position
+    limits and collisions it passed still hold; the result is validated again. None when a
+    fault is not a timing one, or the stretched trajectory still fails."""
+    if report.ok or len(trajectory) < 2:
+        return None
+    if any(v.kind not in TIMING_KINDS for v in report.violations):
+        return None
+    factor = max(
+        1.0,
+        report.max_velocity_ratio / peak,
+        math.sqrt(report.max_acceleration_ratio / peak),
+        (report.max_jerk_ratio / peak) ** (1.0 / 3.0) if report.max_jerk_ratio else 1.0,
+    )
+    t0 = trajectory.t_start
+    slowed = JointTrajectory(
+        t0 + (trajectory.t - t0) * factor, trajectory.q, trajectory.qd / factor
+    )
+    again = validate_trajectory(
+        arm, world, slowed, clearance=report.clearance, resolution=report.resolution
+    )
+    if not again.ok:
+        return None
+    return Stretch(slowed, factor, report, again)
