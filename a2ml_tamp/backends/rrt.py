@@ -87,6 +87,12 @@ def _max_rates(trajectory: JointTrajectory) -> np.ndarray:
     )
 
 
+def _contact(world: CollisionWorld, q: np.ndarray) -> str:
+    """The closest pair at q and its distance [mm] (negative: penetration)."""
+    distance, index = world.closest_pair(q)
+    return f"pair {'–'.join(world.pairs[index].names)}, {1e3 * distance:.1f} mm"
+
+
 class RrtSolver:
     """Sampling-based segment solver (see the module docstring)."""
 
@@ -258,7 +264,10 @@ class RrtSolver:
             "goal_q": [g.tolist() for g in goals] or [candidates[0].q.tolist()],
         }
         if not goals:
-            info["reason"] = f"all {len(candidates)} goal configurations collide"
+            info["reason"] = (
+                f"all {len(candidates)} goal configurations collide; the first: "
+                f"{_contact(world, candidates[0].q)}"
+            )
             return None, info
         resolution = self.resolution
 
@@ -289,7 +298,7 @@ class RrtSolver:
             return None, info
         goal_x, goal_q = goal
         if world.in_collision(goal_q):
-            info["reason"] = "the goal configuration collides"
+            info["reason"] = f"the goal configuration collides: {_contact(world, goal_q)}"
             info["goal_q"] = [goal_q.tolist()]
             return None, info
         info["goal_configurations"] = 1

@@ -10,6 +10,7 @@ from a2ml_tamp import load_arm
 from a2ml_tamp.backends.base import SegmentStatus, get_solver
 from a2ml_tamp.backends.ompl_adapter import RealInterval, SamplingProblem, plan, planner_names
 from a2ml_tamp.errors import UnknownNameError
+from a2ml_tamp.execution import plan_action
 from a2ml_tamp.language import parse
 from a2ml_tamp.scene import CollisionWorld, scene_from_data, validate_trajectory
 
@@ -128,7 +129,15 @@ def test_failures_are_results_with_reasons():
     world = CollisionWorld(arm, scene_from_data({"obstacles": [box]}))
     result = get_solver("rrt").solve(arm, world, _goal_segment(arm, q_goal), q0, time_budget=2.0)
     assert result.status is SegmentStatus.NO_VALID_GOAL
-    assert "collide" in result.message
+    assert "collide" in result.message and "pair " in result.message and "–block" in result.message
+    assert " mm" in result.message  # the pair and its distance, as the QP's stall says it
+    # the whole action: the RRT, then the QP, both reasons in full in the failure's message
+    action = plan_action(arm, world, q0, _goal_segment(arm, q_goal))
+    assert not action.ok
+    assert action.message.startswith("segment 1: rrt: no_valid_goal (no valid goal")
+    assert "; then qp: " in action.message
+    reasons = [reason for _, _, reason in action.segments[0].attempts]
+    assert len(reasons) == 2 and all(reason in action.message for reason in reasons)
     # a goal beyond the arm's reach
     far = parse(
         "Pw Ow theta_sw^g(Pw=[0.6, 0, 0], Ow=(f=[1,0,0], p=[0,1,0]), theta_sw=0, T=1)",
