@@ -221,10 +221,11 @@ def segment_likeness(
     arm: Arm, trajectory: JointTrajectory, variables: Sequence[str]
 ) -> dict[str, Any]:
     """The likeness report of one segment's own trajectory: the motion's measures
-    (`motion_likeness`), the speed profile of each of the segment's variables (`variables`:
-    ascii names, eq. 9 gives each one bell), the normalised jerks against the minimum-jerk
-    profile's (Flash & Hogan 1985: 1.0 is the smoothest point-to-point motion), and the path
-    lengths against the straight distances in joint space [rad] and in the wrist's [m]."""
+    (`motion_likeness`), the speed profile of each of the segment's goal-directed variables
+    (`variables`: ascii names; eq. 9 gives each one bell), the normalised jerks against the
+    minimum-jerk profile's (Flash & Hogan 1985: 1.0 is the smoothest point-to-point motion),
+    and the path lengths against the straight distances in joint space [rad] and in the
+    wrist's [m]."""
     series = kinematic_series(arm, trajectory)
     data = likeness_of_series(arm, series).to_data()
     data["variables"] = {
@@ -254,7 +255,7 @@ def _ratio(length: float, straight: float) -> float | None:
 
 def likeness_summary(segments: Sequence[dict[str, Any]]) -> dict[str, Any]:
     """The task's summary of its segments' reports (`segment_likeness`): how many have a
-    unimodal wrist speed, and every variable unimodal, the most peaks of one, the largest
+    unimodal wrist speed, and every goal variable unimodal, the most peaks of one, the largest
     path ratios and the median normalised jerk of the wrist against the minimum jerk."""
     moving = [s for s in segments if s["wrist"]["peaks"] > 0 or s["joints"]["peaks"] > 0]
     jerks = sorted(

@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from a2ml_tamp.arm import Arm
+from a2ml_tamp.language import Kind
 from a2ml_tamp.outputs.kinematics import KinematicSeries, kinematic_series
 from a2ml_tamp.outputs.likeness import (
     DEFINITIONS,
@@ -112,7 +113,9 @@ def _segment(arm: Arm, step: Any, record: Any) -> dict[str, Any]:
         "residuals": dict(record.result.residuals),
         "reference": segment_reference_data(arm, record.segment, own.q[0]),
         "likeness": segment_likeness(
-            arm, own, sorted({b.variable.symbol for b in record.segment.basics})
+            arm,
+            own,
+            sorted({b.variable.symbol for b in record.segment.basics if b.kind is Kind.GOAL}),
         ),
         "stretched_by": record.result.stats.get("stretched_by"),
         "smoothing": _smoothing(record.result.stats.get("smoothing")),
