@@ -187,6 +187,18 @@ def table(title: str, rows: dict[str, Any]) -> harness.Table:
     return out
 
 
+def _by_backend(rows: dict[str, Any]) -> str:
+    counts: dict[str, list[int]] = {}
+    for r in rows.values():
+        if r["status"] != "solved":
+            continue
+        for segment in r.get("segments", []):
+            entry = counts.setdefault(segment["backend"], [0, 0])
+            entry[0] += segment["wrist_peaks"] > 1
+            entry[1] += 1
+    return ", ".join(f"{name} {bad} of {all_}" for name, (bad, all_) in sorted(counts.items()))
+
+
 def totals(rows: dict[str, Any]) -> str:
     solved = [r for r in rows.values() if r["status"] == "solved"]
     acc = max((r.get("max_acc_exact", 0.0) for r in solved), default=0.0)
@@ -209,6 +221,21 @@ def suite_of(rows: dict[str, Any]) -> harness.SuiteResult:
         )
         suite.notes.append(f"**Before:** {totals(before)}.")
     suite.notes.append(f"**Now:** {totals(rows)}.")
+    suite.notes.append(
+        f"**Multi-peaked segments by solver:** now {_by_backend(rows)}"
+        + (f"; before {_by_backend(json.loads(BEFORE.read_text()))}." if BEFORE.is_file() else ".")
+    )
+    if BEFORE.is_file():
+        before = json.loads(BEFORE.read_text())
+        lost = [
+            f"{key.replace('_right_arm', '')} ({rows[key]['status']} now)"
+            for key in rows
+            if key in before
+            and before[key]["status"] == "solved"
+            and rows[key]["status"] != "solved"
+        ]
+        if lost:
+            suite.notes.append(f"**Solved before, not now:** {', '.join(lost)}.")
     suite.notes.append(
         "Acceleration limits: 20 rad/s² per joint on both arms (the descriptor default). "
         "*q̈ FD* is the largest |Δq̇|/Δt between samples, *exact* the largest |q̈| of the "
