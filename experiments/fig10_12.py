@@ -265,7 +265,7 @@ def report(result: Fig10Result) -> str:
             f"G5 θ_e = {math.degrees(opt2.values[StateVariable.THETA_E]):.1f}°"
         )
     for record in a2ml.segments:
-        tried = ", ".join(f"{name} {status}" for name, status in record.attempts)
+        tried = ", ".join(f"{name} {status}" for name, status, _ in record.attempts)
         lines.append(f"    MS{record.index + 1}: {record.backend} ({tried})")
     lines.append(
         "    closest to the column: "
