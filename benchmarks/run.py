@@ -40,6 +40,7 @@ SUITES: dict[str, str] = {
     "replanning": "replanning_loop",
     "robots": "real_robots",
     "profile": "flagship_profile",
+    "motion": "motion_quality",
 }
 """Suite name → module (in the order of BENCHMARKS.md)."""
 

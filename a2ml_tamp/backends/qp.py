@@ -18,7 +18,11 @@ At every control step (fixed rate 1/dt) it solves
   constant, goal-directed ones equal at start and end and lower in between;
 - f_min, f_max: for each joint, max(−q'_max, −κ_q (q̃ − q_min)) and min(q'_max,
   κ_q (q_max − q̃)), with q̃ the look-ahead of `qp_integration` and κ_q = `limit_gain`,
-  κ_q·dt ≤ 1: no point of the trajectory can cross a limit, ever;
+  κ_q·dt ≤ 1: no point of the trajectory can cross a limit, ever; intersected with
+  q'_k ± q''_max dt (the arm's acceleration limits: the trapezoid rule's acceleration is
+  constant on each step, so this bounds the validated curve's exactly), and towards a
+  position limit |q'| ≤ √(2 · 0.8 q''_max · gap) so that every joint can brake before its
+  limit; where the bounds still contradict, the position bound wins;
 - dampers (Faverjon–Tournassoud, refs. [46, 53]): for every link–obstacle or self pair
   closer than `influence_distance`, ḋ = J_d Q' ≥ −κ_d max(d̃ − d_s, 0) (the rows
   C_col = −J_d, Δ'_max = κ_d max(d̃ − d_s, 0)), d̃ = d + ḋ_k·dt/2 the look-ahead distance,
@@ -34,8 +38,8 @@ it report failure, that step's velocity is zero (always feasible; counted in
 
 After the segment's T a settle phase (V_ref = 0, feedback only, at most `settle_time`)
 lets the arm converge; it ends early once the state is within a tenth of the tolerances,
-or once the arm has stopped (against a limit or an obstacle). Then one last sample brings
-the arm to rest. The result is REACHED when the end state is within `position_tolerance`
+or once the arm has stopped (against a limit or an obstacle). Then the arm brakes to rest
+at its acceleration limits. The result is REACHED when the end state is within `position_tolerance`
 [m] / `angle_tolerance` [rad] of the reference end, STALLED otherwise (with the limits and
 pairs it stopped against, and the residual per variable), TIMEOUT when the time budget ran
 out, UNSAFE if the validator finds any violation (never returned as REACHED).
@@ -83,6 +87,8 @@ AT_LIMIT = 1e-3
 NEAR_SAFETY = 2e-3
 """[m] A pair within d_s + this at the end is reported as what stopped the arm."""
 _CLOCK_EVERY = 8  # steps between two looks at the clock
+BRAKING_SHARE = 0.8
+"""Share of a joint's acceleration limit its braking distance to a position limit assumes."""
 
 
 @dataclass(frozen=True)
@@ -210,7 +216,10 @@ class _Run:
         self.system[7:14] = math.sqrt(options.damping) * np.eye(7)
         self.kinematics = space_kinematics(arm, self.space, self.system[0:7])
         self.backend = qp_backend(options.solver, 7, len(world.pairs))
-        self.recorder = TrapezoidRecorder(q_start, dt, self.track_steps + self.settle_steps + 1)
+        braking = math.ceil(float(np.max(arm.velocity_limit / arm.acceleration_limit)) / dt) + 2
+        self.recorder = TrapezoidRecorder(
+            q_start, dt, self.track_steps + self.settle_steps + 1 + braking
+        )
         self.watch_pairs = len(world.pairs) > 0
 
     def execute(self, clock: float) -> SegmentResult:
@@ -227,6 +236,11 @@ class _Run:
         limits = np.stack([arm.lower, arm.upper])
         speed = np.array(arm.velocity_limit, dtype=float)
         negative_speed = -speed
+        change = np.asarray(arm.acceleration_limit, dtype=float) * options.dt
+        reach_lower, reach_upper = np.empty(7), np.empty(7)
+        box_lower, box_upper = np.empty(7), np.empty(7)
+        braking = np.empty((2, 7))
+        braking_gain = 2.0 * BRAKING_SHARE * np.asarray(arm.acceleration_limit, dtype=float)
         gaps = np.empty((2, 7))
         gap_lower, gap_upper = gaps[0], gaps[1]
         lower, upper = backend.box[0], backend.box[1]
@@ -242,6 +256,8 @@ class _Run:
         states, velocities, weights = self.states, self.velocities, self.weights
         watch_pairs, deadline = self.watch_pairs, self.deadline
         q = recorder.q
+        hat = self.space is Space.HAT
+        held_l: tuple[float, float, float] | None = None
         for k in range(track + settle):
             started = perf_counter()
             if k % _CLOCK_EVERY == 0 and started > deadline:
@@ -252,6 +268,8 @@ class _Run:
             else:
                 reference, v_ref, w = self.end_state, zero_velocity, end_weights
             kinematics.update(q, w)  # system[0:7] = W J
+            if hat:
+                held_l = _hold_arm_plane_normal(kinematics, held_l)
             error = kinematics.error(reference)
             if k >= track:
                 if within_tolerance(residuals(self.space, error), position_tol, angle_tol):
@@ -266,6 +284,25 @@ class _Run:
             gaps *= kappa_q
             np.maximum(gap_lower, negative_speed, out=lower)
             np.minimum(gap_upper, speed, out=upper)
+            # |q'_{k+1} − q'_k| ≤ a_max dt: the trapezoid rule's acceleration is constant on
+            # a step, so this bounds the Hermite curve's exactly; where it contradicts the
+            # position/velocity box (a joint braking at a limit), the box wins
+            # a joint must be able to brake to rest before its limit at the acceleration
+            # limit: |q'| ≤ √(2 a_brake gap) towards it (a_brake = BRAKING_SHARE × a_max)
+            np.subtract(limits, recorder.lookahead, out=braking)
+            np.abs(braking, out=braking)
+            braking *= braking_gain
+            np.sqrt(braking, out=braking)
+            np.maximum(lower, -braking[0], out=lower)
+            np.minimum(upper, braking[1], out=upper)
+            box_lower[:], box_upper[:] = lower, upper
+            np.subtract(recorder.qd, change, out=reach_lower)
+            np.add(recorder.qd, change, out=reach_upper)
+            np.maximum(lower, reach_lower, out=reach_lower)
+            np.minimum(upper, reach_upper, out=reach_upper)
+            feasible = reach_lower <= reach_upper
+            np.copyto(lower, reach_lower, where=feasible)
+            np.copyto(upper, reach_upper, where=feasible)
             rows = bound = None
             if watch_pairs:
                 distance, rate, _ = world.distance_rows(q, influence)
@@ -282,6 +319,12 @@ class _Run:
                     if count > rows_max:
                         rows_max = count
             solution = backend.solve(hessian, linear, rows, bound)
+            if solution is None and rows is not None:
+                # the dampers cannot be met within one step's velocity change (the arm
+                # moves too fast towards a body to stop in time): safety first, the
+                # acceleration bound gives way for this step (the validator reports it)
+                lower[:], upper[:] = box_lower, box_upper
+                solution = backend.solve(hessian, linear, rows, bound)
             velocity = recorder.slot()
             np.minimum(zero if solution is None else solution, upper, out=velocity)
             np.maximum(velocity, lower, out=velocity)
@@ -295,7 +338,7 @@ class _Run:
             step_total += elapsed
             if elapsed > step_max:
                 step_max = elapsed
-        recorder.stop()
+        recorder.stop(arm.acceleration_limit)
         return self._conclude(
             clock, steps, settled, step_total, step_max, rows_total, rows_max, errors, timed_out
         )
@@ -342,6 +385,7 @@ class _Run:
             stats=stats,
             stalled_because=self._what_stopped(),
             timed_out=timed_out,
+            stretch_for_timing=True,
         )
 
     def _what_stopped(self) -> str:
@@ -359,6 +403,30 @@ class _Run:
             for d, pair in zip(distance.tolist(), pairs, strict=True):
                 reasons.append(f"{pair} at {1e3 * d:.2f} mm")
         return "; ".join(reasons) if reasons else "no limit or obstacle binds: a local minimum"
+
+
+def _hold_arm_plane_normal(
+    kinematics: Any, previous: tuple[float, float, float] | None
+) -> tuple[float, float, float]:
+    """The HAT state's arm-plane normal l held continuous through α = π (the arm straight).
+
+    l = ±z_4 with the sign of sin ψ (`arm.evaluator`): where the elbow passes straight, l
+    flips, O_s = [r, l, r × l] turns by π about r and θ_sw jumps, and the joints would chase
+    it. l cannot turn by more than a right angle in one control step, so a step where it
+    points against its previous value is that flip: l (and r × l) keep their previous
+    sense, α continues beyond π (2π − |ψ|) and θ_e's Jacobian row changes sign with l —
+    one continuous chart through the singularity. Returns the l used."""
+    state = kinematics.state
+    current = (state[1], state[4], state[7])
+    if previous is None or (
+        current[0] * previous[0] + current[1] * previous[1] + current[2] * previous[2] >= 0.0
+    ):
+        return current
+    for i in (1, 4, 7, 2, 5, 8):  # l and r × l: the 2nd and 3rd columns of O_s
+        state[i] = -state[i]
+    state[9] = 2.0 * math.pi - state[9]
+    kinematics.jacobian[3, 3] = -kinematics.jacobian[3, 3]
+    return (state[1], state[4], state[7])
 
 
 def _max_errors(space: Space, tracking: np.ndarray) -> dict[str, float]:

@@ -10,12 +10,18 @@ fraction of the space's extent and misses thin bars. In the constrained space a 
 subdivided through the IK until consecutive configurations are that close; an IK branch
 jump shows up as a step that never gets small, and makes the motion invalid.
 
-The path found is shortcut and its corners rounded (`path_smoothing`: each new motion
-through the same motion check, so both keep the path constraint; without the rounding each
-corner is a jump of the joint velocities), made dense, and time-parameterised with eq. 9's
-cosine profile along its length (one bell-shaped speed profile), slowed until every joint
-stays within `velocity_fraction` of its velocity limit. The trajectory passes the validator
-before it is returned as reached.
+A joint-space path is simplified by OMPL's own PathSimplifier (with the same motion check),
+then made a smooth cubic spline whose every piece passes the state check at the validator's
+resolution and timed with eq. 9's bell along it at the shortest duration within
+`velocity_fraction` of the joint velocity and acceleration limits (`path_timing`). A
+constrained-space path is shortcut and its corners rounded (`path_smoothing`: each new
+motion through the same motion check, so both keep the path constraint), made dense, and
+timed with the bell on the spline through its configurations; should that spline fail the
+validator, or no spline through a joint-space path pass the state check, the dense path is
+time-parameterised with eq. 9's cosine profile along its length, slowed until every joint
+stays within `velocity_fraction` of its velocity limit (the executor then stretches it for
+the acceleration limits). The trajectory passes the validator before it is returned as
+reached.
 """
 
 from __future__ import annotations
@@ -27,17 +33,19 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
+from scipy.interpolate import CubicSpline, PchipInterpolator
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends import ompl_adapter
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.backends.path_smoothing import linear, round_corners, shortcut
+from a2ml_tamp.backends.path_timing import bell_timed, smooth_path, time_optimal_duration
 from a2ml_tamp.backends.rrt_space import ConstrainedSpace, segment_is_all_goal
 from a2ml_tamp.decompose.values import goal_value, residuals, state_of, state_values
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Segment, progress
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
+from a2ml_tamp.scene.validate import stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
 
 _MAX_DEPTH = 24
@@ -79,6 +87,12 @@ def _max_rates(trajectory: JointTrajectory) -> np.ndarray:
     )
 
 
+def _contact(world: CollisionWorld, q: np.ndarray) -> str:
+    """The closest pair at q and its distance [mm] (negative: penetration)."""
+    distance, index = world.closest_pair(q)
+    return f"pair {'–'.join(world.pairs[index].names)}, {1e3 * distance:.1f} mm"
+
+
 class RrtSolver:
     """Sampling-based segment solver (see the module docstring)."""
 
@@ -91,6 +105,7 @@ class RrtSolver:
         dt: float = 0.01,
         velocity_fraction: float = 0.9,
         simplify: bool = True,
+        report_time_optimal: bool = False,
     ) -> None:
         if planner not in ompl_adapter.PLANNERS:
             from a2ml_tamp.errors import UnknownNameError
@@ -103,6 +118,7 @@ class RrtSolver:
         self.dt = dt
         self.velocity_fraction = velocity_fraction
         self.simplify = simplify
+        self.report_time_optimal = report_time_optimal
 
     def supports(self, segment: Segment) -> bool:
         return True
@@ -142,9 +158,13 @@ class RrtSolver:
             )
         budget = max(0.05, time_budget - (time.perf_counter() - started))
         result = ompl_adapter.plan(
-            problem, planner=self.planner, seed=seed, time_budget=budget, simplify=False
+            problem,
+            planner=self.planner,
+            seed=seed,
+            time_budget=budget,
+            simplify=self.simplify and space is None,  # OMPL's PathSimplifier (joint space)
         )
-        if result.found and self.simplify:
+        if result.found and self.simplify and space is not None:
             shortcut_started = time.perf_counter()
             deadline = started + time_budget
             result.path = round_corners(
@@ -177,9 +197,25 @@ class RrtSolver:
             return SegmentResult(
                 status, self.name, JointTrajectory.stationary(q_start), message=message, stats=stats
             )
-        dense = self._dense(result.path, space, radii, q_start)
-        trajectory = self._time_parameterise(arm, dense, space, float(segment.duration))  # type: ignore[arg-type]
+        nominal = float(segment.duration)  # type: ignore[arg-type]
+        trajectory = None
+        if space is None:
+            trajectory = self._smooth_trajectory(arm, result.path, problem, radii, nominal, stats)
+        if trajectory is None:
+            dense = self._dense(result.path, space, radii, q_start)
+            if space is not None:
+                trajectory = self._bell_on_dense(arm, world, dense, space, nominal, stats)
+            if trajectory is None:
+                trajectory = self._time_parameterise(arm, dense, space, nominal)
+            checked = len(dense.q)
+        else:
+            checked = len(trajectory)
         report = validate_trajectory(arm, world, trajectory)
+        stretch = stretched_for_limits(arm, world, trajectory, report)
+        if stretch is not None:  # a timing fault only: the same path, slower
+            trajectory, report = stretch.trajectory, stretch.after
+            stats["stretched_by"] = stretch.factor
+            stats["stretch"] = stretch.describe()
         stats["validation"] = report.to_data()
         stats["solve_time"] = time.perf_counter() - started
         residuals = self._residuals(arm, segment, space, trajectory.q[-1])
@@ -196,7 +232,8 @@ class RrtSolver:
             SegmentStatus.REACHED,
             self.name,
             trajectory,
-            message=f"path found in {mode} ({len(dense.q)} checked configurations)",
+            message=f"path found in {mode} ({checked} configurations)"
+            + (f"; {stats['stretch']}" if "stretch" in stats else ""),
             residuals=residuals,
             stats=stats,
         )
@@ -227,7 +264,10 @@ class RrtSolver:
             "goal_q": [g.tolist() for g in goals] or [candidates[0].q.tolist()],
         }
         if not goals:
-            info["reason"] = f"all {len(candidates)} goal configurations collide"
+            info["reason"] = (
+                f"all {len(candidates)} goal configurations collide; the first: "
+                f"{_contact(world, candidates[0].q)}"
+            )
             return None, info
         resolution = self.resolution
 
@@ -258,7 +298,7 @@ class RrtSolver:
             return None, info
         goal_x, goal_q = goal
         if world.in_collision(goal_q):
-            info["reason"] = "the goal configuration collides"
+            info["reason"] = f"the goal configuration collides: {_contact(world, goal_q)}"
             info["goal_q"] = [goal_q.tolist()]
             return None, info
         info["goal_configurations"] = 1
@@ -379,6 +419,92 @@ class RrtSolver:
         return self._step_keys(space, qa, space.key_points(qa), qb) is not None
 
     # -- post-processing ---------------------------------------------------------------
+    def _bell_on_dense(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        dense: _DensePath,
+        space: ConstrainedSpace,
+        nominal: float,
+        stats: dict[str, Any],
+    ) -> JointTrajectory | None:
+        """A constrained path (its tracked configurations, no point more than `resolution`
+        apart, each on the constraint) timed with one bell within the velocity and
+        acceleration limits on the cubic spline through them (`path_timing.bell_timed`);
+        None unless the result passes the validator (the caller then times the
+        configurations as before)."""
+        began = time.perf_counter()
+        points = np.array(dense.q)
+        keep = np.concatenate([[True], np.linalg.norm(np.diff(points, axis=0), axis=1) > 1e-9])
+        points = points[keep]
+        if len(points) < 3 or dense.x is None:
+            return None
+        xs = [x for x, k in zip(dense.x, keep, strict=True) if k]
+        steps = np.sqrt(np.linalg.norm(np.diff(points, axis=0), axis=1))
+        knots = np.concatenate([[0.0], np.cumsum(steps)])
+        knots /= knots[-1]
+        spline = CubicSpline(knots, points, axis=0)
+        timing = bell_timed(arm, spline, nominal, self.dt, self.velocity_fraction)
+        # each inner sample back onto the constraint: its x between the tracked states, the
+        # IK solution nearest the spline's configuration (as `_sample` does)
+        positions = np.array(timing.trajectory.q)
+        index = np.clip(np.searchsorted(knots, timing.parameter, side="right") - 1, 0, len(xs) - 2)
+        for j in range(1, len(positions) - 1):
+            k = int(index[j])
+            fraction = (timing.parameter[j] - knots[k]) / (knots[k + 1] - knots[k])
+            x = space.interpolate(xs[k], xs[k + 1], float(min(max(fraction, 0.0), 1.0)))
+            q = space.configuration(x, positions[j])
+            if q is not None and float(np.max(np.abs(q - positions[j]))) < 0.05:
+                positions[j] = q
+        trajectory = JointTrajectory(timing.trajectory.t, positions, timing.trajectory.qd)
+        report = validate_trajectory(arm, world, trajectory)
+        stretch = stretched_for_limits(arm, world, trajectory, report)
+        if stretch is not None:  # the spline's bell a little beyond a limit somewhere
+            trajectory, report = stretch.trajectory, stretch.after
+        ok = report.ok
+        stats["smoothing"] = {
+            "spline": ok,
+            "through": "the tracked configurations of the constrained path",
+            "duration": trajectory.duration,
+            "duration_bound": timing.bound if stretch is None else "stretched",
+            "wrist_share": timing.wrist_share,
+            "seconds": time.perf_counter() - began,
+        }
+        return trajectory if ok else None
+
+    def _smooth_trajectory(
+        self,
+        arm: Arm,
+        path: list[np.ndarray],
+        problem: ompl_adapter.SamplingProblem,
+        radii: np.ndarray,
+        nominal: float,
+        stats: dict[str, Any],
+    ) -> JointTrajectory | None:
+        """A joint-space path (OMPL-simplified) as a smooth spline timed with one bell within
+        the velocity and acceleration limits (`path_timing`); None when no spline through
+        the path passes the state check (the polyline is then timed as before)."""
+        began = time.perf_counter()
+
+        def valid(q: np.ndarray) -> bool:
+            return arm.within_limits(q) and bool(problem.is_valid(q))
+
+        spline = smooth_path(path, valid, radii, self.resolution)
+        if spline is None:
+            stats["smoothing"] = {"spline": False, "seconds": time.perf_counter() - began}
+            return None
+        timing = bell_timed(arm, spline, nominal, self.dt, self.velocity_fraction)
+        optimal = time_optimal_duration(arm, spline) if self.report_time_optimal else None
+        stats["smoothing"] = {
+            "spline": True,
+            "duration": timing.duration,
+            "duration_bound": timing.bound,
+            "wrist_share": timing.wrist_share,
+            "time_optimal_duration": optimal,
+            "seconds": time.perf_counter() - began,
+        }
+        return timing.trajectory
+
     def joint_path_trajectory(
         self, arm: Arm, world: CollisionWorld, waypoints: list[np.ndarray], duration: float = 0.0
     ) -> JointTrajectory:

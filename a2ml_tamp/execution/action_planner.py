@@ -30,18 +30,21 @@ from a2ml_tamp.backends.rrt_space import segment_is_all_goal
 from a2ml_tamp.budget import DEFAULT_TIMEOUT_S, renamed_timeout
 from a2ml_tamp.decompose.action_types import ActionType
 from a2ml_tamp.decompose.decomposition import Decomposition, decompose
+from a2ml_tamp.decompose.values import goal_domain_faults
 from a2ml_tamp.errors import A2mlError, InputError, Location
 from a2ml_tamp.execution.timing import initial_state, segment_duration
 from a2ml_tamp.language import (
     Action,
     GoalConstraint,
     PathConstraint,
+    Primitive,
     Segment,
     blend,
     parse,
     to_text,
 )
 from a2ml_tamp.scene import CollisionWorld, ValidationReport, validate_trajectory
+from a2ml_tamp.scene.validate import stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
 
 BACKENDS = ("auto", "qp", "rrt")
@@ -58,14 +61,15 @@ OPTIMISED_TYPES = frozenset(
 @dataclass(frozen=True, eq=False)
 class SegmentRecord:
     """How one segment was solved: the segment with its T, its notation, the solver that
-    produced the trajectory, every attempt (solver, status), and its times in the action."""
+    produced the trajectory, every attempt (solver, status, its reason in full), and its times
+    in the action."""
 
     index: int
     segment: Segment
     text: str
     backend: str
     result: SegmentResult
-    attempts: tuple[tuple[str, str], ...]
+    attempts: tuple[tuple[str, str, str], ...]
     t_start: float
     t_end: float
 
@@ -170,12 +174,10 @@ def _slowed_down(
     segment: Segment,
     soft: frozenset[Any],
 ) -> SegmentResult:
-    """An unsafe segment result whose only fault is a joint-velocity excess — a timing
-    fault (a sampled path whose cubic overshoots a limit between two samples), not a
-    geometric one — slowed down uniformly: the same path in stretched time (t − t0 scaled
-    by c, qd by 1/c, so every velocity by exactly 1/c), c chosen so that the peak is
-    SLOWED_PEAK of its limit. Positions do not change, so the position limits and the
-    collisions it passed still hold; the slowed trajectory is validated again. Any other
+    """An unsafe segment result whose only faults are joint velocity, acceleration (or jerk)
+    excesses — timing faults, not geometric ones — stretched in time
+    (`stretched_for_limits`: the same path, every ratio brought to SLOWED_PEAK of its
+    limit), validated again and reported (message and `stats["stretched_by"]`). Any other
     fault, or an end off the segment's target, leaves the result as it was."""
     trajectory = result.trajectory
     if result.status is not SegmentStatus.UNSAFE or len(trajectory) < 2:
@@ -183,23 +185,87 @@ def _slowed_down(
     if not _on_target(result, segment, soft):
         return result
     report = validate_trajectory(arm, world, trajectory)
-    if report.ok or any(v.kind != "velocity_limit" for v in report.violations):
-        return result
-    factor = report.max_velocity_ratio / SLOWED_PEAK
-    t0 = trajectory.t_start
-    slowed = JointTrajectory(
-        t0 + (trajectory.t - t0) * factor, trajectory.q, trajectory.qd / factor
-    )
-    if not validate_trajectory(arm, world, slowed).ok:
+    stretch = stretched_for_limits(arm, world, trajectory, report, SLOWED_PEAK)
+    if stretch is None:
         return result
     return replace(
         result,
         status=SegmentStatus.REACHED,
-        trajectory=slowed,
-        message=(
-            f"{result.message}; slowed down by {factor:.3f} (only a velocity limit was "
-            f"exceeded, peak {report.max_velocity_ratio:.3f} of it)"
-        ),
+        trajectory=stretch.trajectory,
+        message=f"{result.message}; {stretch.describe()}",
+        stats={**result.stats, "stretched_by": stretch.factor},
+    )
+
+
+THRASHING_FACTOR = 5.0
+"""A segment whose joint path ∫|q̇|dt is longer than THRASHING_FACTOR × its straight joint
+distance |q_end − q_start| + THRASHING_SLACK is thrashing: not reached, whatever its end."""
+THRASHING_SLACK = 1.0  # [rad]
+WRIST_DETOUR_FACTOR = 4.0
+"""… and so is one whose wrist travels more than WRIST_DETOUR_FACTOR × its displacement +
+WRIST_DETOUR_SLACK (the room an obstacle detour may take)."""
+WRIST_DETOUR_SLACK = 0.3  # [m]
+THRASHING_RESEARCHES = 2
+"""Further searches (other seeds) a sampling backend gets after a thrashing path."""
+
+
+def path_lengths(arm: Arm, trajectory: JointTrajectory) -> dict[str, float]:
+    """The joint path ∫|q̇|dt [rad] (the trapezoid rule on the samples' velocities), the
+    straight joint distance [rad], the wrist's path and displacement [m] (FK at the samples)."""
+    t, q, qd = trajectory.t, trajectory.q, trajectory.qd
+    joint = float(np.trapezoid(np.linalg.norm(qd, axis=1), t)) if len(t) > 1 else 0.0
+    wrist = np.array([arm.pose(qi).P_w for qi in q])
+    return {
+        "joint_path": joint,
+        "joint_straight": float(np.linalg.norm(q[-1] - q[0])),
+        "wrist_path": float(np.sum(np.linalg.norm(np.diff(wrist, axis=0), axis=1))),
+        "wrist_displacement": float(np.linalg.norm(wrist[-1] - wrist[0])),
+    }
+
+
+def _not_thrashing(arm: Arm, world: CollisionWorld, result: SegmentResult) -> SegmentResult:
+    """A reached segment whose joints or wrist travel absurdly far for where it goes
+    (THRASHING_FACTOR, WRIST_DETOUR_FACTOR) is not reached: THRASHING, with the lengths."""
+    if not result.done or len(result.trajectory) < 2:
+        return result
+    lengths = path_lengths(arm, result.trajectory)
+    joint_bound = THRASHING_FACTOR * lengths["joint_straight"] + THRASHING_SLACK
+    wrist_bound = WRIST_DETOUR_FACTOR * lengths["wrist_displacement"] + WRIST_DETOUR_SLACK
+    faults = []
+    if lengths["joint_path"] > joint_bound:
+        faults.append(
+            f"the joints travel {lengths['joint_path']:.2f} rad for a straight joint distance "
+            f"of {lengths['joint_straight']:.2f} rad (more than {THRASHING_FACTOR:g} × it + "
+            f"{THRASHING_SLACK:g} rad)"
+        )
+    if lengths["wrist_path"] > wrist_bound:
+        faults.append(
+            f"the wrist travels {lengths['wrist_path']:.2f} m for a displacement of "
+            f"{lengths['wrist_displacement']:.3f} m (more than {WRIST_DETOUR_FACTOR:g} × it + "
+            f"{WRIST_DETOUR_SLACK:g} m)"
+        )
+    if not faults:
+        return result
+    return replace(
+        result,
+        status=SegmentStatus.THRASHING,
+        message=f"thrashing: {'; '.join(faults)} ({result.message})",
+        stats={**result.stats, "path_lengths": lengths},
+    )
+
+
+def _on_target_or_stalled(
+    result: SegmentResult, segment: Segment, soft: frozenset[Any]
+) -> SegmentResult:
+    """A REACHED result whose goals or user paths end above the solver's tolerances is not
+    reached (whatever the solver said): STALLED, with the residuals."""
+    if not result.reached or _on_target(result, segment, soft):
+        return result
+    text = ", ".join(f"{name} {value:.3g}" for name, value in sorted(result.residuals.items()))
+    return replace(
+        result,
+        status=SegmentStatus.STALLED,
+        message=f"residuals above tolerance ({text}): not reached ({result.message})",
     )
 
 
@@ -299,6 +365,7 @@ def plan_action(
     attempts = 1 if given else max(1, int(decomposition_attempts))
     decomposing = 0.0
     result: ActionResult | None = None
+    failures: list[str] = []
     for attempt in range(attempts):
         attempt_seed = seed + attempt * RESEED
         begun = time.perf_counter()
@@ -307,6 +374,17 @@ def plan_action(
                 arm, world, q_start, action, goal, path, attempt_seed, safety_distance
             )
         assert decomposition is not None
+        refused, computed = _out_of_domain(arm, decomposition)
+        if refused is not None:
+            decomposing += time.perf_counter() - begun
+            result = replace(
+                refused,
+                timings={"decomposition_s": decomposing, "decompositions": float(attempt + 1)},
+            )
+            if not computed or given:
+                return result  # GC(A) itself asks for it: no decomposition can help
+            failures.append(f"decomposition {attempt + 1} (seed {attempt_seed}): {refused.message}")
+            continue  # a computed goal value out of its domain: decompose again
         decomposing += time.perf_counter() - begun
         timings = {"decomposition_s": decomposing, "decompositions": float(attempt + 1)}
         result = _refine(
@@ -323,6 +401,8 @@ def plan_action(
             started,
             timings,
         )
+        if not result.ok:
+            failures.append(f"decomposition {attempt + 1} (seed {attempt_seed}): {result.message}")
         if (
             result.ok
             or decomposition.type not in OPTIMISED_TYPES
@@ -333,7 +413,34 @@ def plan_action(
     if result.ok or attempts == 1 or result.timings.get("decompositions", 1.0) == 1.0:
         return result
     count = int(result.timings["decompositions"])
-    return replace(result, message=f"{result.message} (after {count} decompositions)")
+    return replace(result, message=f"after {count} decompositions: " + " | ".join(failures))
+
+
+def _out_of_domain(arm: Arm, decomposition: Decomposition) -> tuple[ActionResult | None, bool]:
+    """The action refused before any motion when a goal value lies outside its variable's
+    domain (`goal_domain_faults`), and whether the value was computed by the decomposition
+    for its segments (True: another decomposition may do better) rather than given in GC(A)
+    or in explicit segments (False). (None, False) when every goal value is in its domain."""
+    faults = goal_domain_faults(arm, (decomposition.goal.primary, decomposition.goal.secondary))
+    computed = False
+    if not faults and decomposition.action is not None:
+        primitives: list[Primitive | None] = []
+        for segment in decomposition.action.segments:
+            primitives += [segment.primitive, segment.complement]
+        faults = goal_domain_faults(arm, tuple(primitives))
+        computed = decomposition.type is not ActionType.I
+    if not faults:
+        return None, False
+    refused = ActionResult(
+        "geometric_failure",
+        decomposition,
+        (),
+        JointTrajectory.stationary(np.zeros(7)),
+        None,
+        message=f"refused: {'; '.join(faults)}",
+        cause="unreachable",
+    )
+    return refused, computed
 
 
 def _refine(
@@ -389,12 +496,14 @@ def _refine(
         order = [choice] if choice != "auto" else [_default_backend(timed)]
         if choice == "auto":
             order.append("qp" if order[0] == "rrt" else "rrt")
-        attempts: list[tuple[str, str]] = []
+        attempts: list[tuple[str, str, str]] = []
         result: SegmentResult | None = None
         used = order[0]
         soft = decomposition.soft_hold(index)
         soft_path = decomposition.soft_path and index == 0
-        for name in order:
+        tries = [(name, 0) for name in order]
+        while tries:
+            name, reseed = tries.pop(0)
             remaining = min(deadline - time.perf_counter(), segment_budget)
             if remaining <= 0.05:
                 break
@@ -402,7 +511,7 @@ def _refine(
             if name == "rrt" and soft:
                 target = _relax_soft_holds(arm, world, timed, soft, q, safety_distance) or timed
             result = solver(name, soft).solve(
-                arm, world, target, q, time_budget=remaining, seed=seed + index
+                arm, world, target, q, time_budget=remaining, seed=seed + index + reseed * RESEED
             )
             used = name
             result = _slowed_down(arm, world, result, target, soft)
@@ -412,12 +521,17 @@ def _refine(
                 # next segment takes the arm to G1 from where it stopped
                 result = replace(
                     result,
-                    status=SegmentStatus.REACHED,
+                    status=SegmentStatus.FOLLOWED,
                     message=f"soft path followed as far as it goes ({result.message})",
                 )
-            attempts.append((name, result.status.value))
-            if result.reached:
+            result = _on_target_or_stalled(result, timed, soft)
+            result = _not_thrashing(arm, world, result)
+            attempts.append((name, result.status.value, result.message))
+            if result.done:
                 break
+            thrashing = result.status is SegmentStatus.THRASHING and name == "rrt"
+            if thrashing and reseed < THRASHING_RESEARCHES:  # another search may do better
+                tries.insert(0, (name, reseed + 1))
         if result is None:
             return _timeout(decomposition, records, pieces, q_start, timings, started)
         duration = result.trajectory.duration
@@ -428,7 +542,7 @@ def _refine(
         )
         pieces.append(result.trajectory)
         clock += duration
-        if not result.reached:
+        if not result.done:
             trajectory = _join(pieces)
             cause = {
                 SegmentStatus.STALLED: "blocked",
@@ -436,6 +550,7 @@ def _refine(
                 SegmentStatus.NOT_FOUND: "not_found",
                 SegmentStatus.TIMEOUT: "timeout",
                 SegmentStatus.UNSAFE: "unsafe",
+                SegmentStatus.THRASHING: "thrashing",
             }[result.status]
             blocking = _blocking(world, result.q_final) if cause in ("blocked", "not_found") else ()
             if cause in ("not_found", "unreachable") and not blocking:
@@ -448,7 +563,10 @@ def _refine(
                 tuple(records),
                 trajectory,
                 None,
-                message=f"segment {index + 1} ({used}): {result.message}",
+                message=f"segment {index + 1}: "
+                + "; then ".join(
+                    f"{name}: {status} ({reason})" for name, status, reason in attempts
+                ),
                 cause=cause,
                 blocking=blocking,
                 timings=timings,

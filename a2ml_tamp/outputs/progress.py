@@ -26,12 +26,12 @@ def _segments_text(result: Any) -> Text:
     text = Text()
     for record in result.segments:
         status = record.result.status.value
-        style = "green" if record.result.reached else "red"
+        style = "green" if record.result.done else "red"
         text.append(f"\n     segment {record.index + 1}: ", style="dim")
         text.append(f"{record.backend} ")
         text.append(status, style=style)
         text.append(f"  {record.t_end - record.t_start:.2f} s", style="dim")
-        tried = [f"{b} {s}" for b, s in record.attempts[:-1]]
+        tried = [f"{b} {s}" for b, s, _ in record.attempts[:-1]]
         if tried:
             text.append(f"  (after {', '.join(tried)})", style="dim")
     return text

@@ -172,11 +172,15 @@ def test_an_obstacle_on_the_path_is_never_penetrated(arm):
     assert not result.trajectory.qd[-1].any()
 
 
-def test_the_goal_weights_dip_lets_the_goal_leave_its_path_mid_motion(arm):
+def test_the_goal_weights_dip_lets_the_goal_leave_its_path_mid_motion(arm, monkeypatch):
     """Sec. 5.3.1: a P_w line with O_w and θ_sw goals, so fast that the reference needs 1.6×
     the joint velocity limits at its peak (T/2): eq. 7 cannot track all of it. With equal
     base weights, a constant W spreads the error over P_w and the goals; the dipping goal
-    weights keep P_w on its line and let the goals lag mid-motion; both end on the goal."""
+    weights keep P_w on its line and let the goals lag mid-motion; both end on the goal.
+    The velocity limits are what binds here: the acceleration limits (20 rad/s², which a
+    reference this fast breaks too, and which then dominate the lag on Centauro) are lifted
+    for this test of the weights."""
+    monkeypatch.setattr(arm, "acceleration_limit", np.full(7, 1e4))
     q0 = np.array(arm.home)
     start = arm.cpsa(q0)
     turn = np.array([[math.cos(0.5), -math.sin(0.5), 0.0], [math.sin(0.5), math.cos(0.5), 0.0]])
@@ -297,3 +301,28 @@ def test_the_registry_builds_it_with_options():
     assert isinstance(solver, QpSolver) and solver.name == "qp"
     assert solver.weights == WeightSchedule(variables={"Pw": 5.0})
     assert solver.dt == 0.02 and solver.solver == "daqp"
+
+
+def test_the_arm_plane_normal_is_held_through_the_straight_arm(arm):
+    """At α = π (the elbow straight) the evaluator's l = ±z_4 flips with the sign of sin ψ;
+    the QP holds it: l keeps its sense, α continues beyond π, θ_e's row changes sign."""
+    from a2ml_tamp.backends.qp import _hold_arm_plane_normal
+
+    evaluator = arm.evaluator("hat")
+    q = np.array(arm.home, dtype=float)
+    straight = math.pi - evaluator._elbow_offset  # q_4 where ψ = π
+    samples = []
+    held = None
+    for q4 in (straight - 0.01, straight + 0.01):
+        q[3] = q4
+        evaluator.update(q)
+        raw = (evaluator.state[1], evaluator.state[4], evaluator.state[7])
+        row = evaluator.jacobian[3, 3]
+        held = _hold_arm_plane_normal(evaluator, held)
+        samples.append((np.array(raw), np.array(held), evaluator.state[9], row))
+    (raw0, held0, alpha0, row0), (raw1, held1, alpha1, row1) = samples
+    assert raw0 @ raw1 < 0.0  # the evaluator's l flipped ...
+    assert held0 @ held1 > 0.99  # ... the held one did not
+    assert alpha0 == pytest.approx(math.pi - 0.01, abs=1e-9)
+    assert alpha1 == pytest.approx(math.pi + 0.01, abs=1e-9)  # continuous through π
+    assert evaluator.jacobian[3, 3] == pytest.approx(-row1) and row0 == pytest.approx(-row1)
