@@ -310,7 +310,7 @@ def test_the_arm_plane_normal_is_held_through_the_straight_arm(arm):
 
     evaluator = arm.evaluator("hat")
     q = np.array(arm.home, dtype=float)
-    straight = math.pi - evaluator._elbow_offset  # q_4 where ψ = π
+    straight = math.pi - evaluator._triangle.offset  # q_4 where ψ = π (ψ = ψ0 + q_4)
     samples = []
     held = None
     for q4 in (straight - 0.01, straight + 0.01):

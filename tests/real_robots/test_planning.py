@@ -107,7 +107,7 @@ def test_a_task_on_the_mesh_heavy_whole_body_robot_keeps_its_budget():
     arm = load_arm("romeo_right_arm")
     for budget in (1.5, 3.0):
         result = solve(
-            "shelf_pick_place", "shelf_pick_place/cup_to_shelf", robot=arm, timeout=budget
+            "shelf_pick_place", "shelf_pick_place/cup_to_shelf", robot=arm, timeout_s=budget
         )
         assert result.timings["total_s"] <= 1.1 * budget, (budget, result.timings)
 

@@ -118,7 +118,7 @@ def test_a_push_blocked_by_the_table_ends_as_a_geometric_failure(tmp_path) -> No
     (tmp_path / "one_box.scene.yaml").write_text(scene.replace(start, start + g1))
     (tmp_path / "one_box.pddl").write_text((folder / "one_box.pddl").read_text())
     robot = str(write_example_arm("g1_right_arm", tmp_path / "g1", capsules=True))
-    result = solve("push_box", str(tmp_path / "one_box.pddl"), robot=robot, timeout=120)
+    result = solve("push_box", str(tmp_path / "one_box.pddl"), robot=robot, timeout_s=120)
     assert result.status == "geometric_failure"
     assert "(push box-a) failed" in result.message and "blocked by table" in result.message
     assert result.verification["ok"] is True  # the executed prefix still validates

@@ -7,15 +7,26 @@ import json
 import numpy as np
 import pytest
 
+from a2ml_tamp import load_arm
 from a2ml_tamp.errors import InputError
 from a2ml_tamp.outputs.exports import csv_text, ros_trajectory
 from a2ml_tamp.transfer import Recording, read_recording
 
 
 def _plan_data(recording: Recording) -> dict:
-    """The parts of a plan result the exports read."""
+    """The parts of a plan result the exports read (the ROS export also carries the limits)."""
+    arm = load_arm("coman_right_arm")
+    robot = {
+        "name": arm.name,
+        "joint_names": [f"j{i}" for i in range(7)],
+        "lower": arm.lower.tolist(),
+        "upper": arm.upper.tolist(),
+        "velocity_limit": arm.velocity_limit.tolist(),
+        "acceleration_limit": arm.acceleration_limit.tolist(),
+        "jerk_limit": None,
+    }
     return {
-        "robot": {"name": "coman_right_arm", "joint_names": [f"j{i}" for i in range(7)]},
+        "robot": robot,
         "trajectory": {
             "t": recording.t.tolist(),
             "q": recording.q.tolist(),

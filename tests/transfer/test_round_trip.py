@@ -88,7 +88,7 @@ def test_the_shipped_wave_and_point_task_replayed_on_coman(coman):
     from a2ml_tamp.outputs.result import result_to_json
     from a2ml_tamp.transfer import recording_from_data
 
-    result = solve("wave_and_point", "wave_and_point/one_visitor", robot=coman, timeout=60)
+    result = solve("wave_and_point", "wave_and_point/one_visitor", robot=coman, timeout_s=60)
     assert result.solved
     recording = recording_from_data(result_to_json(result), "<wave_and_point>")
     description = describe(coman, recording)
@@ -159,7 +159,7 @@ def test_a_joint_limit_on_the_target_is_reported(coman, planned):
     task = Task((Action(segments, action.overlaps),))
     transfer = replay(copy(description, task=task), load_arm("centauro_right_arm"))
     assert not transfer.ok
-    assert transfer.problems[0].startswith("action 1: a joint limit: segment 2 (qp): stalled")
+    assert transfer.problems[0].startswith("action 1: a joint limit: segment 2: qp: stalled")
     assert "j_arm2_" in transfer.problems[0]  # the joints at their limits are named
 
 
