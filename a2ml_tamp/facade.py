@@ -97,6 +97,59 @@ def resolve_scene(
     return load_scene(fallback) if fallback.is_file() else Scene()
 
 
+def start_state(
+    scene: str | Path | Scene | Mapping[str, Any] | None,
+    robot: str | Path | Arm | None,
+    problem_path: Path | None = None,
+) -> tuple[Arm, Scene, np.ndarray]:
+    """The arm, the scene in its base frame and the start configuration, as `solve` resolves
+    them (the scene's `initial_q`, else the arm's home)."""
+    scene_obj = resolve_scene(scene, problem_path)
+    arm = resolve_robot(robot, scene_obj)
+    based = scene_obj.in_base_frame(arm.shoulder_centre, arm.name)
+    q_start = based.start_configuration(arm.name) or arm.home
+    return arm, based, np.asarray(q_start, dtype=float)
+
+
+def unplanned_result(
+    *,
+    status: str,
+    message: str,
+    elapsed_s: float,
+    scene: str | Path | Scene | Mapping[str, Any] | None = None,
+    robot: str | Path | Arm | None = None,
+    problem_path: Path | None = None,
+    planner: str = "pyperplan",
+    backend: str = "auto",
+    domain: str = "",
+    problem: str = "",
+) -> Any:
+    """The TaskResult of a task stopped before the planning loop answered (a budget that ran
+    out, a job cancelled): no plan, the arm at rest at its start, nothing to verify."""
+    from a2ml_tamp.tamp import TaskResult
+    from a2ml_tamp.tamp.loop import no_motion_verification
+    from a2ml_tamp.trajectory import JointTrajectory
+
+    arm, based, q_start = start_state(scene, robot, problem_path)
+    return TaskResult(
+        status=status,
+        arm=arm,
+        scene=based,
+        q_start=q_start,
+        steps=(),
+        trajectory=JointTrajectory.stationary(q_start),
+        replans=(),
+        verification=no_motion_verification(),
+        timings={"symbolic_s": 0.0, "geometric_s": 0.0, "total_s": elapsed_s},
+        message=message,
+        planner=planner,
+        backend=backend,
+        domain=domain,
+        problem=problem,
+        symbolic_only=False,
+    )
+
+
 def solve(
     domain: str | Path,
     problem: str | Path,
@@ -125,12 +178,9 @@ def solve(
     default_worker().start()  # the planner's imports overlap with the rest of the loading
     domain_obj, _ = _domain(domain)
     problem_obj, problem_path = _problem(domain_obj, problem, domain_obj.name)
-    scene_obj = resolve_scene(scene, problem_path)
-    arm = resolve_robot(robot, scene_obj)
-    based = scene_obj.in_base_frame(arm.shoulder_centre, arm.name)
-    if q_start is None:
-        q_start = based.start_configuration(arm.name) or arm.home
-    q = np.asarray(q_start, dtype=float)
+    arm, based, q_default = start_state(scene, robot, problem_path)
+    scene_obj = based
+    q = q_default if q_start is None else np.asarray(q_start, dtype=float)
     violations = arm.limit_violations(q)
     if violations:
         name, value, lo, hi = violations[0]

@@ -1,7 +1,7 @@
-"""The dependencies routes declare (FastAPI's `Annotated` style): the settings, the planning
-pool and the store of recent results. The pool and the store live on `app.state`, made by
-the app's lifespan (main.py); the settings come from the cached `get_settings`, which tests
-and `a2ml-tamp serve` replace through `app.dependency_overrides`."""
+"""The dependencies routes declare (FastAPI's `Annotated` style): the settings and the job
+engine. The engine lives on `app.state`, made by the app's lifespan (main.py); the settings
+come from the cached `get_settings`, which tests and `a2ml-tamp serve` replace through
+`app.dependency_overrides`."""
 
 from __future__ import annotations
 
@@ -9,8 +9,7 @@ from typing import Annotated
 
 from fastapi import Depends, FastAPI, Request
 
-from a2ml_tamp.api.plan_store import PlanStore
-from a2ml_tamp.api.pool import PlanningPool
+from a2ml_tamp.api.jobs import JobEngine
 from a2ml_tamp.api.settings import Settings, get_settings
 
 
@@ -21,14 +20,9 @@ def app_settings(app: FastAPI) -> Settings:
     return provider()
 
 
-def get_pool(request: Request) -> PlanningPool:
-    return request.app.state.pool
-
-
-def get_plan_store(request: Request) -> PlanStore:
-    return request.app.state.plans
+def get_engine(request: Request) -> JobEngine:
+    return request.app.state.engine
 
 
 SettingsDep = Annotated[Settings, Depends(get_settings)]
-PoolDep = Annotated[PlanningPool, Depends(get_pool)]
-PlanStoreDep = Annotated[PlanStore, Depends(get_plan_store)]
+EngineDep = Annotated[JobEngine, Depends(get_engine)]

@@ -11,9 +11,10 @@ server's own file there and then, so no string of a request ever reaches `open`.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from typing import Any
 
+from a2ml_tamp.api.json_depth import data_depth
 from a2ml_tamp.arm import robot_names
 from a2ml_tamp.errors import InputError, Location, UnknownNameError
 from a2ml_tamp.pddl import shipped_domains, shipped_problems
@@ -73,6 +74,34 @@ def shipped_problem(value: str, domain: str | None, field: str = "problem") -> t
     raise UnknownNameError("problem", value, valid or all_problems())
 
 
+def check_scene_size(scene: dict[str, Any], max_depth: int, max_bodies: int) -> None:
+    """Refuse (422) a scene nested deeper than `max_depth` (the scene itself is level 1 of
+    the body's 2) or with more than `max_bodies` obstacles and objects."""
+    depth = data_depth(scene, max_depth)
+    if depth + 1 > max_depth:
+        raise InputError(
+            f"the scene nests deeper than this server reads ({max_depth} levels of arrays and "
+            "objects in a body)",
+            Location(REQUEST, field="scene"),
+        )
+    for kind in ("obstacles", "objects"):
+        items = scene.get(kind)
+        if isinstance(items, list) and len(items) > max_bodies:
+            raise InputError(
+                f"the scene has {len(items)} {kind}; this server plans with at most "
+                f"{max_bodies} obstacles and objects together",
+                Location(REQUEST, field=f"scene.{kind}"),
+            )
+    lists = [scene.get(kind) for kind in ("obstacles", "objects")]
+    bodies = sum(len(items) for items in lists if isinstance(items, list))
+    if bodies > max_bodies:
+        raise InputError(
+            f"the scene has {bodies} obstacles and objects; this server plans with at most "
+            f"{max_bodies}",
+            Location(REQUEST, field="scene"),
+        )
+
+
 @dataclass(frozen=True)
 class PlanJob:
     """A checked plan request: shipped names or texts, the scene as data, the budget [s].
@@ -108,6 +137,19 @@ class PlanJob:
         found = re.search(r"\(\s*problem\s+([^\s()]+)", self.problem_text or "", re.IGNORECASE)
         return found.group(1).lower() if found else ""
 
+    def to_data(self) -> dict[str, Any]:
+        """The job as JSON data (for a job record and a Celery message)."""
+        data = asdict(self)
+        data["shipped_problem"] = list(self.shipped_problem) if self.shipped_problem else None
+        return data
+
+    @classmethod
+    def from_data(cls, data: dict[str, Any]) -> PlanJob:
+        values = dict(data)
+        shipped = values.get("shipped_problem")
+        values["shipped_problem"] = tuple(shipped) if shipped else None
+        return cls(**values)
+
     def message(self, budget_s: float) -> dict[str, Any]:
         """The job as the worker reads it (worker.py), with the budget left at dispatch."""
         return {
@@ -138,6 +180,8 @@ def plan_job(
     seed: int,
     default_timeout_s: float,
     max_timeout_s: float,
+    max_json_depth: int = 32,
+    max_scene_bodies: int = 1000,
 ) -> PlanJob:
     """The checked job of a plan request (see the module docstring); raises InputError (422)
     or UnknownNameError (404) naming the field."""
@@ -147,6 +191,8 @@ def plan_job(
             f"the time budget may be at most {max_timeout_s:g} s on this server, got {budget:g}",
             Location(REQUEST, field="timeout_s"),
         )
+    if scene is not None:
+        check_scene_size(scene, max_json_depth, max_scene_bodies)
     domain_name = None if _is_pddl_text(domain) else shipped_domain(domain)
     problem_name = None if _is_pddl_text(problem) else shipped_problem(problem, domain_name)
     if robot is not None:

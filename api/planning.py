@@ -1,6 +1,9 @@
-"""A plan request from a checked job to its plan result: the pool runs it; an expired budget
-becomes a `timeout` result; a worker's error becomes the library's exception again, so the
-same handlers (errors.py) answer it as they answer an error found in the server.
+"""From a worker's answer to what a job ends with: a plan result, or an error body.
+
+An expired budget becomes a `timeout` result (written by the server, timeout_result.py); a
+worker's error becomes the library's exception again (`worker_error`) and then the same
+ErrorResponse body the handlers (errors.py) answer an error found in the server with, so a
+job's `error` and POST /plan's error answer are one thing.
 
 The server process imports the writer of timeout results (the plan result module and what it
 needs: about 1.5 s) off the start-up path: `preload()` runs once the pool is starting.
@@ -13,12 +16,16 @@ import importlib
 from typing import Any
 
 from a2ml_tamp.api.inputs import PlanJob
-from a2ml_tamp.api.pool import Expired, PlanningPool
+from a2ml_tamp.api.pool import Expired
 from a2ml_tamp.errors import A2mlError, InputError, Location, UnknownNameError
 
 
 class PlanningFailed(Exception):
     """The planner failed in a way no input explains (a bug); the server's log says more."""
+
+
+class OverMemoryLimit(A2mlError):
+    """The plan needed more memory than a planning worker may use (the worker's cap)."""
 
 
 def worker_error(error: dict[str, Any]) -> Exception:
@@ -31,6 +38,8 @@ def worker_error(error: dict[str, Any]) -> Exception:
         return UnknownNameError(str(error["kind"]), str(error["name"]), error.get("valid", ()))
     if kind == "rejected":
         return A2mlError(message)
+    if kind == "memory":
+        return OverMemoryLimit(message)
     return PlanningFailed(message)
 
 
@@ -42,23 +51,25 @@ def preload() -> None:
     importlib.import_module(_TIMEOUT_RESULT)
 
 
-async def run_plan(job: PlanJob, pool: PlanningPool) -> dict[str, Any]:
-    """The plan result JSON of `job` (a planning failure is a result, with its status)."""
-    outcome = await pool.run(job.message, job.timeout_s)
-    if isinstance(outcome, Expired):
-        if outcome.stopped:
-            message = (
-                f"the time budget of {job.timeout_s:g} s ran out; the planning process was "
-                "stopped at the deadline"
-            )
-        else:
-            message = (
-                f"the time budget of {job.timeout_s:g} s ran out while the plan waited for "
-                "a free planning worker"
-            )
-        timeout_result = importlib.import_module(_TIMEOUT_RESULT).timeout_result
-        return await asyncio.to_thread(timeout_result, job, message, outcome.elapsed_s)
-    answer = outcome.data
-    if answer.get("ok"):
-        return answer["result"]
-    raise worker_error(answer.get("error") or {})
+def expired_message(job: PlanJob, outcome: Expired) -> str:
+    """Why the budget ran out, as the timeout result says it."""
+    if outcome.stopped:
+        return (
+            f"the time budget of {job.timeout_s:g} s ran out; the planning process was "
+            "stopped at the deadline"
+        )
+    if outcome.waited:
+        return (
+            f"the time budget of {job.timeout_s:g} s ran out while the plan waited for a "
+            "free planning worker"
+        )
+    return (
+        f"the time budget of {job.timeout_s:g} s ran out before the plan could start (a "
+        "worker was free): the budget is too small to plan in"
+    )
+
+
+async def stopped_result(job: PlanJob, message: str, elapsed_s: float) -> dict[str, Any]:
+    """The `timeout` plan result of `job` (written in a thread: it loads the scene)."""
+    timeout_result = importlib.import_module(_TIMEOUT_RESULT).timeout_result
+    return await asyncio.to_thread(timeout_result, job, message, elapsed_s)

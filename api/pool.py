@@ -8,8 +8,12 @@ under it are killed (process_tree.py) and a fresh one is started in its place, s
 request does can hold the server or a worker past its deadline.
 
 At most `max_in_flight` jobs run or wait at once; one more raises `PoolBusy` (a 503 with
-Retry-After). Expected endings are outcomes (`Answer`, `Expired`); misuse and a crashed
-worker raise.
+Retry-After, estimated from the measured durations of the last plans). Expected endings are
+outcomes (`Answer`, `Expired`). A worker that ends mid-plan is replaced and the plan is run
+once more on another worker; a second loss raises `WorkerCrashed` (a 503 with Retry-After).
+Any failure while a job is handed to a worker gives the worker back (nothing was sent) or
+replaces it (something was): no failure leaks a worker. A cancelled run (the request went
+away, the job was cancelled) stops its worker and frees its slot at once.
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ import json
 import logging
 import math
 import os
+import statistics
 import sys
 import time
 from collections import deque
@@ -46,7 +51,16 @@ class PoolBusy(Exception):
 
 
 class WorkerCrashed(Exception):
-    """A worker ended while it planned (a crash of native code, memory); it was replaced."""
+    """Workers ended while they planned (a crash of native code, memory) twice in a row; they
+    were replaced, and the job may be tried again after `retry_after_s` seconds."""
+
+    def __init__(self, message: str, retry_after_s: int = 1) -> None:
+        self.retry_after_s = retry_after_s
+        super().__init__(message)
+
+
+class JobNotSent(Exception):
+    """The job could not be written for a worker (its worker was given back untouched)."""
 
 
 @dataclass(frozen=True)
@@ -59,11 +73,13 @@ class Answer:
 
 @dataclass(frozen=True)
 class Expired:
-    """The budget ran out: while the job waited for a worker (`stopped` False), or while it
-    ran, so that its worker was stopped (`stopped` True)."""
+    """The budget ran out: while the job waited for a worker (`stopped` False, `waited` True),
+    before it could start although a worker was free (both False: a budget too small to
+    plan in), or while it ran, so that its worker was stopped (`stopped` True)."""
 
     stopped: bool
     elapsed_s: float
+    waited: bool = True
 
 
 class _Worker:
@@ -77,24 +93,42 @@ class _Worker:
     def pid(self) -> int:
         return self.process.pid
 
-    async def read(self, timeout_s: float) -> dict[str, Any]:
-        """The next answer; TimeoutError after `timeout_s`; WorkerCrashed if it ended."""
+    async def read(
+        self, timeout_s: float, on_event: Callable[[dict[str, Any]], None] | None = None
+    ) -> dict[str, Any]:
+        """The next answer (its events before it go to `on_event`); TimeoutError after
+        `timeout_s`; WorkerCrashed if it ended."""
         assert self.process.stdout is not None
-        line = await asyncio.wait_for(self.process.stdout.readline(), timeout_s)
-        if not line.endswith(b"\n"):
-            code = await self.process.wait()
-            raise WorkerCrashed(f"the planning process ended (exit code {code})")
-        return await asyncio.to_thread(json.loads, line)
+        deadline = time.monotonic() + timeout_s
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise TimeoutError
+            line = await asyncio.wait_for(self.process.stdout.readline(), left)
+            if not line.endswith(b"\n"):
+                code = await self.process.wait()
+                raise WorkerCrashed(f"the planning process ended (exit code {code})")
+            data = await asyncio.to_thread(json.loads, line)
+            if "event" not in data:
+                return data
+            if on_event is not None:
+                on_event(data["event"])
 
-    async def ask(self, message: dict[str, Any], timeout_s: float) -> dict[str, Any]:
+    async def ask(
+        self,
+        line: bytes,
+        timeout_s: float,
+        on_event: Callable[[dict[str, Any]], None] | None = None,
+    ) -> dict[str, Any]:
+        """Send one job (a JSON line) and read its answer."""
         assert self.process.stdin is not None
         try:
-            self.process.stdin.write((json.dumps(message) + "\n").encode("utf-8"))
+            self.process.stdin.write(line)
             await self.process.stdin.drain()
         except (BrokenPipeError, ConnectionResetError):
             code = await self.process.wait()
             raise WorkerCrashed(f"the planning process ended (exit code {code})") from None
-        return await self.read(timeout_s)
+        return await self.read(timeout_s, on_event)
 
     async def kill(self) -> None:
         await asyncio.to_thread(kill_tree, self.pid)
@@ -123,6 +157,7 @@ class PlanningPool:
         kill_grace_s: float = 1.0,
         start_timeout_s: float = 120.0,
         command: tuple[str, ...] | None = None,
+        environment: dict[str, str] | None = None,
     ) -> None:
         if size < 1 or max_in_flight < 1:
             raise ValueError("a pool needs at least one worker and one slot")
@@ -131,7 +166,9 @@ class PlanningPool:
         self.kill_grace_s = kill_grace_s
         self.start_timeout_s = start_timeout_s
         self.command = command or (sys.executable, "-m", "a2ml_tamp.api.worker")
+        self.environment = {**os.environ, "PYTHONUNBUFFERED": "1", **(environment or {})}
         self.restarts = 0
+        self._durations: deque[float] = deque(maxlen=32)  # seconds of the last plans
         self._idle: list[_Worker] = []
         self._waiters: deque[asyncio.Future[_Worker]] = deque()
         self._busy: dict[int, float] = {}  # worker number -> the job's hard deadline
@@ -193,7 +230,7 @@ class PlanningPool:
                     stdout=asyncio.subprocess.PIPE,
                     start_new_session=True,  # its own group: a terminal's ^C is the server's
                     limit=_LINE_LIMIT,
-                    env={**os.environ, "PYTHONUNBUFFERED": "1"},
+                    env=self.environment,
                 )
             except OSError as error:  # out of processes or memory: try again later
                 log.error("cannot start a planning worker: %s", error)
@@ -226,7 +263,7 @@ class PlanningPool:
                 return
         self._idle.append(worker)
 
-    async def _acquire(self, timeout_s: float) -> _Worker | None:
+    async def _acquire(self, timeout_s: float | None) -> _Worker | None:
         while self._idle:
             worker = self._idle.pop()
             if worker.process.returncode is None:
@@ -246,54 +283,112 @@ class PlanningPool:
                 return None
             raise
 
+    def typical_plan_s(self) -> float:
+        """The median duration of the last plans [s] (1 s before any was measured)."""
+        return statistics.median(self._durations) if self._durations else 1.0
+
     def retry_after_s(self) -> int:
-        """Seconds until the first running job ends at the latest (1 when unknown)."""
-        now = time.monotonic()
-        soonest = min(self._busy.values(), default=now + 1.0)
-        return max(1, min(60, math.ceil(soonest - now)))
+        """Seconds until a slot is likely free: the plans ahead (running and waiting), shared
+        by the workers, at the measured median duration each; 1 to 60."""
+        rounds = max(1, math.ceil((self._in_flight - self.size + 1) / self.size))
+        return max(1, min(60, math.ceil(rounds * self.typical_plan_s())))
+
+    def full(self) -> bool:
+        """Whether one more capped job would be refused (PoolBusy)."""
+        return self._in_flight >= self.max_in_flight
 
     async def run(
-        self, message_for: Callable[[float], dict[str, Any]], budget_s: float
+        self,
+        message_for: Callable[[float], dict[str, Any]],
+        budget_s: float,
+        on_event: Callable[[dict[str, Any]], None] | None = None,
+        *,
+        capped: bool = True,
+        queue_counts: bool = True,
     ) -> Answer | Expired:
-        """Run the job `message_for(budget left)` within `budget_s` seconds (see above)."""
+        """Run the job `message_for(budget left)` within `budget_s` seconds (see above);
+        its progress events (and a `started` event per attempt) go to `on_event`. `capped`:
+        refused beyond `max_in_flight`; `queue_counts`: the wait for a worker counts against
+        the budget (else the budget starts when a worker takes the job)."""
         if self._closed:
             raise RuntimeError("the planning pool is closed")
-        if self._in_flight >= self.max_in_flight:
+        if capped and self.full():
             raise PoolBusy(self.retry_after_s(), self._in_flight)
         started = time.monotonic()
-        deadline = started + budget_s
+        deadline = started + budget_s if queue_counts else None
         self._in_flight += 1
         try:
-            worker = await self._acquire(budget_s)
-            left = deadline - time.monotonic()
-            if worker is None or left <= 0.05:
-                if worker is not None:
-                    self._release(worker)
-                return Expired(False, time.monotonic() - started)
-            self._busy[worker.number] = deadline + self.kill_grace_s
-            try:
-                data = await worker.ask(message_for(left), left + self.kill_grace_s)
-            except TimeoutError:
-                log.warning(
-                    "planning worker %d passed its deadline (%.1f s): stopped",
-                    worker.number,
-                    budget_s,
+            for attempt in (1, 2):
+                outcome, deadline = await self._attempt(
+                    message_for, started, budget_s, deadline, on_event, attempt
                 )
-                await self._replace(worker)
-                return Expired(True, time.monotonic() - started)
-            except (WorkerCrashed, ValueError) as error:
-                log.error("planning worker %d failed: %s", worker.number, error)
-                await self._replace(worker)
-                raise WorkerCrashed(str(error)) from None
-            except asyncio.CancelledError:  # the request went away: its worker is still busy
-                self._replace_soon(worker)
-                raise
-            finally:
-                self._busy.pop(worker.number, None)
-            self._release(worker)
-            return Answer(data, time.monotonic() - started)
+                if outcome is not None:
+                    return outcome
+            raise AssertionError("unreachable")  # pragma: no cover
         finally:
             self._in_flight -= 1
+
+    async def _attempt(
+        self,
+        message_for: Callable[[float], dict[str, Any]],
+        started: float,
+        budget_s: float,
+        deadline: float | None,
+        on_event: Callable[[dict[str, Any]], None] | None,
+        attempt: int,
+    ) -> tuple[Answer | Expired | None, float]:
+        """One try of a job: its outcome (None when its worker was lost and it may be tried
+        again) and its deadline."""
+        asked = time.monotonic()
+        worker = await self._acquire(None if deadline is None else deadline - asked)
+        if deadline is None:
+            deadline = time.monotonic() + budget_s
+        left = deadline - time.monotonic()
+        if worker is None or left <= 0.05:
+            if worker is not None:
+                self._release(worker)
+            waited = worker is None or time.monotonic() - asked > 0.05
+            return Expired(False, time.monotonic() - started, waited=waited), deadline
+        try:
+            line = (json.dumps(message_for(left), allow_nan=False) + "\n").encode("utf-8")
+        except BaseException as error:  # nothing was sent: the worker is as it was
+            self._release(worker)
+            if isinstance(error, Exception):
+                raise JobNotSent(f"the job cannot be written for a worker: {error!r}") from None
+            raise
+        self._busy[worker.number] = deadline + self.kill_grace_s
+        try:
+            if on_event is not None:
+                on_event({"type": "started", "worker": worker.number, "attempt": attempt})
+            data = await worker.ask(line, left + self.kill_grace_s, on_event)
+        except TimeoutError:
+            log.warning("planning worker %d passed its deadline: stopped", worker.number)
+            await self._replace(worker)
+            return Expired(True, time.monotonic() - started), deadline
+        except WorkerCrashed as error:
+            log.error("planning worker %d was lost mid-plan: %s", worker.number, error)
+            await self._replace(worker)
+            if attempt == 1 and deadline - time.monotonic() > 0.05:
+                log.warning("the plan is tried again on another worker")
+                return None, deadline
+            raise WorkerCrashed(
+                f"the planning process was lost twice while it planned ({error})",
+                self.retry_after_s(),
+            ) from None
+        except asyncio.CancelledError:  # the request went away, or the job was cancelled
+            self._replace_soon(worker)
+            raise
+        except BaseException as error:  # a broken answer, or anything else: never leak it
+            log.error("planning worker %d failed: %r", worker.number, error)
+            self._replace_soon(worker)
+            if isinstance(error, Exception):
+                raise WorkerCrashed(f"a planning worker failed ({error!r})") from None
+            raise
+        finally:
+            self._busy.pop(worker.number, None)
+        self._release(worker)
+        self._durations.append(time.monotonic() - asked)
+        return Answer(data, time.monotonic() - started), deadline
 
     def _replace_soon(self, worker: _Worker) -> None:
         task = asyncio.get_running_loop().create_task(self._replace(worker))

@@ -9,14 +9,17 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, StrictInt
 
 PLANNERS = ("pyperplan", "fast-downward")
 """The symbolic planners (a2ml_tamp.pddl.PLANNERS; a test keeps the two equal)."""
 BACKENDS = ("auto", "qp", "rrt")
 """The segment solvers a request may ask for (a2ml_tamp.execution BACKENDS; kept equal)."""
 MAX_TIMEOUT_S = 3600.0
-"""The schema's ceiling on a plan's budget; the server's own (settings) may be lower."""
+"""The ceiling no server goes above; the OpenAPI page states the server's own
+(`max_timeout_s`, main.py writes it into the schema)."""
+NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_\-]*$"
+"""A shipped robot's name (inputs.NAME); the server answers another with a 422 or a 404."""
 
 Planner = Literal["pyperplan", "fast-downward"]
 Backend = Literal["auto", "qp", "rrt"]
@@ -90,6 +93,7 @@ class PlanRequest(BaseModel):
         None,
         description="A shipped robot's name (GET /robots); null: the scene's robot, else "
         "coman_right_arm",
+        json_schema_extra={"pattern": NAME_PATTERN},
     )
     planner: Planner = Field("pyperplan", description="The symbolic planner")
     backend: Backend = Field("auto", description="The segment solver: auto (QP, RRT fallback)")
@@ -97,10 +101,15 @@ class PlanRequest(BaseModel):
         None,
         gt=0,
         le=MAX_TIMEOUT_S,
-        description="The request's time budget [s], queueing included; null: the server's "
-        "default. A plan over its budget is answered with status 'timeout'.",
+        allow_inf_nan=False,
+        description="The plan's time budget [s], at most the server's `max_timeout_s`; null: "
+        "the server's default. POST /plan counts the wait for a worker in it; a job "
+        "(POST /jobs) waits in the queue without spending it. A plan over its budget is "
+        "answered with status 'timeout'.",
     )
-    seed: int = Field(0, ge=0, le=2**31 - 1, description="Seed of the sampling solvers")
+    seed: StrictInt = Field(
+        0, ge=0, le=2**31 - 1, description="Seed of the sampling solvers (an integer)"
+    )
 
 
 class RobotInResult(BaseModel):
@@ -195,7 +204,8 @@ class ErrorResponse(BaseModel):
 
     error: str = Field(
         description="invalid_input | invalid_request | unknown_name | not_found | "
-        "request_too_large | busy | not_implemented | internal"
+        "request_too_large | over_memory_limit | busy | worker_lost | cancelled | "
+        "not_implemented | internal"
     )
     message: str
     location: ErrorLocation | None = None
@@ -255,8 +265,11 @@ class DomainDetail(BaseModel):
 
 
 class WorkerStatus(BaseModel):
-    """The planning pool: processes, how many are free, busy or starting, restarts."""
+    """The planning engine: `embedded` (this server's pool: processes, how many are free,
+    busy or starting, restarts) or `celery` (workers elsewhere: `ready` is 1 while the queue
+    answers, `queued` the jobs waiting in it)."""
 
+    engine: Literal["embedded", "celery"] = "embedded"
     size: int
     ready: int
     busy: int
@@ -264,6 +277,7 @@ class WorkerStatus(BaseModel):
     in_flight: int = Field(description="Plans running or waiting for a worker")
     max_in_flight: int
     restarts: int = Field(description="Workers replaced (stopped at a deadline, or ended)")
+    queued: int | None = Field(None, description="Jobs waiting in the queue (celery)")
 
 
 class Health(BaseModel):
@@ -272,4 +286,23 @@ class Health(BaseModel):
     status: Literal["ok", "starting"]
     version: str
     workers: WorkerStatus
-    kept_plans: int
+    kept_plans: int | None = Field(None, description="Jobs kept in memory (embedded)")
+
+
+class JobResponse(BaseModel):
+    """A plan job (POST /jobs, GET /jobs/{id}). `result` is the plan result once `done`
+    (whatever the plan's status); `error` an ErrorResponse body once `failed`. Times are
+    seconds since the epoch."""
+
+    model_config = ConfigDict(extra="allow")
+
+    id: str = Field(description="The job's id; its plan result is also GET /plans/{id}")
+    state: Literal["queued", "running", "done", "failed"]
+    created_at: float
+    started_at: float | None = None
+    finished_at: float | None = None
+    budget_s: float = Field(description="The plan's time budget [s]")
+    attempts: int = Field(description="How many times a worker started it (2: redelivered)")
+    worker: str | None = None
+    result: dict[str, Any] | None = Field(None, description="The plan result (when done)")
+    error: dict[str, Any] | None = Field(None, description="An ErrorResponse (when failed)")

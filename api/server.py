@@ -1,8 +1,10 @@
 """`a2ml-tamp serve`: the service under uvicorn.
 
 One uvicorn process serves HTTP on one event loop; `workers` is the number of planning
-processes beneath it (pool.py), which is where the CPU goes. (Several uvicorn processes would
-each hold a pool and a store of results of their own.)
+processes beneath it (pool.py), which is where the CPU goes (several uvicorn processes would
+each hold a pool and jobs of their own). With A2ML_TAMP_BROKER_URL set, the plans run on
+Celery workers instead (`a2ml-tamp worker`) and `workers` is unused: the API is stateless,
+and as many replicas as needed serve the same jobs.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ def run(host: str, port: int, workers: int) -> int:
     """Serve on host:port with `workers` planning processes until stopped; the exit code."""
     import uvicorn
 
+    from a2ml_tamp.api.http_protocol import JsonErrorsH11Protocol
     from a2ml_tamp.api.main import create_app
 
     if not 0 <= port <= 65535:
@@ -38,6 +41,7 @@ def run(host: str, port: int, workers: int) -> int:
         create_app(settings),
         host=host,
         port=port,
+        http=JsonErrorsH11Protocol,
         timeout_graceful_shutdown=10,
         log_level="info",
     )

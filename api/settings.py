@@ -37,8 +37,35 @@ class Settings(BaseModel):
         gt=0,
         description="how long past its budget a plan may run before its worker is stopped",
     )
-    kept_plans: int = Field(32, ge=1, description="results kept in memory for GET /plans/{id}")
+    kept_plans: int = Field(
+        256, ge=1, description="jobs and results the embedded engine keeps in memory"
+    )
     worker_start_timeout_s: float = Field(120.0, gt=0, description="a worker's start-up bound")
+    worker_memory_mb: int = Field(
+        4096,
+        ge=0,
+        description="address space a planning worker may use [MiB] (RLIMIT_AS); 0: no cap",
+    )
+    max_json_depth: int = Field(
+        32, ge=4, le=256, description="how deeply a request's JSON may nest (beyond: 422)"
+    )
+    max_scene_bodies: int = Field(
+        1000, ge=1, description="obstacles + objects a scene may hold (beyond: 422)"
+    )
+    broker_url: str | None = Field(
+        None,
+        description="redis://host:port/db: plan jobs go to Celery workers (`a2ml-tamp "
+        "worker`), jobs and results live in that Redis; unset: the embedded pool",
+    )
+    result_ttl_s: int = Field(
+        7 * 24 * 3600, ge=60, description="how long Redis keeps a job and its result [s]"
+    )
+    visibility_timeout_s: float | None = Field(
+        None,
+        gt=0,
+        description="how long a job taken by a worker that vanished stays invisible before "
+        "Redis hands it to another [s]; null: the largest budget + 60 s",
+    )
 
     @property
     def concurrent_plans(self) -> int:
@@ -46,6 +73,13 @@ class Settings(BaseModel):
         if self.max_concurrent_plans is None:
             return 4 * self.plan_workers
         return max(self.max_concurrent_plans, self.plan_workers)
+
+    @property
+    def redelivery_after_s(self) -> float:
+        """The broker's visibility timeout: longer than any job may run."""
+        if self.visibility_timeout_s is not None:
+            return self.visibility_timeout_s
+        return self.max_timeout_s + self.kill_grace_s + 60.0
 
     @classmethod
     def from_env(cls, environ: Mapping[str, str] | None = None) -> Settings:

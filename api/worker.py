@@ -2,27 +2,36 @@
 
 Started by the pool (pool.py) as `python -m a2ml_tamp.api.worker`, in a session of its own,
 and talked to in JSON lines: jobs on stdin (`PlanJob.message`), answers on the original stdout
-(fd 1 is pointed at stderr, so nothing a library prints can corrupt an answer). It imports the
+(fd 1 is pointed at stderr, so nothing a library prints can corrupt an answer); before its
+answer, a job's progress events (`{"event": {...}}`, see `progress_events`). The Celery task
+(celery_app.py) runs the same `run_job` in a Celery worker's process. It imports the
 whole stack and plans a tiny task once before saying it is ready, so a request does not pay
 the imports or the planner's start. The server stops it at a job's deadline (process_tree.py);
 it never has to stop itself.
 
 Answers: {"ok": true, "result": <plan result JSON>} or {"ok": false, "error": {"type":
-"input" | "unknown_name" | "rejected" | "internal", "message", "location", "kind", "name",
-"valid"}}. Shipped files are named in errors relative to the shipped folders
-(`domains/push_box/domain.pddl`), never by their place on the server.
+"input" | "unknown_name" | "rejected" | "memory" | "internal", "message", "location", "kind",
+"name", "valid"}}. A worker's address space is capped (`limit_memory`, RLIMIT_AS): a plan
+that needs more fails with MemoryError, answered as a "memory" error. Shipped files are named
+in errors relative to the shipped folders (`domains/push_box/domain.pddl`), never by their
+place on the server.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import resource
 import signal
 import sys
 import traceback
+from collections.abc import Callable
 from dataclasses import asdict
 from pathlib import Path
 from typing import IO, Any
+
+MEMORY_ENV = "A2ML_TAMP_WORKER_MEMORY_MB"
+EventSink = Callable[[dict[str, Any]], None]
 
 WARM_DOMAIN = """(define (domain warm) (:requirements :strips) (:predicates (at ?x) (link ?x ?y))
  (:action go :parameters (?a ?b) :precondition (and (at ?a) (link ?a ?b))
@@ -40,8 +49,32 @@ def _public(text: str) -> str:
     return text
 
 
+def limit_memory(megabytes: int | None = None) -> int:
+    """Cap this process's address space (RLIMIT_AS, inherited by what it starts) at
+    `megabytes` MiB (default: $A2ML_TAMP_WORKER_MEMORY_MB; 0 or unset: no cap); the cap set."""
+    if megabytes is None:
+        megabytes = int(os.environ.get(MEMORY_ENV, "0") or 0)
+    if megabytes > 0:
+        cap = megabytes * 1024 * 1024
+        resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
+    return megabytes
+
+
+def _memory_cap_mb() -> int:
+    soft, _ = resource.getrlimit(resource.RLIMIT_AS)
+    return 0 if soft == resource.RLIM_INFINITY else soft // (1024 * 1024)
+
+
 def _error(exc: BaseException) -> dict[str, Any]:
     from a2ml_tamp.errors import A2mlError, InputError, UnknownNameError
+
+    if isinstance(exc, MemoryError):
+        return {
+            "type": "memory",
+            "message": "the plan needed more memory than a planning worker may use here "
+            f"({_memory_cap_mb()} MiB; the server's A2ML_TAMP_WORKER_MEMORY_MB): make the "
+            "task smaller (fewer objects or action parameters to ground)",
+        }
 
     if isinstance(exc, InputError):
         location = asdict(exc.location)
@@ -61,8 +94,45 @@ def _error(exc: BaseException) -> dict[str, Any]:
     return {"type": "internal", "message": type(exc).__name__}
 
 
-def run_job(job: dict[str, Any]) -> dict[str, Any]:
-    """Solve one job through the facade (the CLI's `solve`); the answer as data."""
+def progress_events(sink: EventSink) -> Callable[[Any, Any], None]:
+    """The facade's progress callback (the one the CLI's progress bar takes) as events:
+    `action` for each refined action (with `ok`), and `replan` after one the geometry
+    refuted (the loop then replans, or ends when it cannot)."""
+    count = 0
+
+    def progress(action: Any, result: Any) -> None:
+        nonlocal count
+        count += 1
+        ok = bool(result.ok)
+        sink(
+            {
+                "type": "action",
+                "index": count,
+                "action": str(action),
+                "ok": ok,
+                "action_type": result.decomposition.type.value,
+                "duration_s": float(result.trajectory.duration),
+            }
+        )
+        if not ok:
+            sink(
+                {
+                    "type": "replan",
+                    "failed_action": str(action),
+                    "reason": f"{result.status}: {result.message}"[:500],
+                }
+            )
+
+    return progress
+
+
+def run_job(
+    job: dict[str, Any],
+    on_event: EventSink | None = None,
+    passthrough: tuple[type[BaseException], ...] = (),
+) -> dict[str, Any]:
+    """Solve one job through the facade (the CLI's `solve`); the answer as data. Progress
+    events go to `on_event` as they happen; exceptions of `passthrough` types are raised."""
     from a2ml_tamp.facade import solve
     from a2ml_tamp.outputs.result import result_to_json
     from a2ml_tamp.pddl import shipped_domain_file, shipped_problem_file
@@ -89,13 +159,17 @@ def run_job(job: dict[str, Any]) -> dict[str, Any]:
             backend=job["backend"],
             timeout=float(job["timeout_s"]),
             seed=int(job["seed"]),
+            progress=progress_events(on_event) if on_event is not None else None,
         )
         return {"ok": True, "result": result_to_json(result)}
-    except Exception as exc:  # a worker answers; it does not die of a bad job
+    except passthrough:
+        raise
+    except (Exception, MemoryError, RecursionError) as exc:  # it answers; a bad job is no crash
         return {"ok": False, "error": _error(exc)}
 
 
-def _warm_up() -> None:
+def warm_up() -> None:
+    """Import the whole stack and plan a tiny task, so that the first job pays neither."""
     from a2ml_tamp.arm import load_arm, robot_names
 
     for name in robot_names():
@@ -125,17 +199,22 @@ def main() -> None:
     answers = os.fdopen(os.dup(1), "w", encoding="utf-8")
     os.dup2(2, 1)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the server stops its workers itself
-    _warm_up()
+    warm_up()
+    limit_memory()  # after the warm-up: the stack's own imports are not a job's to pay for
     _write(answers, {"ready": True, "pid": os.getpid()})
+
+    def event(data: dict[str, Any]) -> None:
+        _write(answers, {"event": data})
+
     for line in sys.stdin:
         try:
             job = json.loads(line)
-        except json.JSONDecodeError as exc:
+        except (ValueError, RecursionError) as exc:
             _write(answers, {"ok": False, "error": {"type": "internal", "message": str(exc)}})
             continue
         try:
-            _write(answers, run_job(job))
-        except ValueError as exc:  # a result JSON cannot hold (NaN): a bug, reported as one
+            _write(answers, run_job(job, event))
+        except (ValueError, MemoryError) as exc:  # a result JSON cannot hold (NaN): a bug
             _write(answers, {"ok": False, "error": _error(exc)})
 
 

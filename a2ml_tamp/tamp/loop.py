@@ -118,10 +118,15 @@ def _cause_key(result: ActionResult) -> str:
     return "unreachable"
 
 
+def no_motion_verification() -> dict[str, object]:
+    """The verification of a result without motion: nothing to check, nothing violated."""
+    return {"max_limit_violation": 0.0, "min_clearance": None, "ok": True}
+
+
 def _verification(steps: list[StepRecord]) -> dict[str, object]:
     reports = [s.result.validation for s in steps if s.result is not None and s.result.validation]
     if not reports:
-        return {"max_limit_violation": 0.0, "min_clearance": None, "ok": True}
+        return no_motion_verification()
     clearances = [r.min_clearance for r in reports if np.isfinite(r.min_clearance)]
     return {
         "max_limit_violation": max(r.max_limit_violation for r in reports),
