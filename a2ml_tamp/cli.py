@@ -208,6 +208,30 @@ def _command_serve(args: argparse.Namespace, out: TextIO) -> int:
     return run(host=args.host, port=args.port, workers=args.workers)
 
 
+def _command_worker(args: argparse.Namespace, out: TextIO) -> int:
+    from a2ml_tamp.api.celery_app import run_worker
+
+    return run_worker(args.broker, args.concurrency, args.hostname, args.loglevel)
+
+
+def _command_batch(args: argparse.Namespace, out: TextIO) -> int:
+    from a2ml_tamp.api.batch import run_batch
+
+    return run_batch(
+        args.problems,
+        out=args.out,
+        robot=args.robot,
+        domain=args.domain,
+        workers=args.workers,
+        broker=args.broker,
+        planner=args.planner,
+        backend=args.backend,
+        timeout=args.timeout,
+        seed=args.seed,
+        stream=out,
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="a2ml-tamp",
@@ -262,6 +286,27 @@ def build_parser() -> argparse.ArgumentParser:
     serve.add_argument("--port", type=int, default=8000)
     serve.add_argument("--workers", type=int, default=2, help="planning worker processes")
     serve.set_defaults(handler=_command_serve)
+
+    worker = sub.add_parser("worker", help="run a Celery planning worker for the service")
+    worker.add_argument("--broker", help="redis://host:port/db (default: $A2ML_TAMP_BROKER_URL)")
+    worker.add_argument("--concurrency", type=int, default=1, help="planning processes")
+    worker.add_argument("--hostname", help="the worker's name (default: a2ml-tamp-HOST-PID)")
+    worker.add_argument("--loglevel", default="INFO")
+    worker.set_defaults(handler=_command_worker)
+
+    batch = sub.add_parser("batch", help="plan many problems in parallel, one result file each")
+    batch.add_argument("problems", nargs="+", metavar="PROBLEM", help="domain/name or a file")
+    batch.add_argument("--out", required=True, metavar="DIR", help="where the results go")
+    batch.add_argument("--robot", help="a shipped robot's name (default: the scene's)")
+    batch.add_argument("--domain", help="the domain file of problem files (default: beside)")
+    where = batch.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=int, help="processes on this machine (default: cores)")
+    where.add_argument("--broker", help="redis://host:port/db: plan on the Celery workers")
+    batch.add_argument("--planner", default="pyperplan")
+    batch.add_argument("--backend", default="auto")
+    batch.add_argument("--timeout", type=float, default=120.0, help="budget per problem [s]")
+    batch.add_argument("--seed", type=int, default=0)
+    batch.set_defaults(handler=_command_batch)
 
     parse = sub.add_parser("parse", help="check an A²ML text or file; print its normal form")
     parse.add_argument("text", metavar="TEXT|FILE")

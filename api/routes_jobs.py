@@ -107,7 +107,14 @@ async def delete_job(job_id: str, engine: EngineDep) -> JSONResponse:
     "/jobs/{job_id}/events",
     response_class=EventSourceResponse,
     summary="The job's progress as server-sent events",
-    responses=_NOT_FOUND,
+    responses={
+        404: {
+            "content": {
+                "application/json": {"schema": {"$ref": "#/components/schemas/ErrorResponse"}}
+            },
+            "description": "No such job (or expired)",
+        }
+    },
 )
 async def job_events(
     record: Annotated[JobRecord, Depends(_existing_job)],
