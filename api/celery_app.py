@@ -9,7 +9,7 @@ whose worker process died is put back (`task_reject_on_worker_lost`), a worker t
 at a time (`worker_prefetch_multiplier=1`), and the broker's visibility timeout (after which
 Redis hands an unacknowledged job to another worker: the whole worker machine vanished) is
 longer than the largest budget. Each job carries time limits from its own budget: a soft
-one (the task answers `timeout`), a hard one 5 s later (Celery kills the process). Records,
+one a little after it (the task answers `timeout`), a hard one 5 s later (Celery kills the process). Records,
 events and results live in Redis for `result_ttl_s` (redis_jobs.py); the task ends a job
 once, whatever was redelivered.
 """
@@ -31,6 +31,7 @@ from a2ml_tamp.api.settings import Settings, get_settings
 log = logging.getLogger("a2ml_tamp.api")
 
 TASK_NAME = "a2ml_tamp.plan"
+SOFT_LIMIT_MARGIN_S = 2.0
 HARD_LIMIT_MARGIN_S = 5.0
 
 
@@ -54,6 +55,8 @@ def make_celery(settings: Settings) -> Celery:
         worker_cancel_long_running_tasks_on_connection_loss=True,
         worker_proc_alive_timeout=120.0,  # a process imports the planning stack first
         worker_hijack_root_logger=False,
+        # a process that grew to most of its address-space cap is replaced after its job
+        worker_max_memory_per_child=(settings.worker_memory_mb * 1024 * 3) // 4 or None,
         broker_connection_retry_on_startup=True,
         broker_transport_options={
             "visibility_timeout": visibility,
@@ -68,8 +71,9 @@ def make_celery(settings: Settings) -> Celery:
 
 
 def time_limits(budget_s: float, settings: Settings) -> tuple[float, float]:
-    """(soft, hard) time limits of a job of `budget_s` seconds."""
-    soft = budget_s + settings.kill_grace_s
+    """(soft, hard) time limits of a job of `budget_s` seconds: the planner answers
+    `timeout` at its budget by itself; the limits catch what does not (native code)."""
+    soft = budget_s + settings.kill_grace_s + SOFT_LIMIT_MARGIN_S
     return soft, soft + HARD_LIMIT_MARGIN_S
 
 
@@ -133,7 +137,12 @@ def plan_task(
         if error is None
         else {"type": "failed", "error": error.get("error")}
     )
-    store.finish(ended, event, time.time() - started)
+    for _ in range(3):  # the soft time limit may strike here too; finishing is idempotent
+        try:
+            store.finish(ended, event, time.time() - started)
+            break
+        except SoftTimeLimitExceeded:
+            continue
     return {"status": ended.state}
 
 

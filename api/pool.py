@@ -386,7 +386,10 @@ class PlanningPool:
             raise
         finally:
             self._busy.pop(worker.number, None)
-        self._release(worker)
+        if (data.get("error") or {}).get("type") == "memory":
+            self._replace_soon(worker)  # at its cap: a fresh process takes its place
+        else:
+            self._release(worker)
         self._durations.append(time.monotonic() - asked)
         return Answer(data, time.monotonic() - started), deadline
 

@@ -5,9 +5,10 @@
     a2ml-tamp:done:<id>         set once, by whoever ends the job first     ditto
     a2ml-tamp:idempotency:<key> the id of the job first submitted with it   ditto
 
-A job is ended once: `finish` sets the done marker with SET NX, and only the one that set it
-writes the final record and the last event, so a job redelivered after its worker vanished,
-or run a second time for any reason, is never answered twice. The queue itself is Celery's
+A job is ended once: `finish` sets the done marker with SET NX and, only if it set it, writes
+the final record and the last event, all in one Lua script (atomic in Redis, and never half
+done by a client interrupted mid-call), so a job redelivered after its worker vanished, or run
+a second time for any reason, is never answered twice. The queue itself is Celery's
 (kombu's Redis transport); nothing here is a queue. `SyncJobs` serves the workers,
 `AsyncJobs` the API (redis-py's asyncio client).
 """
@@ -44,6 +45,24 @@ def done_key(job_id: str) -> str:
 
 def idempotency_key(key: str) -> str:
     return f"{PREFIX}:idempotency:{key}"
+
+
+_FINISH = """
+if redis.call('SET', KEYS[1], '1', 'NX', 'EX', ARGV[1]) then
+  redis.call('SET', KEYS[2], ARGV[2], 'EX', ARGV[1])
+  redis.call('XADD', KEYS[3], 'MAXLEN', '~', '10000', '*', 'data', ARGV[3])
+  redis.call('EXPIRE', KEYS[3], ARGV[1])
+  return 1
+end
+return 0
+"""
+
+
+def _finish_args(record: JobRecord, event: dict[str, Any], ttl_s: int) -> dict[str, Any]:
+    return {
+        "keys": [done_key(record.id), record_key(record.id), events_key(record.id)],
+        "args": [ttl_s, json.dumps(record.to_data()), _event_fields(event)["data"]],
+    }
 
 
 def _record(raw: bytes | str | None) -> JobRecord | None:
@@ -86,10 +105,9 @@ class SyncJobs:
 
     def finish(self, record: JobRecord, event: dict[str, Any], duration_s: float) -> bool:
         """Write the ended `record` and its last event, unless the job ended before."""
-        if not self.client.set(done_key(record.id), "1", nx=True, ex=self.ttl_s):
+        script = self.client.register_script(_FINISH)
+        if not script(**_finish_args(record, event, self.ttl_s)):
             return False
-        self.put(record)
-        self.emit(record.id, event)
         pipe = self.client.pipeline()
         pipe.lpush(DURATIONS, f"{duration_s:.4f}")
         pipe.ltrim(DURATIONS, 0, 31)
@@ -128,11 +146,9 @@ class AsyncJobs:
         return known.decode() if isinstance(known, bytes) else known
 
     async def finish(self, record: JobRecord, event: dict[str, Any]) -> bool:
-        if not await self.client.set(done_key(record.id), "1", nx=True, ex=self.ttl_s):
-            return False
-        await self.put(record)
-        await self.emit(record.id, event)
-        return True
+        """Write the ended `record` and its last event, unless the job ended before."""
+        script = self.client.register_script(_FINISH)
+        return bool(await script(**_finish_args(record, event, self.ttl_s)))
 
     async def read_events(self, job_id: str, after: str, block_ms: int) -> list[dict[str, Any]]:
         """The events after stream id `after` ("0" for all), waiting up to `block_ms`."""

@@ -65,10 +65,30 @@ def _memory_cap_mb() -> int:
     return 0 if soft == resource.RLIM_INFINITY else soft // (1024 * 1024)
 
 
+def _peak_mb() -> float:
+    """The most address space this process has held [MiB] (VmPeak; 0 where unknown)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmPeak:"):
+                return int(line.split()[1]) / 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    return 0.0
+
+
+def reached_memory_cap(exc: BaseException) -> bool:
+    """Whether `exc` came of the memory cap: a MemoryError, or any failure of native code
+    (which reports a refused allocation as it likes) once the process came near the cap."""
+    cap = _memory_cap_mb()
+    if cap == 0:
+        return isinstance(exc, MemoryError)
+    return isinstance(exc, MemoryError) or _peak_mb() >= 0.9 * cap
+
+
 def _error(exc: BaseException) -> dict[str, Any]:
     from a2ml_tamp.errors import A2mlError, InputError, UnknownNameError
 
-    if isinstance(exc, MemoryError):
+    if reached_memory_cap(exc):
         return {
             "type": "memory",
             "message": "the plan needed more memory than a planning worker may use here "

@@ -140,3 +140,29 @@ def bounded_service(_services: dict[str, Service]) -> Service:
 def client(service: Service) -> Iterator[httpx.Client]:
     with service.client() as session:
         yield session
+
+
+@pytest.fixture(scope="session")
+def cluster(tmp_path_factory: pytest.TempPathFactory):
+    """Redis, two Celery workers and an API over them (tests/api/cluster.py); skipped
+    without redis-server (required when $CI is set)."""
+    from tests.api.cluster import start_cluster
+    from tests.system_programs import require_program
+
+    require_program("redis-server")
+    running = start_cluster(tmp_path_factory.mktemp("cluster"))
+    try:
+        yield running
+    finally:
+        running.stop()
+
+
+@pytest.fixture(params=["embedded", "celery"])
+def engine_client(request: pytest.FixtureRequest) -> Iterator[httpx.Client]:
+    """A client of each engine in turn: the embedded pool, then Celery workers."""
+    if request.param == "embedded":
+        target = request.getfixturevalue("service")
+    else:
+        target = request.getfixturevalue("cluster").api
+    with target.client() as session:
+        yield session

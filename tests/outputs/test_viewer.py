@@ -18,7 +18,8 @@ from a2ml_tamp.outputs.animation import animation_payload
 from a2ml_tamp.outputs.result_arm import arm_of_result
 from a2ml_tamp.outputs.viewer import viewer_html, write_viewer
 from a2ml_tamp.scene import Pose
-from tests.outputs.chromium import BrowserError, chromium_path, open_page
+from tests.outputs.chromium import open_page
+from tests.system_programs import require_program
 
 BACKGROUND = np.array([0xF4, 0xF6, 0xF8]) / 255.0
 
@@ -96,10 +97,7 @@ def test_a_removed_object_is_hidden(tiny_data):
 
 @pytest.fixture(scope="module")
 def browser_ready():
-    try:
-        chromium_path()
-    except BrowserError as exc:
-        pytest.fail(str(exc))
+    require_program("chromium")  # skipped without it on a developer's machine; CI: required
 
 
 def _canvas_ink(page) -> float:
