@@ -9,15 +9,18 @@ whose worker process died is put back (`task_reject_on_worker_lost`), a worker t
 at a time (`worker_prefetch_multiplier=1`), and the broker's visibility timeout (after which
 Redis hands an unacknowledged job to another worker: the whole worker machine vanished) is
 longer than the largest budget. Each job carries time limits from its own budget: a soft
-one a little after it (the task answers `timeout`), a hard one 5 s later (Celery kills the process). Records,
-events and results live in Redis for `result_ttl_s` (redis_jobs.py); the task ends a job
-once, whatever was redelivered.
+one a little after it (the task answers `timeout`), a hard one 5 s later (Celery kills the
+process). Records, events and results live in Redis for `result_ttl_s` (redis_jobs.py); the
+task ends a job once, whatever was redelivered. A cancelled job's process is stopped with
+SIGTERM, on which it kills what it started (the symbolic planner runs in a session of its
+own) and ends.
 """
 
 from __future__ import annotations
 
 import logging
 import os
+import signal
 import socket
 import sys
 import time
@@ -161,8 +164,18 @@ def _warm_and_cap(**_: Any) -> None:
     """In each worker process: a tiny plan (the planner's own start), then the memory cap."""
     from a2ml_tamp.api.worker import limit_memory, warm_up
 
+    signal.signal(signal.SIGTERM, _stop_with_what_it_started)
     warm_up()
     limit_memory(get_settings().worker_memory_mb)
+
+
+def _stop_with_what_it_started(signum: int, frame: Any) -> None:
+    """SIGTERM (a revoked job, a worker's shutdown): kill this process's tree, then end."""
+    from a2ml_tamp.api.process_tree import descendants, kill_tree
+
+    for child in descendants(os.getpid()):
+        kill_tree(child)
+    os._exit(1)
 
 
 def run_worker(

@@ -129,8 +129,9 @@ class CeleryEngine(JobEngine):
             await self.jobs.finish(
                 record.ended(None, error), {"type": "failed", "error": "cancelled"}
             )
+            # Celery stops the process running it (celery_app.py: it kills what it started)
             await asyncio.to_thread(
-                self.celery.control.revoke, job_id, terminate=True, signal="SIGKILL"
+                self.celery.control.revoke, job_id, terminate=True, signal="SIGTERM"
             )
         return await self.jobs.get(job_id)
 

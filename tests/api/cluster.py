@@ -17,6 +17,7 @@ from pathlib import Path
 import pytest
 import redis
 
+from a2ml_tamp.api.process_tree import kill_tree
 from tests.api.conftest import Service, free_port, start_service
 from tests.system_programs import require_program
 
@@ -102,9 +103,9 @@ class Worker:
         return self.log.read_text(errors="replace")[-characters:]
 
     def kill9(self) -> None:
-        """kill -9 the worker and every process of its session: the machine vanished."""
+        """kill -9 the worker and every process it started: the machine vanished."""
         if self.process.poll() is None:
-            os.killpg(self.process.pid, signal.SIGKILL)
+            kill_tree(self.process.pid)
             self.process.wait(timeout=20)
 
     def stop(self) -> None:
