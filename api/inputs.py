@@ -80,8 +80,8 @@ def check_scene_size(scene: dict[str, Any], max_depth: int, max_bodies: int) -> 
     depth = data_depth(scene, max_depth)
     if depth + 1 > max_depth:
         raise InputError(
-            f"the scene nests deeper than this server reads ({max_depth} levels of arrays and "
-            "objects in a body)",
+            f"the scene nests deeper than {max_depth} levels of arrays and objects (counted "
+            "from the body's top; this server reads no deeper)",
             Location(REQUEST, field="scene"),
         )
     for kind in ("obstacles", "objects"):
