@@ -1,6 +1,7 @@
 # The a2ml-tamp HTTP service: `docker build -t a2ml-tamp . && docker run --init -p 8000:8000 a2ml-tamp`
-# (or `docker compose up`). POST /plan, GET /docs; settings by A2ML_TAMP_* variables
-# (api/settings.py), e.g. -e A2ML_TAMP_MAX_TIMEOUT_S=120.
+# (or `docker compose up`, which also runs Redis and Celery workers). POST /plan, POST /jobs,
+# GET /docs; settings by A2ML_TAMP_* variables (api/settings.py), e.g.
+# -e A2ML_TAMP_MAX_TIMEOUT_S=120. The same image runs `a2ml-tamp worker` (compose.yml).
 FROM python:3.11-slim
 
 ENV PYTHONDONTWRITEBYTECODE=1 \
@@ -9,15 +10,17 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
     PIP_DISABLE_PIP_VERSION_CHECK=1
 
 # Only what the package is built from (the shipped robots, domains and problems install as
-# package data; see pyproject.toml), so the build context's .venv or .git never matter.
+# package data; see pyproject.toml); .dockerignore keeps .venv and .git out of the context.
+# Every dependency at the version constraints.txt pins (docker/freeze_constraints.py), so an
+# image built later is the same image.
 WORKDIR /build
-COPY pyproject.toml README.md ./
+COPY pyproject.toml README.md constraints.txt ./
 COPY a2ml_tamp ./a2ml_tamp
 COPY api ./api
 COPY robots ./robots
 COPY domains ./domains
 COPY problems ./problems
-RUN pip install . && rm -rf /build
+RUN pip install --constraint constraints.txt '.[cluster]' && rm -rf /build
 
 # Run as a user of its own, from a folder that is not the source tree.
 RUN useradd --create-home --uid 10001 planner

@@ -290,7 +290,7 @@ def build_parser() -> argparse.ArgumentParser:
     worker = sub.add_parser("worker", help="run a Celery planning worker for the service")
     worker.add_argument("--broker", help="redis://host:port/db (default: $A2ML_TAMP_BROKER_URL)")
     worker.add_argument("--concurrency", type=int, default=1, help="planning processes")
-    worker.add_argument("--hostname", help="the worker's name (default: a2ml-tamp-HOST-PID)")
+    worker.add_argument("--hostname", help="the worker's name (default: a2ml-tamp@HOST)")
     worker.add_argument("--loglevel", default="INFO")
     worker.set_defaults(handler=_command_worker)
 

@@ -21,7 +21,6 @@ from __future__ import annotations
 import logging
 import os
 import signal
-import socket
 import sys
 import time
 from typing import Any
@@ -194,7 +193,7 @@ def run_worker(
     if not 1 <= concurrency <= 256:
         sys.stderr.write(f"a2ml-tamp worker: --concurrency must be 1..256, got {concurrency}\n")
         return 2
-    name = hostname or f"a2ml-tamp-{socket.gethostname()}-{os.getpid()}"
+    name = hostname or "a2ml-tamp@%h"  # Celery writes the host's name for %h
     celery.worker_main(
         [
             "worker",
