@@ -169,7 +169,8 @@ async def _http_error(request: Request, exc: Exception) -> JSONResponse:
         errors = [{"field": "body", "message": message}]
         return error_response(422, "invalid_request", message, location=location, errors=errors)
     error = _HTTP_ERRORS.get(exc.status_code, "error" if exc.status_code < 500 else "internal")
-    return error_response(exc.status_code, error, str(exc.detail), headers=exc.headers)
+    headers = dict(exc.headers) if exc.headers else None
+    return error_response(exc.status_code, error, str(exc.detail), headers=headers)
 
 
 async def _internal(request: Request, exc: Exception) -> JSONResponse:

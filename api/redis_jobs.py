@@ -69,13 +69,13 @@ def _record(raw: bytes | str | None) -> JobRecord | None:
     return None if raw is None else JobRecord.from_data(json.loads(raw))
 
 
-def _event_fields(event: dict[str, Any]) -> dict[str, str]:
+def _event_fields(event: dict[str, Any]) -> dict[Any, Any]:
     return {"data": json.dumps({"at": time.time(), **event}, allow_nan=False)}
 
 
 def decode_event(stream_id: bytes | str, fields: dict[Any, Any]) -> dict[str, Any]:
     """A stream entry as an event: its data, with the stream id as `seq`."""
-    raw = fields.get(b"data", fields.get("data"))
+    raw: Any = fields.get(b"data", fields.get("data"))
     seq = stream_id.decode() if isinstance(stream_id, bytes) else stream_id
     return {"seq": seq, **json.loads(raw)}
 
@@ -152,8 +152,8 @@ class AsyncJobs:
 
     async def read_events(self, job_id: str, after: str, block_ms: int) -> list[dict[str, Any]]:
         """The events after stream id `after` ("0" for all), waiting up to `block_ms`."""
-        answer = await self.client.xread({events_key(job_id): after}, block=block_ms)
-        return [decode_event(sid, fields) for _, entries in answer for sid, fields in entries]
+        answer: Any = await self.client.xread({events_key(job_id): after}, block=block_ms)
+        return [decode_event(sid, fields) for _, entries in answer or () for sid, fields in entries]
 
     async def durations(self) -> list[float]:
         return [float(x) for x in await self.client.lrange(DURATIONS, 0, -1)]

@@ -20,7 +20,9 @@ from a2ml_tamp.api.schemas import PLAN_EXAMPLES, ErrorResponse, JobResponse, Pla
 router = APIRouter(tags=["jobs"])
 
 IDEMPOTENCY_KEY_PATTERN = r"^[\x21-\x7e]{1,200}$"
-_NOT_FOUND = {404: {"model": ErrorResponse, "description": "No such job (or expired)"}}
+_NOT_FOUND: dict[int | str, dict[str, Any]] = {
+    404: {"model": ErrorResponse, "description": "No such job (or expired)"}
+}
 
 
 def _job_body(record: JobRecord) -> dict[str, Any]:

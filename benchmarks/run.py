@@ -38,6 +38,7 @@ SUITES: dict[str, str] = {
     "boxes": "box_scaling",
     "replanning": "replanning_loop",
     "profile": "flagship_profile",
+    "service": "service_scale",
 }
 """Suite name → module (in the order of BENCHMARKS.md)."""
 
