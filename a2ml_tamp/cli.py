@@ -209,7 +209,11 @@ def _command_serve(args: argparse.Namespace, out: TextIO) -> int:
 
 
 def _command_worker(args: argparse.Namespace, out: TextIO) -> int:
-    from a2ml_tamp.api.celery_app import run_worker
+    try:
+        from a2ml_tamp.api.celery_app import run_worker
+    except ImportError:
+        sys.stderr.write("a2ml-tamp worker: needs pip install 'a2ml-tamp[cluster]'\n")
+        return EXIT_BAD_INPUT
 
     return run_worker(args.broker, args.concurrency, args.hostname, args.loglevel)
 

@@ -186,6 +186,7 @@ def run_worker(
         if broker:
             os.environ["A2ML_TAMP_BROKER_URL"] = broker
             settings = settings.model_copy(update={"broker_url": broker})
+        settings.check_engine()
         celery = make_celery(settings)
     except ValueError as error:
         sys.stderr.write(f"a2ml-tamp worker: {error}\n")

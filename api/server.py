@@ -33,6 +33,7 @@ def run(host: str, port: int, workers: int) -> int:
         return EXIT_BAD_INPUT
     try:
         settings = get_settings().model_copy(update={"plan_workers": workers})
+        settings.check_engine()
     except ValueError as error:
         sys.stderr.write(f"a2ml-tamp serve: {error}\n")
         return EXIT_BAD_INPUT

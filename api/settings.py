@@ -81,6 +81,22 @@ class Settings(BaseModel):
             return self.visibility_timeout_s
         return self.max_timeout_s + self.kill_grace_s + 60.0
 
+    def check_engine(self) -> None:
+        """Raise ValueError when the engine the settings name cannot run here."""
+        if not self.broker_url:
+            return
+        if not self.broker_url.startswith(("redis://", "rediss://", "unix://")):
+            raise ValueError(
+                f"{ENV_PREFIX}BROKER_URL must be a redis:// URL, got {self.broker_url[:80]!r}"
+            )
+        try:
+            import celery  # noqa: F401
+            import redis  # noqa: F401
+        except ImportError:
+            raise ValueError(
+                f"{ENV_PREFIX}BROKER_URL needs the cluster extra: pip install 'a2ml-tamp[cluster]'"
+            ) from None
+
     @classmethod
     def from_env(cls, environ: Mapping[str, str] | None = None) -> Settings:
         """Settings from `A2ML_TAMP_<FIELD>` variables (upper case), defaults for the rest."""

@@ -26,6 +26,7 @@ import os
 import shutil
 import signal
 import socket
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -237,14 +238,19 @@ def _latencies(urls: dict[str, str], repeats: int) -> dict[str, Any]:
 
 
 def measure(quick: bool) -> dict[str, Any]:
-    jobs = 24 if quick else 60
-    repeats = 5 if quick else 11
+    jobs = 24 if quick else 40
+    repeats = 5 if quick else 9
     found: dict[str, Any] = {"jobs": jobs, "repeats": repeats, "throughput": {}}
-    for workers in (1, 2):
+    samples: dict[tuple[str, int], list[tuple[float, int]]] = {}
+    order = [1, 2] if quick else [1, 2, 2, 1]  # ABBA: a slow phase of the machine hits both
+    for workers in order:
         for engine in ("embedded", "celery"):
             with service(engine, workers) as url:
                 harness.echo(f"  throughput: {engine}, {workers} worker(s)")
-                found["throughput"][(engine, workers)] = _throughput(url, jobs)
+                samples.setdefault((engine, workers), []).append(_throughput(url, jobs))
+    for key, runs in samples.items():
+        rates = sorted(rate for rate, _ in runs)
+        found["throughput"][key] = (statistics.median(rates), min(s for _, s in runs))
     harness.echo("  POST /plan: both engines side by side")
     with service("embedded", 1) as embedded, service("celery", 1) as celery:
         found["plan"] = _latencies({"embedded": embedded, "celery": celery}, repeats)
@@ -256,7 +262,8 @@ def run(quick: bool) -> harness.SuiteResult:
     suite = harness.SuiteResult("service", "The service at scale: engines, workers, overhead")
     cores = os.cpu_count()
     table = harness.Table(
-        f"Throughput, {found['jobs']} mixed plan jobs at once (plans/min; {cores} cores, {SHARED})",
+        f"Throughput, {found['jobs']} mixed plan jobs at once (plans/min, the median of the "
+        f"runs; {cores} cores, {SHARED})",
         ("engine", "1 worker", "2 workers", "2 / 1", "solved"),
     )
     for engine in ("embedded", "celery"):

@@ -54,3 +54,10 @@ def test_an_unexpected_failure_is_a_500_without_a_traceback() -> None:
     assert response.status_code == 500
     assert response.json()["error"] == "internal"
     assert "secret" not in response.text and "Traceback" not in response.text
+
+
+def test_a_broker_that_is_not_redis_is_refused_with_its_variable() -> None:
+    with pytest.raises(ValueError, match="A2ML_TAMP_BROKER_URL must be a redis:// URL"):
+        Settings(broker_url="amqp://queue:5672").check_engine()
+    Settings(broker_url="redis://127.0.0.1:6379/0").check_engine()
+    Settings().check_engine()  # the embedded engine needs nothing
