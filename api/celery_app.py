@@ -12,15 +12,14 @@ longer than the largest budget. Each job carries time limits from its own budget
 one a little after it (the task answers `timeout`), a hard one 5 s later (Celery kills the
 process). Records, events and results live in Redis for `result_ttl_s` (redis_jobs.py); the
 task ends a job once, whatever was redelivered. A cancelled job's process is stopped with
-SIGTERM, on which it kills what it started (the symbolic planner runs in a session of its
-own) and ends.
+SIGTERM (billiard raises SystemExit in the task), on which the task kills what it started
+(the symbolic planner runs in a session of its own), as it does at the soft time limit.
 """
 
 from __future__ import annotations
 
 import logging
 import os
-import signal
 import sys
 import time
 from typing import Any
@@ -118,11 +117,15 @@ def plan_task(
         result = timeout_result(job, message, time.time() - record.created_at)
     else:
         try:
-            answer = run_job(
-                job.message(budget),
-                lambda event: store.emit(job_id, event),
-                passthrough=(SoftTimeLimitExceeded,),
-            )
+            try:
+                answer = run_job(
+                    job.message(budget),
+                    lambda event: store.emit(job_id, event),
+                    passthrough=(SoftTimeLimitExceeded,),
+                )
+            except BaseException:  # the soft limit, or SIGTERM (revoked: billiard's SystemExit)
+                _kill_what_it_started()
+                raise
         except SoftTimeLimitExceeded:
             message = (
                 f"the time budget of {job.timeout_s:g} s ran out; the plan was stopped at "
@@ -163,18 +166,17 @@ def _warm_and_cap(**_: Any) -> None:
     """In each worker process: a tiny plan (the planner's own start), then the memory cap."""
     from a2ml_tamp.api.worker import limit_memory, warm_up
 
-    signal.signal(signal.SIGTERM, _stop_with_what_it_started)
     warm_up()
     limit_memory(get_settings().worker_memory_mb)
 
 
-def _stop_with_what_it_started(signum: int, frame: Any) -> None:
-    """SIGTERM (a revoked job, a worker's shutdown): kill this process's tree, then end."""
+def _kill_what_it_started() -> None:
+    """Kill every process this one started (the symbolic planner runs in a session of its
+    own, so no signal to this process reaches it); the next job starts a fresh planner."""
     from a2ml_tamp.api.process_tree import descendants, kill_tree
 
     for child in descendants(os.getpid()):
         kill_tree(child)
-    os._exit(1)
 
 
 def run_worker(

@@ -3,13 +3,16 @@ same tests, the same answers."""
 
 from __future__ import annotations
 
+import contextlib
 import json
 import time
 import uuid
+from pathlib import Path
 from typing import Any
 
 import httpx
 
+import a2ml_tamp
 from a2ml_tamp.outputs.result import validate
 from tests.api.tasks import (
     CORRIDOR_DOMAIN,
@@ -20,6 +23,20 @@ from tests.api.tasks import (
     hard_task,
     plan_body,
 )
+from tests.api.test_bounds import orphaned_planners as all_orphaned_planners
+
+PACKAGE = str(Path(a2ml_tamp.__file__).parent).encode()
+
+
+def orphaned_planners() -> set[int]:
+    """This checkout's symbolic planners left to init (a stopped plan's would be)."""
+    mine = set()
+    for pid in all_orphaned_planners():
+        with contextlib.suppress(OSError):
+            if PACKAGE in Path(f"/proc/{pid}/cmdline").read_bytes():
+                mine.add(pid)
+    return mine
+
 
 REACH = plan_body(REACH_DOMAIN, REACH_PROBLEM, scene=REACH_SCENE, robot="coman_right_arm")
 
@@ -88,6 +105,7 @@ def test_a_cancelled_job_stops_its_plan_and_the_next_is_served(
     engine_client: httpx.Client,
 ) -> None:
     domain, problem = hard_task(24)
+    orphans_before = orphaned_planners()
     job = engine_client.post("/jobs", json=plan_body(domain, problem, timeout_s=60)).json()
     deadline = time.monotonic() + 60
     while engine_client.get(f"/jobs/{job['id']}").json()["state"] != "running":
@@ -104,6 +122,7 @@ def test_a_cancelled_job_stops_its_plan_and_the_next_is_served(
     assert answer.status_code == 200 and answer.json()["status"] == "solved"
     time.sleep(1.0)
     assert engine_client.get(f"/jobs/{job['id']}").json()["state"] == "failed"  # not resumed
+    assert orphaned_planners() <= orphans_before  # its symbolic planner was stopped too
 
 
 def test_post_plan_is_a_job_of_the_same_store(engine_client: httpx.Client) -> None:
