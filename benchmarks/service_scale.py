@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import functools
 import itertools
 import os
 import shutil
@@ -31,7 +32,7 @@ import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -227,9 +228,10 @@ def _latencies(urls: dict[str, str], repeats: int) -> dict[str, Any]:
                 elapsed, answers[engine] = _post_plan(clients[engine], body)
                 return elapsed
 
-            found[name] = harness.interleaved(
-                {engine: (lambda _, e=engine: one(e)) for engine in clients}, count
-            )
+            runs: dict[str, Callable[[int], float]] = {
+                engine: functools.partial(lambda _, e: one(e), e=engine) for engine in clients
+            }
+            found[name] = harness.interleaved(runs, count)
         found["answer"] = answers["embedded"]
         return found
     finally:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 from importlib import metadata
+from typing import Any
 
 from packaging.markers import default_environment
 from packaging.requirements import Requirement
@@ -21,6 +22,11 @@ def canonical(name: str) -> str:
     return re.sub(r"[-_.]+", "-", name).lower()
 
 
+def _environment(extra: str) -> Any:
+    """The marker environment of this interpreter, with `extra` (packaging's own)."""
+    return {**default_environment(), "extra": extra}
+
+
 def closure() -> dict[str, str]:
     """name -> installed version of every runtime dependency, transitively."""
     found: dict[str, str] = {}
@@ -31,8 +37,7 @@ def closure() -> dict[str, str]:
         for text in distribution.requires or ():
             requirement = Requirement(text)
             wanted = any(
-                requirement.marker is None
-                or requirement.marker.evaluate({**default_environment(), "extra": extra})
+                requirement.marker is None or requirement.marker.evaluate(_environment(extra))
                 for extra in (extras or {""})
             )
             if not wanted or canonical(requirement.name) == canonical(ROOT):
