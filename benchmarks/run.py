@@ -41,6 +41,7 @@ SUITES: dict[str, str] = {
     "robots": "real_robots",
     "profile": "flagship_profile",
     "motion": "motion_quality",
+    "service": "service_scale",
 }
 """Suite name → module (in the order of BENCHMARKS.md)."""
 
