@@ -1,4 +1,4 @@
-"""POST /plan (the plan result of DESIGN.md), GET /plans/{plan_id} and its viewer page.
+"""POST /plan (the plan result, docs/ARCHITECTURE.md), GET /plans/{plan_id} and its viewer page.
 
 POST /plan is a job of the engine (jobs.py) that the request waits for: the same machinery
 as POST /jobs, so its result is GET /plans/{id} and GET /jobs/{id} alike. Its budget counts

@@ -1,6 +1,6 @@
 """Request and response bodies of the HTTP service, apart from the library's domain types.
 
-The plan result itself is the library's (DESIGN.md, "Plan result JSON";
+The plan result itself is the library's (docs/ARCHITECTURE.md, "Plan result JSON";
 `a2ml_tamp/outputs/plan_result.schema.json`): `PlanResponse` documents its main fields and
 lets the rest through, so the OpenAPI page shows its shape without a second definition of it.
 """
@@ -70,7 +70,7 @@ PLAN_EXAMPLES: dict[str, dict[str, Any]] = {
 
 
 class PlanRequest(BaseModel):
-    """The inputs of `solve` as JSON (DESIGN.md, "HTTP"). Robots, domains and problems are
+    """The inputs of `solve` as JSON (docs/ARCHITECTURE.md, "HTTP"). Robots, domains and problems are
     named; the scene is data: the service never opens a file a request names."""
 
     model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [SYMBOLIC_EXAMPLE]})
@@ -146,7 +146,7 @@ class VerificationInResult(BaseModel):
 
 
 class PlanResponse(BaseModel):
-    """The plan result of DESIGN.md, and `plan_id`, which names it for GET /plans/{plan_id}
+    """The plan result (docs/ARCHITECTURE.md), and `plan_id`, which names it for GET /plans/{plan_id}
     and its viewer page GET /plans/{plan_id}/view. A planning failure is a 200 whose status
     says so."""
 
