@@ -53,11 +53,11 @@ def _cross(a: Vec, b: Vec) -> Vec:
 
 
 def _mat(array: np.ndarray) -> Mat:
-    return tuple(np.asarray(array, dtype=float).reshape(9).tolist())  # type: ignore[return-value]
+    return tuple(np.asarray(array, dtype=float).reshape(9).tolist())
 
 
 def _vec(array: np.ndarray) -> Vec:
-    return tuple(np.asarray(array, dtype=float).reshape(3).tolist())  # type: ignore[return-value]
+    return tuple(np.asarray(array, dtype=float).reshape(3).tolist())
 
 
 def hand_rotation_of(f: Vec, p: Vec, hand_axes_t: Mat) -> Mat:

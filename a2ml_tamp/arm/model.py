@@ -12,6 +12,8 @@ S moves with q1, q2, and every state is their forward kinematics, exact for the 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import TypeVar
 
 import numpy as np
 import pinocchio as pin
@@ -21,7 +23,7 @@ from a2ml_tamp.arm.collision_bodies import build_collision_model
 from a2ml_tamp.arm.collision_exclusions import arm_exclusions
 from a2ml_tamp.arm.descriptor import ArmDescriptor
 from a2ml_tamp.arm.evaluator import SpaceEvaluator
-from a2ml_tamp.arm.ik import AnalyticIk, IkCandidate, hand_rotation_of
+from a2ml_tamp.arm.ik import AnalyticIk, IkCandidate, Mat, Vec, hand_rotation_of
 from a2ml_tamp.arm.mapping import cpsa_to_hat, hat_to_cpsa, triangle_of_cpsa
 from a2ml_tamp.arm.states import CpsaState, HatState
 from a2ml_tamp.arm.swivel import swivel_angle, swivel_jacobian_row
@@ -39,11 +41,22 @@ _WRIST_FRAME = "a2ml_wrist_centre"
 _SHOULDER_FRAME = "a2ml_shoulder_centre"
 
 
-def _unchecked(cls: type, **values: object) -> object:
+_State = TypeVar("_State", CpsaState, HatState)
+
+IkProblem = tuple[Vec, Vec, float, Mat]
+"""(r, l, α, hand rotation row-major): what the IK kernel solves."""
+
+
+def _unchecked(cls: type[_State], **values: object) -> _State:
     """A state built from values the FK computed (already valid): skip re-validation."""
     state = object.__new__(cls)
     state.__dict__.update(values)
     return state
+
+
+def _vec3(vector: np.ndarray) -> Vec:
+    x, y, z = vector.tolist()
+    return (x, y, z)
 
 
 class ArmPose:
@@ -384,7 +397,9 @@ class Arm:
 
     def jacobian_cpsa(self, q: np.ndarray | list[float]) -> np.ndarray:
         """J_cs (7×7, eq. 8): [P_w'; O_w'; θ_sw'] = J_cs Q'."""
-        return self.differential(q).J_cs
+        J_cs = self.differential(q, "both").J_cs
+        assert J_cs is not None  # computed for space "both"
+        return J_cs
 
     def jacobian_hat(self, q: np.ndarray | list[float]) -> np.ndarray:
         """J_tr (7×7, eq. 8): [O_s'; θ_e'; O_w'] = J_tr Q'."""
@@ -402,14 +417,14 @@ class Arm:
     def _seed(self, q_seed: np.ndarray | list[float] | None) -> np.ndarray:
         return self.home if q_seed is None else self._as_q(q_seed)
 
-    def _hat_problem(self, state: HatState) -> tuple:  # type: ignore[type-arg]
+    def _hat_problem(self, state: HatState) -> IkProblem:
         """(r, l, α, hand rotation) of a HAT state, as the IK kernel takes them."""
         hand = hand_rotation_of(
             tuple(state.f.tolist()), tuple(state.p.tolist()), self._hand_axes_rows
         )
-        return tuple(state.r.tolist()), tuple(state.l.tolist()), state.alpha, hand
+        return _vec3(state.r), _vec3(state.l), float(state.alpha), hand
 
-    def _cpsa_problem(self, state: CpsaState) -> tuple:  # type: ignore[type-arg]
+    def _cpsa_problem(self, state: CpsaState) -> IkProblem:
         """(r, l, α, hand rotation) of a CPSA state: eqs. 10–11, then the hand frame."""
         r, l_axis, alpha = triangle_of_cpsa(
             tuple(state.P_w.tolist()), state.theta_sw, self.l_u, self.l_f
@@ -432,7 +447,13 @@ class Arm:
             *self._cpsa_problem(state), seed, within_limits_only=within_limits_only
         )
 
-    def _solve(self, problem_of, candidates_of, state, q_seed) -> np.ndarray:  # type: ignore[no-untyped-def]
+    def _solve(
+        self,
+        problem_of: Callable[[_State], IkProblem],
+        candidates_of: Callable[[_State, np.ndarray, bool], list[IkCandidate]],
+        state: _State,
+        q_seed: np.ndarray | list[float] | None,
+    ) -> np.ndarray:
         seed = self._seed(q_seed)
         nearest = self._ik.nearest(*problem_of(state), seed)
         if nearest is not None:
@@ -500,7 +521,7 @@ class Arm:
                 tuple(state.P_w.tolist()), state.theta_sw, self.l_u, self.l_f
             )
         else:
-            r, l_axis, alpha = tuple(state.r.tolist()), tuple(state.l.tolist()), state.alpha
+            r, l_axis, alpha = _vec3(state.r), _vec3(state.l), float(state.alpha)
         found = self._ik.arm_candidates(r, l_axis, alpha, seed, within_limits_only=True)
         solutions = [np.array(values) for values, *_ in found]
         solutions.sort(key=lambda q4: float(np.sum((q4 - seed[0:4]) ** 2)))
