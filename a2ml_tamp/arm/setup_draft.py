@@ -2,9 +2,13 @@
 
 The draft is found from the URDF and two frames: the 7 revolute joints between the base
 frame and the hand frame (the last 7 when there are more, the others locked; refused with
-the joints found when there are fewer), the anthropomorphic check
-(refused with the axes and distances), every other joint locked (at 0, or the limit nearest
-0), a home inside the limits (elbow bent), the hand axes (the finger axis from the wrist
+the joints found when there are fewer), the arm's class (`a2ml_tamp.arm.arm_class`:
+anthropomorphic, or near-anthropomorphic with its offsets, both reported in the draft's
+notes; refused, with its numbers, only past that module's bounds), every other joint
+locked (at 0, or the limit nearest 0), the base frame's `up` when it is more than 10° from
+the URDF root's z (that z, as the root has it), a home inside the limits (elbow bent,
+joints 2 and 6 bent when the outer shoulder or wrist axes are aligned: the gimbal
+singularity Panda has at q = 0), the hand axes (the finger axis from the wrist
 centre towards the hand frame's origin when it is at least `_MIN_HAND_REACH` away; the palm
 axis a guess, flagged `axes_guessed`), and the self-collision matrix sampled
 (`collision_matrix`). It is written as YAML with comments.
@@ -12,6 +16,7 @@ axis a guess, flagged `axes_guessed`), and the self-collision matrix sampled
 
 from __future__ import annotations
 
+import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +27,7 @@ import pinocchio as pin
 from a2ml_tamp.arm.collision_matrix import DEFAULT_SAMPLES, sample_collision_matrix
 from a2ml_tamp.arm.descriptor import descriptor_from_document, read_descriptor
 from a2ml_tamp.arm.model import Arm
+from a2ml_tamp.arm.unit_vectors import UP_TOLERANCE_DEG
 from a2ml_tamp.arm.urdf_resolution import MeshNotFoundError, PackageResolver
 from a2ml_tamp.config_file import from_data
 from a2ml_tamp.errors import A2mlError, Location, RobotModelError
@@ -30,6 +36,8 @@ _MIN_HAND_REACH = 0.01  # [m]
 _SNAP_COSINE = 0.97  # an inferred axis within ~14° of a frame axis is that axis
 _HOME_MARGIN = 0.1  # [rad] from each limit
 _ELBOW_BEND = 1.2  # [rad]
+_GIMBAL_BEND = 0.6  # [rad] joint 2 or 6 when axes 1, 3 (5, 7) are aligned at home
+_GIMBAL_COSINE = 0.94  # aligned: within ~20°
 
 
 @dataclass(frozen=True)
@@ -134,10 +142,20 @@ def draft_descriptor(
         bend = _ELBOW_BEND if upper[3] - margin[3] >= abs(lower[3]) - margin[3] else -_ELBOW_BEND
         home[3] = float(np.clip(bend, lower[3] + margin[3], upper[3] - margin[3]))
     relative = _urdf_reference(urdf, output)
+    notes: list[str] = []
+    up = _base_up(full, base_frame, locked)
     fields: dict[str, object] = {
         "name": name or f"{Path(urdf_path).stem}_{hand_frame}",
         "urdf": relative,
         "base_frame": base_frame,
+    }
+    if up is not None:
+        fields["up"] = up
+        notes.append(
+            f"up: base_frame {base_frame!r} is not z-up; its up is the URDF root's z, "
+            f"{up} in {base_frame!r}"
+        )
+    fields |= {
         "joints": joints,
         "hand": {"frame": hand_frame, "finger_axis": [1.0, 0.0, 0.0], "palm_axis": [0.0, 1.0, 0.0]},
         "home": [round(float(v), 4) for v in home],
@@ -146,8 +164,14 @@ def draft_descriptor(
         fields["package_dirs"] = [os.path.relpath(d, folder) for d in dirs]
     if locked:
         fields["locked_joints"] = locked
-    notes: list[str] = []
     arm = Arm(descriptor_from_document(from_data(fields, urdf), folder))
+    notes.append(f"arm class: {arm.arm_class.describe()}")
+    bent = _off_gimbal(arm, home)
+    if bent is not None:
+        home = bent
+        fields["home"] = [round(float(v), 4) for v in home]
+        arm = Arm(descriptor_from_document(from_data(fields, urdf), folder))
+        notes.append("home: joint 2 or 6 bent off the aligned outer shoulder / wrist axes")
     finger, palm, inferred = _hand_axes(arm)
     fields["hand"] = {
         "frame": hand_frame,
@@ -170,6 +194,40 @@ def draft_descriptor(
     )
     notes.extend(arm.warnings)
     return Draft(fields, tuple(notes))
+
+
+def _base_up(full: pin.Model, base_frame: str, locked: dict[str, float]) -> list[float] | None:
+    """The URDF root's z in `base_frame` (at the locked joints' values, the rest at 0) when
+    it is more than UP_TOLERANCE_DEG from the frame's z; None when the frame is z-up."""
+    q = pin.neutral(full)
+    for joint, value in locked.items():
+        q[full.joints[full.getJointId(joint)].idx_q] = value
+    data = full.createData()
+    pin.framesForwardKinematics(full, data, q)
+    up = data.oMf[full.getFrameId(base_frame)].rotation.T @ np.array([0.0, 0.0, 1.0])
+    if math.degrees(math.acos(max(-1.0, min(1.0, float(up[2]))))) <= UP_TOLERANCE_DEG:
+        return None
+    snapped, _ = _snap(up)
+    return [round(v, 6) + 0.0 for v in snapped]
+
+
+def _off_gimbal(arm: Arm, home: np.ndarray) -> np.ndarray | None:
+    """`home` with joint 2 (6) bent by _GIMBAL_BEND when axes 1 and 3 (5 and 7) are aligned
+    there, towards the side its limits leave more room on; None when neither is aligned."""
+    data = arm.model.createData()
+    pin.computeJointJacobians(arm.model, data, home)
+    axes = pin.getJointJacobian(arm.model, data, 7, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)[3:6]
+    bent = home.copy()
+    for outer, middle, inner in ((0, 1, 2), (4, 5, 6)):
+        if abs(float(axes[:, outer] @ axes[:, inner])) < _GIMBAL_COSINE:
+            continue
+        lo, hi = float(arm.lower[middle]), float(arm.upper[middle])
+        target = home[middle] + (
+            _GIMBAL_BEND if hi - home[middle] >= home[middle] - lo else -_GIMBAL_BEND
+        )
+        margin = min(_HOME_MARGIN, 0.25 * (hi - lo))
+        bent[middle] = float(np.clip(target, lo + margin, hi - margin))
+    return None if np.array_equal(bent, home) else bent
 
 
 def _hand_axes(arm: Arm) -> tuple[list[float], list[float], bool]:
@@ -211,6 +269,7 @@ def _yaml_value(value: object) -> str:
 _COMMENTS = {
     "urdf": "relative to this file, or package:// / file://",
     "base_frame": "every quantity is expressed in it",
+    "up": "base_frame's up direction (the paper's z_b), when it is not z",
     "joints": "shoulder (3), elbow, wrist (3), in chain order",
     "home": "start configuration [rad], inside the limits",
     "locked_joints": "every other joint is locked: these at the value given, the rest at 0",
