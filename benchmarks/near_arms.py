@@ -3,10 +3,11 @@ beside the exact COMAN arm. Run: `python benchmarks/near_arms.py [--states N]` (
 run.py as the `near_arms` suite).
 
 Arms, by class: exact (COMAN as shipped); rounded (the three shipped arms perturbed as real
-URDFs are: rpy to 5 digits after an error of that size, joint offsets up to 1e-5 m; iCub and
-Romeo of example-robot-data, whose URDFs carry 1.5708-style numbers); near (Unitree G1,
-TALOS, Franka Panda of example-robot-data, kinematics only). Per arm: its class and largest
-offset, IK success on N random in-limit states in both spaces (the state's own
+URDFs are: rpy to 5 digits after an error of that size, joint offsets up to 1e-5 m; iCub,
+Romeo, the human model and simple_humanoid of example-robot-data, whose URDFs carry
+1.5708-style numbers); near (Unitree G1, TALOS, Franka Panda). The example-robot-data arms
+are the shipped descriptors of the robots extra (their meshes as hulls). Per arm: its class
+and largest offset, IK success on N random in-limit states in both spaces (the state's own
 configuration recovered), the largest FK residual of the solutions, and the time per call of
 `Arm.ik_nearest` (the decomposition's inner loop) and `Arm.ik_cpsa`, measured interleaved
 with COMAN's (ratio = this arm / COMAN).
@@ -23,15 +24,14 @@ import harness  # benchmarks/ is on sys.path: run as a script, or by run.py
 import numpy as np
 
 sys.path.insert(0, str(harness.ROOT))
-from a2ml_tamp import load_arm, robot_names
+from a2ml_tamp import load_arm
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.arm.example_arms import EXAMPLE_ARMS, write_example_arm
 from a2ml_tamp.backends.qp import QpSolver
 from a2ml_tamp.errors import A2mlError
 from a2ml_tamp.facade import solve
 from a2ml_tamp.language import parse
 from a2ml_tamp.scene import CollisionWorld
-from tests.arm.arm_variants import perturbed_copy
+from tests.arm.arm_variants import hand_written_arms, perturbed_copy, real_robots
 
 REFERENCE = "coman_right_arm"
 QP_SEGMENT = "Pw^p(linear, d=[0, 0, 1], S=0.1, T=2) +Pa Pw^-p(void, T=2)"
@@ -40,11 +40,11 @@ QP_SEGMENT = "Pw^p(linear, d=[0, 0, 1], S=0.1, T=2) +Pa Pw^-p(void, T=2)"
 def arms(folder: Path) -> list[tuple[str, Arm]]:
     """(class label, arm) for every arm of the suite."""
     out: list[tuple[str, Arm]] = [("exact", load_arm(REFERENCE))]
-    for name in robot_names():
+    for name in hand_written_arms():
         out.append(("rounded", load_arm(perturbed_copy(name, folder))))
-    for name, example in EXAMPLE_ARMS.items():
-        label = "near" if example.kind == "near" else "rounded"
-        out.append((label, load_arm(write_example_arm(name, folder / name))))
+    for name in real_robots():
+        arm = load_arm(name)
+        out.append(("near" if arm.arm_class.kind == "near" else "rounded", arm))
     return out
 
 
@@ -102,13 +102,11 @@ def qp_steps(arm: Arm, reference: Arm, repeats: int) -> tuple[dict[str, harness.
     return timings, reached
 
 
-def flagships(folder: Path, repeats: int) -> tuple[dict[str, harness.Timing], dict[str, str]]:
-    """push_box/paper_task solved on G1 (near) and COMAN (exact), interleaved: the solve's
-    own total time; and how each ended (status, actions, verification)."""
-    robots = {
-        "g1_right_arm": str(write_example_arm("g1_right_arm", folder / "g1", capsules=True)),
-        REFERENCE: REFERENCE,
-    }
+def flagships(repeats: int) -> tuple[dict[str, harness.Timing], dict[str, str]]:
+    """push_box/paper_task solved on G1 (near, its meshes as hulls) and COMAN (exact),
+    interleaved: the solve's own total time; and how each ended (status, actions,
+    verification)."""
+    robots = {"g1_right_arm": "g1_right_arm", REFERENCE: REFERENCE}
     outcome: dict[str, str] = {}
 
     def run_one(name: str) -> float:
@@ -147,7 +145,7 @@ def run(quick: bool, states: int | None = None) -> harness.SuiteResult:
         for label, arm in arms(Path(folder)):
             shown = (
                 f"{arm.name} (perturbed)"
-                if label == "rounded" and arm.name in robot_names()
+                if label == "rounded" and arm.name in hand_written_arms()
                 else arm.name
             )
             rng = np.random.default_rng(21)
@@ -188,8 +186,7 @@ def run(quick: bool, states: int | None = None) -> harness.SuiteResult:
                         REFERENCE,
                     )
                 )
-    with tempfile.TemporaryDirectory() as folder:
-        flagship, outcome = flagships(Path(folder), 1 if quick else 3)
+    flagship, outcome = flagships(1 if quick else 3)
     flagship_table = harness.Table(
         "push_box/paper_task (pyperplan), the solve's total time, interleaved",
         ("arm", "class", "total", "result"),

@@ -62,10 +62,8 @@ def test_bad_input_exits_2_without_traceback(args, message):
     assert "Traceback" not in result.stderr
 
 
-def test_inspect_reports_a_near_arms_class_and_offsets(tmp_path):
-    from a2ml_tamp.arm.example_arms import write_example_arm
-
-    descriptor = write_example_arm("g1_right_arm", tmp_path / "g1")
+def test_inspect_reports_a_near_arms_class_and_offsets():
+    descriptor = "g1_right_arm"  # shipped in the robots extra
     text = run("inspect", str(descriptor))
     assert text.returncode == 0, text.stderr
     assert "near-anthropomorphic: S to axis 1 8.08 mm" in text.stdout

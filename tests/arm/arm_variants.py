@@ -1,6 +1,7 @@
-"""Arms beyond the shipped three, for the kinematics tests: the shipped arms perturbed as real
-URDFs are, and the 7-joint arms of example-robot-data (G1, TALOS, Panda: axes that miss;
-iCub, Romeo: rounded URDF numbers)."""
+"""Arms beyond the hand-written ones, for the kinematics tests: the arms whose URDF ships
+beside their descriptor, perturbed as real URDFs are, and the shipped robots of the robots
+extra (example-robot-data's URDFs and meshes: G1, TALOS, Panda with axes that miss; iCub,
+Romeo, the human model and simple_humanoid with rounded URDF numbers)."""
 
 from __future__ import annotations
 
@@ -10,9 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from a2ml_tamp import load_arm
-from a2ml_tamp.arm.example_arms import EXAMPLE_ARMS, write_example_arm
-from a2ml_tamp.arm.model import Arm
+from a2ml_tamp import robot_names
+from a2ml_tamp.arm.registry import descriptor_path
 from a2ml_tamp.resources import shipped_dir
 
 _JOINT = re.compile(r"(<joint\b.*?</joint>)", re.DOTALL)
@@ -51,5 +51,12 @@ def perturbed_copy(name: str, folder: Path, seed: int = 0) -> Path:
     return target
 
 
-def example_arms(folder: Path) -> dict[str, Arm]:
-    return {name: load_arm(write_example_arm(name, folder / name)) for name in EXAMPLE_ARMS}
+def hand_written_arms() -> tuple[str, ...]:
+    """The shipped robots whose URDF ships beside their descriptor (written for a2ml-tamp)."""
+    return tuple(n for n in robot_names() if any(descriptor_path(n).parent.glob("*.urdf")))
+
+
+def real_robots() -> tuple[str, ...]:
+    """The shipped robots of the robots extra (their URDF is example-robot-data's)."""
+    written = set(hand_written_arms())
+    return tuple(n for n in robot_names() if n not in written)

@@ -1,8 +1,9 @@
 """Near-anthropomorphic and perturbed arms: centres, class, exact IK and Jacobians.
 
-Arms: the shipped three perturbed as real URDFs are (issue: IK exact on rounded numbers) and
-the 7-joint arms of example-robot-data (G1, TALOS, Panda: axes that miss by millimetres to
-centimetres; iCub, Romeo: anthropomorphic with rounded numbers).
+Arms: the hand-written shipped arms perturbed as real URDFs are (issue: IK exact on rounded
+numbers) and every shipped robot of the robots extra as a user has it (example-robot-data's
+URDFs and meshes; G1, TALOS, Panda: axes that miss by millimetres to centimetres; iCub,
+Romeo, the human model, simple_humanoid: anthropomorphic with rounded numbers).
 """
 
 from __future__ import annotations
@@ -10,21 +11,26 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from a2ml_tamp import load_arm, robot_names
+from a2ml_tamp import load_arm
 from a2ml_tamp.errors import OutOfLimitsError, UnreachableError
-from tests.arm.arm_variants import example_arms, perturbed_copy
+from tests.arm.arm_variants import hand_written_arms, perturbed_copy, real_robots
 from tests.arm.test_jacobians import finite_difference_jacobians
 from tests.conftest import random_configurations
 
-EXAMPLES = ("g1_right_arm", "talos_right_arm", "panda_arm", "icub_right_arm", "romeo_right_arm")
-VARIANTS = tuple(f"perturbed:{n}" for n in robot_names()) + EXAMPLES
+REAL = real_robots()
+VARIANTS = tuple(f"perturbed:{n}" for n in hand_written_arms()) + REAL
+
+
+def test_the_robots_extra_ships_the_near_arms():
+    assert {"g1_right_arm", "talos_right_arm", "panda_arm", "icub_right_arm"} <= set(REAL)
+    assert {"romeo_right_arm", "human_model_right_arm", "simple_humanoid_right_arm"} <= set(REAL)
 
 
 @pytest.fixture(scope="module")
 def variant_arms(tmp_path_factory):
     folder = tmp_path_factory.mktemp("arms")
-    arms = {f"perturbed:{n}": load_arm(perturbed_copy(n, folder)) for n in robot_names()}
-    arms.update(example_arms(folder))
+    arms = {f"perturbed:{n}": load_arm(perturbed_copy(n, folder)) for n in hand_written_arms()}
+    arms.update({name: load_arm(name) for name in REAL})
     return arms
 
 
@@ -52,7 +58,7 @@ def test_offsets_and_class_of_the_real_arms(variant_arms):
     assert variant_arms["g1_right_arm"].geometry.tilt == pytest.approx(-0.00189, abs=1e-5)
     for name in ("icub_right_arm", "romeo_right_arm"):
         assert variant_arms[name].arm_class.kind == "anthropomorphic"
-    for name in robot_names():
+    for name in hand_written_arms():
         assert variant_arms[f"perturbed:{name}"].arm_class.largest < 1e-4
 
 
@@ -96,7 +102,7 @@ def test_ik_recovers_1000_random_states_on_their_own_branch(variant, space):
 
 
 def test_perturbed_arm_keeps_the_branch_of_the_exact_arm(variant_arms):
-    for name in robot_names():
+    for name in hand_written_arms():
         exact, perturbed = load_arm(name), variant_arms[f"perturbed:{name}"]
         for q in random_configurations(exact, 50, seed=5):
             assert perturbed.branch_of(q) == exact.branch_of(q)

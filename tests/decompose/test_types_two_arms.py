@@ -1,6 +1,7 @@
 """Every action type I–VII decomposes and executes — a validated trajectory, `plan_action(...).ok`
 — on COMAN and on Centauro, and on the near-anthropomorphic arms of Unitree G1, TALOS and the
-Franka Panda (example-robot-data, with the capsule model `a2ml_tamp.arm.example_arms` writes),
+Franka Panda (the shipped descriptors of the robots extra: example-robot-data's URDFs, their
+collision meshes as convex hulls),
 each from its home configuration; and what is no action type is refused. The goals are made
 from each arm's own home state, so the expected numbers follow from the geometry:
 
@@ -27,7 +28,6 @@ import pytest
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.arm import Arm, HatState
-from a2ml_tamp.arm.example_arms import EXAMPLE_ARMS, write_example_arm
 from a2ml_tamp.decompose.action_types import ActionType
 from a2ml_tamp.errors import LanguageRuleError
 from a2ml_tamp.execution import plan_action
@@ -110,12 +110,8 @@ class Goals:
 
 
 @pytest.fixture(scope="module", params=ROBOTS)
-def setting(request, tmp_path_factory):  # type: ignore[no-untyped-def]
-    name = request.param
-    if name in EXAMPLE_ARMS:
-        arm = load_arm(write_example_arm(name, tmp_path_factory.mktemp(name), capsules=True))
-    else:
-        arm = load_arm(name)
+def setting(request):  # type: ignore[no-untyped-def]
+    arm = load_arm(request.param)
     return arm, CollisionWorld(arm), Goals(arm)
 
 

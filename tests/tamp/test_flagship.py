@@ -6,7 +6,7 @@ scaled gap 13.5 cm < the 15 cm push) to 6 cm (COMAN: gap 9 cm) into B, the failu
 (obstructs box-b box-a) (path-blocked box-a), and the next plan is the paper's A1-A7: B moved
 away first. Each solve takes seconds, so each runs once (a module-scoped fixture).
 Unitree G1's right arm (near-anthropomorphic: shoulder axes 6-14 mm apart, wrist 46 mm)
-runs it too, from the descriptor and capsule model `a2ml_tamp.arm.example_arms` writes.
+runs it too, as the robots extra ships it (example-robot-data's URDF, its meshes as hulls).
 """
 
 from __future__ import annotations
@@ -14,7 +14,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from a2ml_tamp.arm.example_arms import write_example_arm
 from a2ml_tamp.facade import solve
 from tests.pddl.helpers import PAPER_A1_A7
 
@@ -33,10 +32,8 @@ PUSH = 0.15  # [m] the push of A7 (domain annotation), leftwards (+y)
     ],
     ids=lambda p: f"{p[0]}-{p[1]}",
 )
-def flagship(request, tmp_path_factory):
+def flagship(request):
     robot, planner = request.param
-    if robot == "g1_right_arm":  # not shipped: written from example-robot-data
-        robot = str(write_example_arm(robot, tmp_path_factory.mktemp("g1"), capsules=True))
     return solve("push_box", "push_box/paper_task", robot=robot, planner=planner, timeout_s=120)
 
 
@@ -117,8 +114,7 @@ def test_a_push_blocked_by_the_table_ends_as_a_geometric_failure(tmp_path) -> No
     g1 = "  g1_right_arm: [-0.076, -1.39, -0.105, -0.114, -0.184, 0.114, 0.196]\n"
     (tmp_path / "one_box.scene.yaml").write_text(scene.replace(start, start + g1))
     (tmp_path / "one_box.pddl").write_text((folder / "one_box.pddl").read_text())
-    robot = str(write_example_arm("g1_right_arm", tmp_path / "g1", capsules=True))
-    result = solve("push_box", str(tmp_path / "one_box.pddl"), robot=robot, timeout=120)
+    result = solve("push_box", str(tmp_path / "one_box.pddl"), robot="g1_right_arm", timeout=120)
     assert result.status == "geometric_failure"
     assert "(push box-a) failed" in result.message and "blocked by table" in result.message
     assert result.verification["ok"] is True  # the executed prefix still validates
