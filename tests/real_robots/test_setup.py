@@ -19,7 +19,7 @@ from a2ml_tamp.arm.registry import descriptor_path
 from a2ml_tamp.arm.setup_draft import draft_descriptor
 from a2ml_tamp.errors import NotAnthropomorphicError, RobotModelError
 from a2ml_tamp.scene import CollisionWorld
-from tests.real_robots.conftest import ERD
+from tests.real_robots.conftest import ERD, copy_package
 
 EXE = str(Path(sys.executable).with_name("a2ml-tamp"))
 ROMEO = f"{ERD}/romeo_description/urdf/romeo.urdf"
@@ -82,12 +82,88 @@ def test_setup_refuses_a_chain_that_is_not_seven_joints():
         draft_descriptor(ROMEO, "tors", "r_wrist", samples=10)
 
 
-def test_setup_refuses_an_arm_that_is_not_anthropomorphic_with_the_axes_and_distances():
-    # Franka Panda: 7 revolute joints, but its wrist axes miss by 88 mm
-    with pytest.raises(NotAnthropomorphicError, match=r"wrist axes 5-7 do not meet.*distances"):
+def test_setup_refuses_only_what_the_arm_class_refuses_with_its_numbers(tmp_path):
+    # Kinova Jaco j2s6s200: a real arm of 6 revolute joints
+    with pytest.raises(RobotModelError, match=r"7 revolute joints.*found 6 joint\(s\)"):
         draft_descriptor(
-            f"{ERD}/panda_description/urdf/panda.urdf", "panda_link0", "panda_link8", samples=10
+            f"{ERD}/kinova_description/robots/kinova.urdf",
+            "j2s6s200_link_base",
+            "j2s6s200_end_effector",
+            samples=10,
         )
+    # Franka Panda with its last joint moved 35 cm off the wrist: W misses axis 7 by more
+    # than the documented bound (60 % of the shorter link, `a2ml_tamp.arm.arm_class`)
+    folder = copy_package(tmp_path, "panda_description")
+    urdf = folder / "urdf" / "panda.urdf"
+    text = urdf.read_text()
+    origin = '<origin rpy="1.5707963267948966 0 0" xyz="0.088 0 0"/>'
+    assert text.count(origin) == 1
+    urdf.write_text(text.replace(origin, origin.replace("0.088", "0.35")))
+    with pytest.raises(
+        NotAnthropomorphicError,
+        match=r"the wrist axes miss their centre by too much: W to axis 7 0\.35\d* m, more than "
+        r"60% of the shorter link \(0\.3\d+ m\); axis distances .*6-7",
+    ):
+        draft_descriptor(str(urdf), "panda_link0", "panda_link8", samples=10)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("urdf", "base", "hand", "offset"),
+    [
+        ("panda_description/urdf/panda.urdf", "panda_link0", "panda_link8", "W to axis 7 88.00 mm"),
+        (
+            "g1_description/urdf/g1_29dof_rev_1_0.urdf",
+            "torso_link",
+            "right_rubber_hand",
+            "S to axis 1 8.08 mm",
+        ),
+    ],
+)
+def test_setup_writes_a_near_descriptor_that_loads_and_passes_check(
+    tmp_path, urdf, base, hand, offset
+):
+    out = tmp_path / "arm.yaml"
+    result = run(
+        "setup", f"{ERD}/{urdf}", "--base", base, "--hand", hand, "-o", str(out), "--samples", "500"
+    )
+    assert result.returncode == 0, result.stderr
+    assert "arm class: near-anthropomorphic" in result.stdout and offset in result.stdout
+    assert f"# note: arm class: near-anthropomorphic: {offset}" in out.read_text()
+    arm = Arm(read_descriptor(out))
+    assert arm.arm_class.kind == "near"
+    assert arm.within_limits(arm.home)
+    # the home is off the shoulder's and wrist's gimbal singularity (Panda's q = 0 is on both)
+    assert np.linalg.svd(arm.jacobian_cpsa(arm.home), compute_uv=False)[-1] > 1e-3
+    assert CollisionWorld(arm).clearance(arm.home) > 0.0
+    check = run("setup", "--check", str(out))
+    assert check.returncode == 0, check.stdout
+    assert check.stdout.strip().endswith("ok"), check.stdout
+
+
+def test_setup_gives_a_base_frame_that_is_not_z_up_its_up():
+    """iCub's chest frame is y-up: the draft says so (`up:`) instead of being refused."""
+    draft = draft_descriptor(
+        f"{ERD}/icub_description/robots/icub.urdf", "chest", "r_hand", samples=50
+    )
+    assert draft.fields["up"] == [0.0, 1.0, 0.0]
+    assert any(note.startswith("up: base_frame 'chest' is not z-up") for note in draft.notes)
+    assert "arm class: anthropomorphic (axes meet)" in draft.notes
+
+
+def test_the_shipped_near_arms_are_what_setup_drafts():
+    """G1, TALOS, Panda and iCub ship as `a2ml-tamp setup` wrote them (10 000 samples): the
+    chain, home and collision matrix unchanged; only the hand axes were set (and checked)."""
+    for name in ("g1_right_arm", "talos_right_arm", "panda_arm", "icub_right_arm"):
+        text = descriptor_path(name).read_text()
+        assert text.startswith("# a2ml-tamp arm descriptor, drafted by `a2ml-tamp setup`")
+        assert "(10000 sampled configurations, seed 0" in text
+        assert "axes_guessed" not in text
+        arm = load_arm(name)
+        assert arm.warnings == ()
+        assert f"# note: arm class: {arm.arm_class.describe()}" in text
+        assert len(arm.collision_model.geometryObjects) >= 10  # the robot's own meshes
+        assert CollisionWorld(arm).clearance(arm.home) > 0.0
 
 
 def test_check_reports_every_problem(tmp_path):
