@@ -13,7 +13,7 @@ hand:
   palm_axis: [0.0, 1.0, 0.0]  # p: outward palm normal, ⟂ f
   length: 0.07  # [m] wrist centre to the palm's centre along f
   depth: 0.035  # [m] palm centre to the palm's surface along p
-home: [0.0, 0.0, 0.0, 1.2, 0.0, 0.0, 0.0]  # start configuration [rad], inside the limits
+home: [-0.2094, -0.3316, 0.0, 0.5236, 0.0, 0.0, 0.0]  # start configuration [rad]: the middle of the limits (set after the draft: the arm away from the torso)
 collision:
   mesh: convex  # meshes as their convex hulls (conservative) | exact
   exclude:  # [link, link, reason]: sampled self-collision matrix

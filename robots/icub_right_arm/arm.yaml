@@ -13,7 +13,7 @@ hand:
   frame: r_hand
   finger_axis: [1.0, 0.0, 0.0]  # f, hand frame
   palm_axis: [0.0, 0.0, 1.0]  # p: outward palm normal, ⟂ f
-home: [-0.0127, 0.1, 0.0, 1.2, 0.0, 0.0, 0.0]  # start configuration [rad], inside the limits
+home: [-0.7854, 1.4032, 0.5498, 0.973, 0.0, -0.48, 0.0]  # start configuration [rad]: the middle of the limits (set after the draft: 5 mm from the torso, the draft's 1.8 mm)
 locked_joints:  # every other joint is locked: these at the value given, the rest at 0
   l_elbow: 0.0959931
 collision:

@@ -1,6 +1,5 @@
 # a2ml-tamp arm descriptor, drafted by `a2ml-tamp setup` (format: README, 'Robot descriptors')
 # note: arm class: near-anthropomorphic: W to axis 7 88.00 mm, elbow 3-4 82.50 mm, elbow 4-5 82.50 mm
-# note: home: joint 2 or 6 bent off the aligned outer shoulder / wrist axes
 # note: hand axes: finger_axis the flange normal (z of panda_link8), palm_axis its x (set after the draft, checked)
 # note: collision matrix: 27 pair(s) disabled, 22 checked (10000 sampled configurations, seed 0, contact below 10 mm)
 name: panda_arm
@@ -12,7 +11,7 @@ hand:
   frame: panda_link8
   finger_axis: [0.0, 0.0, 1.0]  # f, hand frame
   palm_axis: [1.0, 0.0, 0.0]  # p: outward palm normal, ⟂ f
-home: [0.0, 0.6, 0.0, -1.2, 0.0, 0.6825, 0.0]  # start configuration [rad], inside the limits
+home: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]  # start configuration [rad]: Franka's ready pose (set after the draft)
 collision:
   mesh: convex  # meshes as their convex hulls (conservative) | exact
   exclude:  # [link, link, reason]: sampled self-collision matrix
