@@ -10,14 +10,18 @@ from a2ml_tamp import load_arm, robot_names
 
 
 def test_three_arms_and_the_robots_extra_are_shipped():
-    # the robots extra (example-robot-data, in the dev extra) adds three real robots' arms
+    # the robots extra (example-robot-data, in the dev extra) adds seven real robots' arms
     assert robot_names() == [
         "centauro_right_arm",
         "coman_right_arm",
+        "g1_right_arm",
         "human_model_right_arm",
         "human_right_arm",
+        "icub_right_arm",
+        "panda_arm",
         "romeo_right_arm",
         "simple_humanoid_right_arm",
+        "talos_right_arm",
     ]
 
 
