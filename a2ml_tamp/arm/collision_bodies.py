@@ -138,6 +138,13 @@ def build_collision_model(
     resolver = PackageResolver(descriptor.urdf_path, descriptor.package_dirs)
     convex = descriptor.collision.mesh == "convex"
     meshes: list[_MeshUse] = []
+    visual_only = sorted(
+        str(link.get("name"))
+        for link in root.findall("link")
+        if link.get("name") in links.arm
+        and link.find("visual") is not None
+        and link.find("collision") is None
+    )
     for link in root.findall("link"):
         for visual in link.findall("visual"):
             link.remove(visual)  # never read (the viewer reads the original URDF)
@@ -179,6 +186,11 @@ def build_collision_model(
         warnings.append(
             "no collision geometry on the arm's links: obstacles and self-collisions are "
             "not checked"
+        )
+    elif visual_only:
+        warnings.append(
+            f"arm link(s) {', '.join(visual_only)} have a visual but no collision geometry in "
+            "the URDF: they are checked against neither obstacles nor the body"
         )
     return geometry
 

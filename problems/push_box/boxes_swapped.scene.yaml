@@ -11,7 +11,7 @@ initial_q:
   # the hand 4 cm above the table's front right corner, palm down, holding the thing
   coman_right_arm: [0.609, -1.311, -0.780, -1.815, 0.184, 0.058, 0.198]
   centauro_right_arm: [-0.993, -2.267, 1.475, -1.365, -1.112, -0.354, 0.641]
-  # Unitree G1's right arm (example_arms, scale 1): COMAN's start wrist state, by IK
+  # Unitree G1's right arm (robots extra, scale 1): COMAN's start wrist state, by IK
   g1_right_arm: [-0.076, -1.39, -0.105, -0.114, -0.184, 0.114, 0.196]
 obstacles:
   - name: table            # top face 0.17 m below S; front edge 0.20 m ahead of S

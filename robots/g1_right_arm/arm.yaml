@@ -3,7 +3,7 @@
 # note: hand axes: finger_axis along the forearm, palm_axis towards the body at q = 0 (set after the draft, checked)
 # note: collision matrix: 43 pair(s) disabled, 48 checked (10000 sampled configurations, seed 0, contact below 10 mm)
 name: g1_right_arm
-description: Unitree G1 (29-DoF), right arm of example-robot-data's whole-body URDF (pip install a2ml-tamp[robots]); near-anthropomorphic (shoulder axes miss by 8-10 mm, wrist by 23 mm); its collision meshes as convex hulls, the other joints locked
+description: Unitree G1 (29-DoF), right arm of example-robot-data's whole-body URDF (pip install a2ml-tamp[robots]); near-anthropomorphic (shoulder axes miss by 8-10 mm, wrist by 23 mm); its collision meshes as convex hulls, the other joints locked. Limitation - the URDF gives the right_rubber_hand link a visual mesh but no collision geometry, so the hand (about 10 cm past the wrist) is checked against neither obstacles nor the body (the arm up to the wrist is)
 urdf: package://example-robot-data/robots/g1_description/urdf/g1_29dof_rev_1_0.urdf  # relative to this file, or package:// / file://
 base_frame: torso_link  # every quantity is expressed in it
 joints: [right_shoulder_pitch_joint, right_shoulder_roll_joint, right_shoulder_yaw_joint, right_elbow_joint, right_wrist_roll_joint, right_wrist_pitch_joint, right_wrist_yaw_joint]  # shoulder (3), elbow, wrist (3), in chain order

@@ -160,7 +160,14 @@ def test_the_shipped_near_arms_are_what_setup_drafts():
         assert "(10000 sampled configurations, seed 0" in text
         assert "axes_guessed" not in text
         arm = load_arm(name)
-        assert arm.warnings == ()
+        if name == "g1_right_arm":  # the URDF's rubber hand has a visual mesh only
+            assert arm.warnings == (
+                "arm link(s) right_rubber_hand have a visual but no collision geometry in the "
+                "URDF: they are checked against neither obstacles nor the body",
+            )
+            assert "no collision geometry" in arm.description
+        else:
+            assert arm.warnings == ()
         assert f"# note: arm class: {arm.arm_class.describe()}" in text
         assert len(arm.collision_model.geometryObjects) >= 10  # the robot's own meshes
         assert CollisionWorld(arm).clearance(arm.home) > 0.0
