@@ -253,35 +253,27 @@ POLISH_STEP = 1e-3  # [m or rad] edge of the polishing simplex
 POLISH_EVALUATIONS = 150
 
 
-POLISH_ROUNDS = 3  # a polish that used its whole budget while still improving goes again
-
-
 def _polish(
     objective: Callable[[np.ndarray], float], x: np.ndarray, value: float
 ) -> tuple[np.ndarray, float]:
     """Nelder–Mead restarted at the best point on a small fresh simplex, to tight tolerances:
     a run that stopped on a collapsed simplex (or its loose tolerances) leaves residuals of
     a few mrad that are not the problem's — a goal reachable exactly would be reported as
-    only approached. A round that ends on its evaluation budget, still improving (a start
-    far out, after collision-infeasible starts were discarded), is followed by another."""
-    for _ in range(POLISH_ROUNDS):
-        simplex = np.vstack([x, x + POLISH_STEP * np.eye(x.size)])
-        result = minimize(
-            objective,
-            x,
-            method="Nelder-Mead",
-            options={
-                "maxfev": POLISH_EVALUATIONS,
-                "xatol": 1e-7,
-                "fatol": 1e-12,
-                "initial_simplex": simplex,
-            },
-        )
-        if not result.fun < value:
-            break
-        x, value = np.asarray(result.x), float(result.fun)
-        if result.nfev < POLISH_EVALUATIONS:  # converged
-            break
+    only approached."""
+    simplex = np.vstack([x, x + POLISH_STEP * np.eye(x.size)])
+    result = minimize(
+        objective,
+        x,
+        method="Nelder-Mead",
+        options={
+            "maxfev": POLISH_EVALUATIONS,
+            "xatol": 1e-7,
+            "fatol": 1e-12,
+            "initial_simplex": simplex,
+        },
+    )
+    if result.fun < value:
+        return np.asarray(result.x), float(result.fun)
     return x, value
 
 

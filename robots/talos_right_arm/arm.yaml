@@ -1,6 +1,7 @@
 # a2ml-tamp arm descriptor, drafted by `a2ml-tamp setup` (format: README, 'Robot descriptors')
 # note: arm class: near-anthropomorphic: S to axis 1 136.59 mm, elbow 3-4 20.00 mm, elbow 4-5 20.00 mm
 # note: hand axes: finger_axis along the forearm out of the gripper, palm_axis towards the body at q = 0 (set after the draft, checked)
+# note: home: joint 2 or 6 bent off the aligned outer shoulder / wrist axes
 # note: collision matrix: 330 pair(s) disabled, 108 checked (10000 sampled configurations, seed 0, contact below 10 mm)
 name: talos_right_arm
 description: PAL TALOS, right arm of example-robot-data's talos_reduced URDF (pip install a2ml-tamp[robots]); near-anthropomorphic (shoulder axis 1 misses S by 137 mm); its collision meshes as convex hulls, the other joints locked
@@ -13,7 +14,7 @@ hand:
   palm_axis: [0.0, 1.0, 0.0]  # p: outward palm normal, ⟂ f
   length: 0.15  # [m] wrist centre to the palm's centre along f
   depth: 0.045  # [m] palm centre to the palm's surface along p
-home: [0.5236, -1.4399, 0.0, -1.1781, 0.0, 0.0, 0.0]  # start configuration [rad]: the middle of the limits (set after the draft: the arm away from the torso)
+home: [0.0, -0.7, 0.0, -1.2, 0.0, 0.0, 0.0]  # start configuration [rad], inside the limits
 collision:
   mesh: convex  # meshes as their convex hulls (conservative) | exact
   exclude:  # [link, link, reason]: sampled self-collision matrix
