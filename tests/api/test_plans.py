@@ -58,7 +58,16 @@ def test_symbolic_plan_is_a_valid_plan_result(client: httpx.Client) -> None:
     assert isinstance(result["plan_id"], str) and result["plan_id"]
 
 
-@pytest.mark.parametrize("robot", robot_names())
+def _reaching(names: list[str]) -> list[str]:
+    """The robots whose arm (l_u + l_f) reaches 10 % past the reach task's target from S:
+    iCub's child-size arm (0.291 m) ends at the 0.289 m target, out of reach in its limits."""
+    from a2ml_tamp import load_arm
+
+    distance = float(np.linalg.norm(REACH_SCENE["named_poses"]["target"]["position"]))
+    return [n for n in names if load_arm(n).l_u + load_arm(n).l_f >= 1.1 * distance]
+
+
+@pytest.mark.parametrize("robot", _reaching(robot_names()))
 def test_motion_plan_respects_the_robots_limits(client: httpx.Client, robot: str) -> None:
     response = client.post(
         "/plan",
