@@ -70,8 +70,8 @@ PLAN_EXAMPLES: dict[str, dict[str, Any]] = {
 
 
 class PlanRequest(BaseModel):
-    """The inputs of `solve` as JSON (docs/ARCHITECTURE.md, "HTTP"). Robots, domains and problems are
-    named; the scene is data: the service never opens a file a request names."""
+    """The inputs of `solve` as JSON (docs/ARCHITECTURE.md, "HTTP"). Robots, domains and
+    problems are named; the scene is data: the service never opens a file a request names."""
 
     model_config = ConfigDict(extra="forbid", json_schema_extra={"examples": [SYMBOLIC_EXAMPLE]})
 
@@ -146,8 +146,8 @@ class VerificationInResult(BaseModel):
 
 
 class PlanResponse(BaseModel):
-    """The plan result (docs/ARCHITECTURE.md), and `plan_id`, which names it for GET /plans/{plan_id}
-    and its viewer page GET /plans/{plan_id}/view. A planning failure is a 200 whose status
+    """The plan result (docs/ARCHITECTURE.md), and `plan_id`, which names it for
+    GET /plans/{plan_id} and its viewer page GET /plans/{plan_id}/view. A planning failure is a 200 whose status
     says so."""
 
     model_config = ConfigDict(extra="allow")
