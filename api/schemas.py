@@ -147,8 +147,8 @@ class VerificationInResult(BaseModel):
 
 class PlanResponse(BaseModel):
     """The plan result (docs/ARCHITECTURE.md), and `plan_id`, which names it for
-    GET /plans/{plan_id} and its viewer page GET /plans/{plan_id}/view. A planning failure is a 200 whose status
-    says so."""
+    GET /plans/{plan_id} and its viewer page GET /plans/{plan_id}/view. A planning failure
+    is a 200 whose status says so."""
 
     model_config = ConfigDict(extra="allow")
 
