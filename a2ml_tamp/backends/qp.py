@@ -56,7 +56,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.backends.base import SegmentResult
+from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.backends.qp_integration import TrapezoidRecorder
 from a2ml_tamp.backends.qp_kinematics import (
     RESIDUAL_BLOCKS,
@@ -88,6 +88,10 @@ NEAR_SAFETY = 2e-3
 """[m] A pair within d_s + this at the end is reported as what stopped the arm."""
 _CLOCK_EVERY = 8  # steps between two looks at the clock
 BRAKING_SHARE = 0.8
+BELL_CLIPPED_SHARE = 0.02
+"""Share of a segment's tracking steps at the acceleration bound above which T is stretched."""
+BELL_STRETCH = 1.5
+BELL_STRETCHES = 3
 """Share of a joint's acceleration limit its braking distance to a position limit assumes."""
 
 
@@ -181,7 +185,47 @@ class QpSolver:
             raise A2mlError("the QP solver needs a complete segment (every parameter known)")
         q_start = check_start(arm, q_start)
         world = CollisionWorld(arm) if world is None else world
-        return _Run(self, arm, world, segment, q_start, deadline).execute(clock)
+        result = _Run(self, arm, world, segment, q_start, deadline).execute(clock)
+        return self._stretched_for_bells(arm, world, segment, q_start, deadline, result)
+
+    def _stretched_for_bells(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        segment: Segment,
+        q_start: np.ndarray,
+        deadline: float,
+        result: SegmentResult,
+    ) -> SegmentResult:
+        """The segment again at a longer T while the acceleration limits clip its motion.
+
+        Where a step's velocity change meets q''_max dt the arm falls behind eq. 9's
+        reference; the feedback K e then catches up in a second surge, and the speed has
+        two bells or more. Eq. 9's bells scale with T (peak velocity ∝ 1/T, acceleration
+        ∝ 1/T²), so a segment whose tracking met the bound on more than
+        `BELL_CLIPPED_SHARE` of its steps is solved again at T × `BELL_STRETCH` (at most
+        `BELL_STRETCHES` times, within the budget); the first run that stays clear (or the
+        last) is kept, with its factor in `stats["stretched_by"]`."""
+        factor = 1.0
+        duration = float(segment.duration)  # type: ignore[arg-type]
+        for _ in range(BELL_STRETCHES):
+            share = float(result.stats.get("acceleration_bound_share", 0.0))
+            if share <= BELL_CLIPPED_SHARE or result.status is not SegmentStatus.REACHED:
+                break
+            if perf_counter() > deadline:
+                break
+            factor *= BELL_STRETCH
+            longer = segment.with_duration(duration * factor)
+            retry = _Run(self, arm, world, longer, q_start, deadline).execute(perf_counter())
+            if retry.status is not SegmentStatus.REACHED:
+                break
+            retry.stats["stretched_by"] = factor * float(retry.stats.get("stretched_by", 1.0))
+            retry.stats["bell_stretch"] = (
+                f"T stretched by {factor:.3g} to {duration * factor:.2f} s: the acceleration "
+                f"limits clipped {100 * share:.0f} % of the steps at T = {duration:.2f} s"
+            )
+            result = retry
+        return result
 
 
 class _Run:
@@ -237,6 +281,7 @@ class _Run:
         speed = np.array(arm.velocity_limit, dtype=float)
         negative_speed = -speed
         change = np.asarray(arm.acceleration_limit, dtype=float) * options.dt
+        clipped_change, clipped = (1.0 - 1e-6) * change, 0
         reach_lower, reach_upper = np.empty(7), np.empty(7)
         box_lower, box_upper = np.empty(7), np.empty(7)
         braking = np.empty((2, 7))
@@ -328,6 +373,8 @@ class _Run:
             velocity = recorder.slot()
             np.minimum(zero if solution is None else solution, upper, out=velocity)
             np.maximum(velocity, lower, out=velocity)
+            if k < track and np.any(np.abs(velocity - recorder.qd) >= clipped_change):
+                clipped += 1
             q = recorder.advance()
             steps += 1
             if k >= track:
@@ -339,6 +386,7 @@ class _Run:
             if elapsed > step_max:
                 step_max = elapsed
         recorder.stop(arm.acceleration_limit)
+        self.clipped_share = clipped / max(1, min(steps, track))
         return self._conclude(
             clock, steps, settled, step_total, step_max, rows_total, rows_max, errors, timed_out
         )
@@ -372,6 +420,7 @@ class _Run:
             "max_collision_rows": rows_max,
             "qp_failures": self.backend.failures,
             "max_tracking_error": _max_errors(self.space, tracking),
+            "acceleration_bound_share": self.clipped_share,
             "solve_s": perf_counter() - clock,
         }
         return conclude(

@@ -26,6 +26,7 @@ reached.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 import time
@@ -157,13 +158,7 @@ class RrtSolver:
                 stats=stats,
             )
         budget = max(0.05, time_budget - (time.perf_counter() - started))
-        result = ompl_adapter.plan(
-            problem,
-            planner=self.planner,
-            seed=seed,
-            time_budget=budget,
-            simplify=self.simplify and space is None,  # OMPL's PathSimplifier (joint space)
-        )
+        result = self._plan_nearest_goal_first(problem, seed, budget, space is None, stats)
         if result.found and self.simplify and space is not None:
             shortcut_started = time.perf_counter()
             deadline = started + time_budget
@@ -236,6 +231,39 @@ class RrtSolver:
             + (f"; {stats['stretch']}" if "stretch" in stats else ""),
             residuals=residuals,
             stats=stats,
+        )
+
+    def _plan_nearest_goal_first(
+        self,
+        problem: ompl_adapter.SamplingProblem,
+        seed: int,
+        budget: float,
+        joint_space: bool,
+        stats: dict[str, Any],
+    ) -> ompl_adapter.SamplingResult:
+        """Plan to the valid goal configuration nearest the start (the IK branch the arm is
+        on: the shortest joint motion) with half the budget; only if that fails, to any of
+        them. A tree grown towards every IK branch at once reaches whichever it meets
+        first — on Centauro's shelf transfer a branch 4.7 rad away instead of 1.05 rad."""
+        simplify = self.simplify and joint_space  # OMPL's PathSimplifier (joint space)
+        goals = list(problem.goals)
+        if len(goals) > 1:
+            began = time.perf_counter()
+            nearest = dataclasses.replace(problem, goals=goals[:1])
+            first = ompl_adapter.plan(
+                nearest,
+                planner=self.planner,
+                seed=seed,
+                time_budget=0.5 * budget,
+                simplify=simplify,
+            )
+            if first.found:
+                stats["goal_choice"] = "nearest"
+                return first
+            stats["goal_choice"] = "any (the nearest was not reached in half the budget)"
+            budget = max(0.05, budget - (time.perf_counter() - began))
+        return ompl_adapter.plan(
+            problem, planner=self.planner, seed=seed, time_budget=budget, simplify=simplify
         )
 
     # -- problems --------------------------------------------------------------------

@@ -37,3 +37,29 @@ def test_a_shipped_problem_solves_on_coman(problem) -> None:
     if problem == "wave_and_point/two_visitors":
         actions = [str(step.action) for step in result.steps]
         assert "(point-at ada lift)" in actions and "(describe-way ada stairs)" in actions
+
+
+def test_cup_to_shelf_solves_on_centauro() -> None:
+    """The transfer's RRT plans to the IK branch nearest the start first: a tree grown
+    towards every branch reached one 4.7 rad away (straight) instead of 1.05 rad, and the
+    retreat from the shelf then failed on every decomposition."""
+    result = solve(
+        "shelf_pick_place",
+        "shelf_pick_place/cup_to_shelf",
+        robot="centauro_right_arm",
+        timeout_s=120,
+    )
+    assert result.status == "solved", result.message
+    assert result.verification["ok"] is True
+    rrt = [
+        record
+        for step in result.steps
+        if step.result is not None
+        for record in step.result.segments
+        if record.backend == "rrt"
+    ]
+    assert rrt and all(r.result.stats.get("goal_choice") in (None, "nearest") for r in rrt)
+    for record in rrt:  # no segment travels far beyond its straight joint distance
+        own = record.result.trajectory
+        straight = float(abs(own.q[-1] - own.q[0]).sum())
+        assert straight < 4.0
