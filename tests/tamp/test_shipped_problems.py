@@ -4,6 +4,7 @@ in all here (the flagship's runs are in test_flagship.py)."""
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from a2ml_tamp.facade import solve
@@ -61,5 +62,5 @@ def test_cup_to_shelf_solves_on_centauro() -> None:
     assert rrt and all(r.result.stats.get("goal_choice") in (None, "nearest") for r in rrt)
     for record in rrt:  # no segment travels far beyond its straight joint distance
         own = record.result.trajectory
-        straight = float(abs(own.q[-1] - own.q[0]).sum())
-        assert straight < 4.0
+        straight = float(np.linalg.norm(own.q[-1] - own.q[0]))
+        assert straight < 3.0, record.text
