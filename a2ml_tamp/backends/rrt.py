@@ -94,6 +94,13 @@ def _contact(world: CollisionWorld, q: np.ndarray) -> str:
     return f"pair {'–'.join(world.pairs[index].names)}, {1e3 * distance:.1f} mm"
 
 
+SAFETY_DISTANCE = 0.01
+"""[m] the clearance a joint-space path keeps by default (the decomposition's safety distance)."""
+MARGIN_SHARE = 0.9
+"""The share of the start's or goal's own clearance a path keeps where that is below the
+safety distance."""
+
+
 class RrtSolver:
     """Sampling-based segment solver (see the module docstring)."""
 
@@ -107,6 +114,7 @@ class RrtSolver:
         velocity_fraction: float = 0.9,
         simplify: bool = True,
         report_time_optimal: bool = False,
+        safety_distance: float = SAFETY_DISTANCE,
     ) -> None:
         if planner not in ompl_adapter.PLANNERS:
             from a2ml_tamp.errors import UnknownNameError
@@ -120,6 +128,9 @@ class RrtSolver:
         self.velocity_fraction = velocity_fraction
         self.simplify = simplify
         self.report_time_optimal = report_time_optimal
+        if not safety_distance >= 0.0:
+            raise A2mlError(f"safety_distance must be at least 0 m, got {safety_distance!r}")
+        self.safety_distance = safety_distance
 
     def supports(self, segment: Segment) -> bool:
         return True
@@ -140,6 +151,7 @@ class RrtSolver:
         q_start = np.asarray(q_start, dtype=float)
         started = time.perf_counter()
         self._deadline = started + time_budget
+        self._margin = 0.0
         radii = world.motion_radii()
         if segment_is_all_goal(segment):
             problem, goal_info = self._joint_problem(arm, world, segment, q_start, radii)
@@ -298,14 +310,18 @@ class RrtSolver:
             )
             return None, info
         resolution = self.resolution
+        margin = self._clearance_margin(world, q_start, goals[0])
+        info["clearance_margin"] = margin
 
         def valid(q: np.ndarray) -> bool:
+            if margin > 0.0:
+                return world.clearance(q) > margin
             return not world.in_collision(q)
 
         def motion(q1: np.ndarray, q2: np.ndarray) -> bool:
             if time.perf_counter() > self._deadline:
                 return False
-            return world.free_motion(q1, q2, resolution)
+            return world.free_motion(q1, q2, resolution, margin)
 
         problem = ompl_adapter.SamplingProblem(
             components=[ompl_adapter.RealInterval(arm.lower.tolist(), arm.upper.tolist())],
@@ -315,6 +331,24 @@ class RrtSolver:
             motion_is_valid=motion,
         )
         return problem, info
+
+    def _clearance_margin(
+        self, world: CollisionWorld, q_start: np.ndarray, q_goal: np.ndarray
+    ) -> float:
+        """[m] the clearance every state and motion of a joint-space path keeps — the
+        search's, OMPL's simplifier's and the spline's (all share the checks): the
+        `safety_distance`, or less where the start or the nearest goal configuration is
+        itself closer to a body (`MARGIN_SHARE` of theirs), so that both stay valid."""
+        if self.safety_distance <= 0.0 or not world.pairs:
+            return 0.0
+        ends = min(world.clearance(q_start), world.clearance(q_goal))
+        return max(0.0, min(self.safety_distance, MARGIN_SHARE * ends))
+
+    def _clear(self, world: CollisionWorld, q: np.ndarray) -> bool:
+        """Whether q keeps the constrained search's clearance margin (no contact at 0)."""
+        if self._margin > 0.0:
+            return world.clearance(q) > self._margin
+        return not world.in_collision(q)
 
     def _constrained_problem(
         self, arm: Arm, world: CollisionWorld, space: ConstrainedSpace, radii: np.ndarray
@@ -331,6 +365,8 @@ class RrtSolver:
             return None, info
         info["goal_configurations"] = 1
         info["goal_q"] = [goal_q.tolist()]
+        margin = self._clearance_margin(world, space.q_start, goal_q)
+        info["clearance_margin"] = self._margin = margin
         # the configuration each search state was reached with (continuity, see rrt_space)
         reached: dict[bytes, np.ndarray] = {
             space.start.tobytes(): space.q_start,
@@ -341,7 +377,7 @@ class RrtSolver:
             q = reached.get(x.tobytes())
             if q is None:
                 q = space.configuration(x)
-            return q is not None and not world.in_collision(q)
+            return q is not None and self._clear(world, q)
 
         def motion(x1: np.ndarray, x2: np.ndarray) -> bool:
             if time.perf_counter() > self._deadline:
@@ -400,7 +436,7 @@ class RrtSolver:
             qb = space.configuration(xb, qa)
             keys_b = self._step_keys(space, qa, keys_a, qb)
             if keys_b is not None:
-                if world is not None and world.in_collision(qb):
+                if world is not None and not self._clear(world, qb):
                     return None
                 points.append((xb, qb))
                 # the next step: as long as this one would have moved the arm 90 % of the

@@ -526,7 +526,9 @@ class CollisionWorld:
         )
 
     # ------------------------------------------------------------------ motion bound
-    def free_motion(self, q1: np.ndarray, q2: np.ndarray, resolution: float = 0.005) -> bool:
+    def free_motion(
+        self, q1: np.ndarray, q2: np.ndarray, resolution: float = 0.005, margin: float = 0.0
+    ) -> bool:
         """Whether the straight joint motion q1 → q2 is free of collision, by conservative
         advancement: at clearance d_k of pair k, no point of its bodies moves closer by more
         than b_k per unit of the motion, b_k = Σ_i R_i |q2_i − q1_i| over the joints that move
@@ -534,7 +536,8 @@ class CollisionWorld:
         provably free. Where that step is shorter than `resolution` [m] of the fastest point's
         motion, the motion advances by `resolution` instead (the validator's sampling), so a
         grazing motion costs what fixed-step checking costs. q1 is assumed free; q2 is
-        checked."""
+        checked. With `margin` [m] > 0 the motion must keep every pair farther apart than
+        `margin` (the same advancement on d_k − margin)."""
         q1 = self._as_q(q1)
         delta = self._as_q(q2) - q1
         if not self._pairs:
@@ -557,6 +560,8 @@ class CollisionWorld:
             q = q1 + fraction * delta
             pin.computeDistances(model, data, geometry, geometry_data, q)
             distance = self._results()[:, 0]
+            if margin > 0.0:
+                distance = distance - margin
             if distance.min() <= 0.0:
                 return False
             if fraction >= 1.0:

@@ -303,6 +303,28 @@ def test_the_registry_builds_it_with_options():
     assert solver.dt == 0.02 and solver.solver == "daqp"
 
 
+def _straight_elbow(evaluator, q: np.ndarray) -> float:
+    """q_4 where the evaluator's α = |ψ| reaches π (ψ = ψ0 + q_4): from a grid, refined."""
+    from scipy.optimize import minimize_scalar
+
+    def alpha(q4: float) -> float:
+        trial = q.copy()
+        trial[3] = q4
+        evaluator.update(trial)
+        return float(evaluator.state[9])
+
+    grid = np.linspace(-math.pi, math.pi, 721)
+    best = float(grid[int(np.argmax([alpha(v) for v in grid]))])
+    step = float(grid[1] - grid[0])
+    found = minimize_scalar(
+        lambda v: -alpha(v),
+        bounds=(best - step, best + step),
+        method="bounded",
+        options={"xatol": 1e-12},
+    )
+    return float(found.x)
+
+
 def test_the_arm_plane_normal_is_held_through_the_straight_arm(arm):
     """At α = π (the elbow straight) the evaluator's l = ±z_4 flips with the sign of sin ψ;
     the QP holds it: l keeps its sense, α continues beyond π, θ_e's row changes sign."""
@@ -310,7 +332,7 @@ def test_the_arm_plane_normal_is_held_through_the_straight_arm(arm):
 
     evaluator = arm.evaluator("hat")
     q = np.array(arm.home, dtype=float)
-    straight = math.pi - evaluator._elbow_offset  # q_4 where ψ = π
+    straight = _straight_elbow(evaluator, q)  # q_4 where ψ = π
     samples = []
     held = None
     for q4 in (straight - 0.01, straight + 0.01):

@@ -45,6 +45,16 @@ def test_a2ml_action_goes_around_the_column_within_the_limits(outcome):
     assert report.ok and report.max_limit_violation == 0.0
     for distances in outcome.distances.values():  # fig. 11: every body stays clear
         assert np.min(distances) > 0.0
+    # the RRT's path (search, OMPL's simplifier, the spline) keeps the safety distance: the
+    # checks sample the spline every 5 mm of the arm's motion, so it may dip by that much
+    for record in result.segments:
+        if record.backend != "rrt":
+            continue
+        margin = record.result.stats["clearance_margin"]
+        assert margin > 0.009  # 1 cm, or 90 % of an end's own clearance if that is less
+        segment = record.result.trajectory
+        assert validate_trajectory(arm, outcome.world, segment).min_clearance > margin - 0.005
+    assert report.min_clearance > 0.009  # the whole action (0.2 mm without the margin)
     state = arm.cpsa(result.q_final)  # the fig. 9 goal: G1 …
     assert np.linalg.norm(state.P_w - G1_P_W) < 1e-3
     assert math.acos(min(1.0, (np.trace(state.O_w @ G1_O_W.T) - 1) / 2)) < 1e-2
