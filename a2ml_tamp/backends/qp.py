@@ -47,6 +47,7 @@ out, UNSAFE if the validator finds any violation (never returned as REACHED).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -219,12 +220,16 @@ class QpSolver:
             retry = _Run(self, arm, world, longer, q_start, deadline).execute(perf_counter())
             if retry.status is not SegmentStatus.REACHED:
                 break
-            retry.stats["stretched_by"] = factor * float(retry.stats.get("stretched_by", 1.0))
-            retry.stats["bell_stretch"] = (
+            why = (
                 f"T stretched by {factor:.3g} to {duration * factor:.2f} s: the acceleration "
                 f"limits clipped {100 * share:.0f} % of the steps at T = {duration:.2f} s"
             )
-            result = retry
+            stats = {
+                **retry.stats,
+                "stretched_by": factor * float(retry.stats.get("stretched_by", 1.0)),
+                "bell_stretch": why,
+            }
+            result = dataclasses.replace(retry, stats=stats, message=f"{retry.message}; {why}")
         return result
 
 
