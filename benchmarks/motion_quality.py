@@ -1,4 +1,5 @@
-"""Motion quality of every shipped problem on COMAN and Centauro: could the result be sent to
+"""Motion quality of every shipped problem on every shipped arm with a problem set-up (COMAN,
+Centauro, the human arm): could the result be sent to
 a real robot? Run: `python benchmarks/motion_quality.py [--robot NAME...] [--problem D/P...]
 [--json FILE]` (or as the `motion` suite of run.py).
 
@@ -11,8 +12,11 @@ Per (problem, robot), one solve (seed 0) with the problem's own scene and the ro
   interval ends); and the largest ratio to the arm's acceleration limits (of the exact one);
 - max velocity ratio (|q̇| / limit, the validator's);
 - per segment (the segment's own trajectory, rest to rest): the wrist-speed peaks by the
-  likeness rule (prominence ≥ 5 % of the maximum); "multi-peaked" counts segments with more
-  than one, "worst" is the most peaks of one segment;
+  likeness rule (prominence ≥ 5 % of the maximum; a wrist that never reaches 5 mm/s is held,
+  no peak: `outputs.likeness.HELD_SPEED`); "multi-peaked" counts segments with more than
+  one, "worst" is the most peaks of one segment; the same for the segment's goal-directed
+  variables (eq. 9 gives each one bell: a segment counts when any has more than one); and
+  the wrist count without the held floor (the rule the "before" figures were measured by);
 - thrashing segments: joint path ∫|q̇|dt > 5 × the straight joint distance |q_end − q_start|
   + 1 rad;
 - the median over the segments of the wrist's normalised jerk (Hogan & Sternad; eq. 9's bell
@@ -43,7 +47,7 @@ import harness
 
 from a2ml_tamp.trajectory import hermite_accelerations
 
-ROBOTS = ("coman_right_arm", "centauro_right_arm")
+ROBOTS = ("coman_right_arm", "centauro_right_arm", "human_right_arm")
 PROBLEMS = (
     "push_box/paper_task",
     "push_box/one_box",
@@ -66,12 +70,19 @@ def joint_path_length(t: np.ndarray, qd: np.ndarray) -> float:
 def measure(domain_problem: str, robot: str) -> dict[str, Any]:
     """One solve's figures (module docstring)."""
     from a2ml_tamp.facade import solve
-    from a2ml_tamp.outputs.likeness import motion_likeness
+    from a2ml_tamp.language import Kind
+    from a2ml_tamp.outputs.kinematics import kinematic_series
+    from a2ml_tamp.outputs.likeness import (
+        PEAK_PROMINENCE,
+        count_prominent_peaks,
+        motion_likeness,
+        segment_likeness,
+    )
 
     domain = domain_problem.split("/")[0]
     began = time.perf_counter()
     try:
-        result = solve(domain, domain_problem, robot=robot, timeout=TIMEOUT_S)
+        result = solve(domain, domain_problem, robot=robot, timeout_s=TIMEOUT_S)
     except Exception as error:  # a problem the robot cannot load / ground is a row too
         return {"status": f"error: {type(error).__name__}: {error}"[:200], "solve_s": None}
     seconds = time.perf_counter() - began
@@ -104,6 +115,14 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
             if len(own) < 2:
                 continue
             likeness = motion_likeness(arm, own)
+            goals = sorted(
+                {b.variable.symbol for b in record.segment.basics if b.kind is Kind.GOAL}
+            )
+            variables = segment_likeness(arm, own, goals)["variables"]
+            wrist = np.linalg.norm(kinematic_series(arm, own).P_w_rate, axis=1)
+            raw = count_prominent_peaks(
+                np.concatenate([[0.0], wrist, [0.0]]), PEAK_PROMINENCE * float(wrist.max())
+            )
             path = joint_path_length(own.t, own.qd)
             straight = float(np.linalg.norm(own.q[-1] - own.q[0]))
             segments.append(
@@ -111,6 +130,8 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
                     "action": str(step.action),
                     "backend": record.backend,
                     "wrist_peaks": likeness.wrist.peaks,
+                    "wrist_peaks_unfloored": raw,
+                    "variable_peaks": {k: v["peaks"] for k, v in variables.items()},
                     "joint_path": path,
                     "joint_straight": straight,
                     "thrashing": path > THRASH_FACTOR * straight + THRASH_SLACK,
@@ -122,6 +143,10 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
     row["stretched"] = stretched
     row["multi_peaked"] = sum(s["wrist_peaks"] > 1 for s in segments)
     row["worst_peaks"] = max((s["wrist_peaks"] for s in segments), default=0)
+    row["multi_peaked_variables"] = sum(
+        any(p > 1 for p in s["variable_peaks"].values()) for s in segments
+    )
+    row["multi_peaked_unfloored"] = sum(s["wrist_peaks_unfloored"] > 1 for s in segments)
     row["thrashing"] = sum(s["thrashing"] for s in segments)
     return row
 
@@ -148,6 +173,7 @@ COLUMNS = (
     "q̈ / limit",
     "q̇ / limit",
     "multi-peaked segments (worst)",
+    "goal variables multi-peaked",
     "thrashing",
     "median segment wrist NJ",
     "T [s]",
@@ -178,6 +204,7 @@ def table(title: str, rows: dict[str, Any]) -> harness.Table:
             _cell(r.get("max_acc_ratio")),
             _cell(r.get("max_velocity_ratio")),
             f"{r.get('multi_peaked', 0)} of {segments} ({r.get('worst_peaks', 0)})",
+            _cell(r.get("multi_peaked_variables")),
             r.get("thrashing", 0),
             _cell(_median_nj(r), ".1f"),
             _cell(r.get("duration_s"), ".1f"),
@@ -187,14 +214,19 @@ def table(title: str, rows: dict[str, Any]) -> harness.Table:
     return out
 
 
-def _by_backend(rows: dict[str, Any]) -> str:
+def _by_backend(rows: dict[str, Any], key: str = "wrist_peaks") -> str:
     counts: dict[str, list[int]] = {}
     for r in rows.values():
         if r["status"] != "solved":
             continue
         for segment in r.get("segments", []):
+            if key not in segment and key != "variable_peaks":
+                continue
             entry = counts.setdefault(segment["backend"], [0, 0])
-            entry[0] += segment["wrist_peaks"] > 1
+            if key == "variable_peaks":
+                entry[0] += any(p > 1 for p in segment.get(key, {}).values())
+            else:
+                entry[0] += segment[key] > 1
             entry[1] += 1
     return ", ".join(f"{name} {bad} of {all_}" for name, (bad, all_) in sorted(counts.items()))
 
@@ -222,8 +254,13 @@ def suite_of(rows: dict[str, Any]) -> harness.SuiteResult:
         suite.notes.append(f"**Before:** {totals(before)}.")
     suite.notes.append(f"**Now:** {totals(rows)}.")
     suite.notes.append(
-        f"**Multi-peaked segments by solver:** now {_by_backend(rows)}"
+        f"**Multi-peaked segments by solver (wrist):** now {_by_backend(rows)}; "
+        f"without the held floor {_by_backend(rows, 'wrist_peaks_unfloored')}"
         + (f"; before {_by_backend(json.loads(BEFORE.read_text()))}." if BEFORE.is_file() else ".")
+    )
+    suite.notes.append(
+        f"**Segments with a multi-peaked goal variable, by solver:** now "
+        f"{_by_backend(rows, 'variable_peaks')}."
     )
     if BEFORE.is_file():
         before = json.loads(BEFORE.read_text())
@@ -237,11 +274,13 @@ def suite_of(rows: dict[str, Any]) -> harness.SuiteResult:
         if lost:
             suite.notes.append(f"**Solved before, not now:** {', '.join(lost)}.")
     suite.notes.append(
-        "Acceleration limits: 20 rad/s² per joint on both arms (the descriptor default). "
+        "Acceleration limits: 20 rad/s² per joint on every arm (the descriptor default). "
         "*q̈ FD* is the largest |Δq̇|/Δt between samples, *exact* the largest |q̈| of the "
         "trajectory's own cubic Hermite curve (both ends of every interval). Multi-peaked: "
         "segments whose wrist speed has more than one peak of prominence ≥ 5 % (the likeness "
-        "rule), worst in parentheses. Thrashing: joint path > 5 × straight + 1 rad. Solve "
+        "rule; a wrist below 5 mm/s throughout is held: no peak), worst in parentheses; the "
+        "before figures counted held wrists' drift too. Thrashing: joint path > 5 × "
+        "straight + 1 rad. Solve "
         "times are wall times on a shared 2-core machine under load; the smoothing share is "
         "measured inside the same solve."
     )

@@ -88,6 +88,10 @@ class SamplingProblem:
     motion_is_valid: Callable[[np.ndarray, np.ndarray], bool] | None
     weights: Sequence[float] | None = None  # distance weight of each component
     planner_range: float | None = None  # RRT step length in the space's metric
+    before_simplifying: Callable[[], None] | None = None
+    """If given, the found path is simplified twice: first with the search's checks (the
+    result's `tight_path`), then — after this call, which makes the checks stricter (a
+    clearance margin) — a copy of the search's path again (the result's `path`)."""
 
 
 @dataclass
@@ -103,6 +107,9 @@ class SamplingResult:
     motions_checked: int = 0
     invalid_motions: int = 0
     planner: str = "rrtconnect"
+    tight_path: list[np.ndarray] | None = None
+    """The path simplified with the search's own checks, when `before_simplifying` made
+    them stricter for `path`."""
 
     @property
     def found(self) -> bool:
@@ -258,10 +265,21 @@ def plan(
         allowance = min(remaining, max(0.1, result.planning_time))
         if simplify and allowance > 0.0:
             started = time.perf_counter()
-            setup.simplifySolution(allowance)
+            strict = problem.before_simplifying
+            found = og.PathGeometric(setup.getSolutionPath()) if strict is not None else None
+            setup.simplifySolution(allowance if strict is None else 0.5 * allowance)
+            if strict is not None and found is not None:
+                tight = setup.getSolutionPath()
+                result.tight_path = [
+                    codec.read(tight.getState(i)) for i in range(tight.getStateCount())
+                ]
+                strict()
+                setup.getPathSimplifier().simplify(found, 0.5 * allowance)
+                result.path = [codec.read(found.getState(i)) for i in range(found.getStateCount())]
             result.simplification_time = time.perf_counter() - started
-        path = setup.getSolutionPath()
-        result.path = [codec.read(path.getState(i)) for i in range(path.getStateCount())]
+        if not result.path:
+            path = setup.getSolutionPath()
+            result.path = [codec.read(path.getState(i)) for i in range(path.getStateCount())]
         result.status = "exact"
     elif status_text == "Approximate solution":
         result.status = "approximate"

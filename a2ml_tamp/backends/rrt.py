@@ -62,6 +62,11 @@ class _DensePath:
     x: list[np.ndarray] | None  # the constrained coordinates of each q, if any
 
 
+def _joint_length(path: list[np.ndarray]) -> float:
+    """[rad] the length of a joint-space polyline."""
+    return float(sum(np.linalg.norm(b - a) for a, b in itertools.pairwise(path)))
+
+
 def _max_rates(trajectory: JointTrajectory) -> np.ndarray:
     """The largest |dq/dt| [rad/s] of each joint over the whole trajectory, as the validator
     measures it: the cubic Hermite curve through the samples (at the samples and at the
@@ -96,6 +101,9 @@ def _contact(world: CollisionWorld, q: np.ndarray) -> str:
 
 SAFETY_DISTANCE = 0.01
 """[m] the clearance a joint-space path keeps by default (the decomposition's safety distance)."""
+MARGIN_COST = 1.05
+"""The path that keeps the clearance margin is taken when at most this factor longer (in
+joint space) than the one simplified to collision-free only."""
 MARGIN_SHARE = 0.9
 """The share of the start's or goal's own clearance a path keeps where that is below the
 safety distance."""
@@ -151,7 +159,7 @@ class RrtSolver:
         q_start = np.asarray(q_start, dtype=float)
         started = time.perf_counter()
         self._deadline = started + time_budget
-        self._margin = 0.0
+        self._margin = self._path_margin = 0.0  # the checks' margin [m], the path's
         radii = world.motion_radii()
         if segment_is_all_goal(segment):
             problem, goal_info = self._joint_problem(arm, world, segment, q_start, radii)
@@ -171,8 +179,11 @@ class RrtSolver:
             )
         budget = max(0.05, time_budget - (time.perf_counter() - started))
         result = self._plan_nearest_goal_first(problem, seed, budget, space is None, stats)
+        if result.found and result.tight_path is not None:
+            self._keep_margin_unless_longer(result, stats)
         if result.found and self.simplify and space is not None:
             shortcut_started = time.perf_counter()
+            self._keep_margin()
             deadline = started + time_budget
             result.path = round_corners(
                 shortcut(result.path, problem.motion_is_valid, deadline),
@@ -189,6 +200,7 @@ class RrtSolver:
             motions_checked=result.motions_checked,
             invalid_motions=result.invalid_motions,
             waypoints=len(result.path),
+            path_length=_joint_length(result.path),
         )
         if not result.found:
             status = SegmentStatus.NOT_FOUND
@@ -274,6 +286,7 @@ class RrtSolver:
                 return first
             stats["goal_choice"] = "any (the nearest was not reached in half the budget)"
             budget = max(0.05, budget - (time.perf_counter() - began))
+            self._margin = 0.0  # the search again: collision-free only
         return ompl_adapter.plan(
             problem, planner=self.planner, seed=seed, time_budget=budget, simplify=simplify
         )
@@ -310,18 +323,17 @@ class RrtSolver:
             )
             return None, info
         resolution = self.resolution
-        margin = self._clearance_margin(world, q_start, goals[0])
-        info["clearance_margin"] = margin
+        info["clearance_margin"] = self._path_margin = self._clearance_margin(
+            world, q_start, goals[0]
+        )
 
         def valid(q: np.ndarray) -> bool:
-            if margin > 0.0:
-                return world.clearance(q) > margin
-            return not world.in_collision(q)
+            return self._clear(world, q)
 
         def motion(q1: np.ndarray, q2: np.ndarray) -> bool:
             if time.perf_counter() > self._deadline:
                 return False
-            return world.free_motion(q1, q2, resolution, margin)
+            return world.free_motion(q1, q2, resolution, self._margin)
 
         problem = ompl_adapter.SamplingProblem(
             components=[ompl_adapter.RealInterval(arm.lower.tolist(), arm.upper.tolist())],
@@ -329,16 +341,40 @@ class RrtSolver:
             goals=goals,
             is_valid=valid,
             motion_is_valid=motion,
+            before_simplifying=self._keep_margin,
         )
         return problem, info
+
+    def _keep_margin_unless_longer(
+        self, result: ompl_adapter.SamplingResult, stats: dict[str, Any]
+    ) -> None:
+        """Of the two simplifications of the search's path (OMPL's simplifier with the
+        clearance margin, and with collision-free only), the one that keeps the margin
+        unless it is longer than `MARGIN_COST` times the other: a detour the search took
+        close to a body (a table under a narrow reach) is not lengthened for clearance."""
+        tight = result.tight_path or result.path
+        lengths = {"margin": _joint_length(result.path), "tight": _joint_length(tight)}
+        stats["simplified_lengths"] = lengths
+        if lengths["margin"] > MARGIN_COST * lengths["tight"]:
+            result.path = tight
+            self._margin = 0.0
+            stats["clearance_margin_dropped"] = "the path that keeps it is longer"
+
+    def _keep_margin(self) -> None:
+        """From now on (the simplification and the spline) states and motions keep the
+        path's clearance margin; the search itself needs only to be collision-free."""
+        self._margin = self._path_margin
 
     def _clearance_margin(
         self, world: CollisionWorld, q_start: np.ndarray, q_goal: np.ndarray
     ) -> float:
-        """[m] the clearance every state and motion of a joint-space path keeps — the
-        search's, OMPL's simplifier's and the spline's (all share the checks): the
-        `safety_distance`, or less where the start or the nearest goal configuration is
-        itself closer to a body (`MARGIN_SHARE` of theirs), so that both stay valid."""
+        """[m] the clearance every state and motion that the path's simplification
+        (OMPL's simplifier, or the shortcuts and corner cuts in a constrained space) and
+        the spline accept must keep — they pull a path tight against the bodies the search
+        went around: the `safety_distance`, or less where the start or the nearest goal
+        configuration is itself closer to a body (`MARGIN_SHARE` of theirs). The search
+        itself is held to collision-free only (a passage may be narrower), and where its
+        path comes closer the spline falls back to collision-free too."""
         if self.safety_distance <= 0.0 or not world.pairs:
             return 0.0
         ends = min(world.clearance(q_start), world.clearance(q_goal))
@@ -365,8 +401,9 @@ class RrtSolver:
             return None, info
         info["goal_configurations"] = 1
         info["goal_q"] = [goal_q.tolist()]
-        margin = self._clearance_margin(world, space.q_start, goal_q)
-        info["clearance_margin"] = self._margin = margin
+        info["clearance_margin"] = self._path_margin = self._clearance_margin(
+            world, space.q_start, goal_q
+        )
         # the configuration each search state was reached with (continuity, see rrt_space)
         reached: dict[bytes, np.ndarray] = {
             space.start.tobytes(): space.q_start,
@@ -554,6 +591,12 @@ class RrtSolver:
             return arm.within_limits(q) and bool(problem.is_valid(q))
 
         spline = smooth_path(path, valid, radii, self.resolution)
+        if spline is None and self._margin > 0.0:
+            # the search's own path comes closer than the margin somewhere (a narrow
+            # passage): a spline through it is held to collision-free only
+            self._margin = 0.0
+            spline = smooth_path(path, valid, radii, self.resolution)
+        stats["clearance_margin_kept"] = self._margin > 0.0
         if spline is None:
             stats["smoothing"] = {"spline": False, "seconds": time.perf_counter() - began}
             return None

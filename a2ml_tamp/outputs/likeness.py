@@ -8,6 +8,7 @@ eq. 9. For a motion (a segment or an action) the report gives, for the wrist cen
 - **unimodal**: the speed |x'(t)| has exactly one peak whose prominence is at least
   `PEAK_PROMINENCE` (5 %) of the highest speed (zero speed is assumed before and after the
   samples, so a profile that starts or ends at its maximum counts that maximum as a peak);
+  a quantity whose speed never reaches `HELD_SPEED` (5 mm/s or 5 mrad/s) is held: no peak;
 - **peak speed** [m/s or rad/s] and when it occurs [s, from the motion's start];
 - **normalised jerk** (dimensionless; Hogan & Sternad 2009, "Sensitivity of smoothness
   measures to movement duration, amplitude and arrests"):
@@ -43,6 +44,10 @@ from a2ml_tamp.trajectory import JointTrajectory
 PEAK_PROMINENCE = 0.05
 """A local maximum of a speed profile counts as a peak when it stands out by at least this
 fraction of the profile's highest speed."""
+HELD_SPEED = 0.005
+"""[m/s or rad/s] a quantity whose highest speed stays below this is held, not moved: no peak
+is counted (a path-held 'void' wrist drifts at a fraction of a mm/s by the QP's feedback
+corrections; eq. 9 gives it no bell, and its wobble is not one)."""
 REST_FRACTION = 1e-6
 """A sample whose speed is below this fraction of the peak speed is at rest."""
 BELL_NORMALISED_JERK = 2.0 * math.pi**2
@@ -53,7 +58,8 @@ MINIMUM_JERK_NORMALISED_JERK = math.sqrt(360.0)
 DEFINITIONS = {
     "unimodal": (
         f"the speed has exactly one peak of prominence >= {PEAK_PROMINENCE:g} x its maximum "
-        "(zero speed assumed before and after the samples)"
+        "(zero speed assumed before and after the samples); a speed that never reaches "
+        f"{HELD_SPEED:g} m/s (or rad/s) is held: no peak"
     ),
     "normalised_jerk": (
         "sqrt(0.5 * integral(|x'''|^2 dt) * T^5 / L^2), dimensionless; x = P_w [m] (wrist) or "
@@ -176,8 +182,10 @@ def speed_profile(t: np.ndarray, velocity: np.ndarray) -> SpeedProfile:
         return SpeedProfile(0.0, 0.0, 0, 0.0, None)
     top = int(np.argmax(speed))
     peak = float(speed[top])
-    peaks = count_prominent_peaks(np.concatenate([[0.0], speed, [0.0]]), PEAK_PROMINENCE * peak)
     length = float(np.trapezoid(speed, t))
+    if peak < HELD_SPEED:
+        return SpeedProfile(peak, float(t[top] - t[0]), 0, length, None)
+    peaks = count_prominent_peaks(np.concatenate([[0.0], speed, [0.0]]), PEAK_PROMINENCE * peak)
     return SpeedProfile(
         peak, float(t[top] - t[0]), peaks, length, _normalised_jerk(t, v, speed, peak)
     )

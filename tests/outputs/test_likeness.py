@@ -90,6 +90,17 @@ def test_two_bumps_are_not_unimodal_but_small_ripples_are_ignored():
     assert still.peaks == 0 and still.normalised_jerk is None
 
 
+def test_a_held_quantity_has_no_peak_however_it_wobbles():
+    """A path-held wrist drifting at 0.4 mm/s (the QP's feedback corrections) is held, not
+    two bells; the same two bumps at 20 times the speed (8 mm/s) are two peaks."""
+    t = np.linspace(0.0, 2.0, 801)
+    bumps = np.where(t < 1.0, _bell(t, 1.0, 1.0), 0.6 * _bell(t - 1.0, 1.0, 1.0))
+    drift = speed_profile(t, 2e-4 * bumps)
+    assert drift.peaks == 0 and drift.normalised_jerk is None
+    assert drift.peak_speed == pytest.approx(4e-4, rel=1e-3)
+    assert speed_profile(t, 4e-3 * bumps).peaks == 2
+
+
 @pytest.fixture(scope="module")
 def qp_and_gpm():
     """The QP (eq. 7) and the GPM baseline (eqs. 15–16) on one free wrist line, COMAN."""
