@@ -92,7 +92,7 @@ BRAKING_SHARE = 0.8
 BELL_CLIPPED_SHARE = 0.02
 """Share of a segment's tracking steps at the acceleration bound above which T is stretched."""
 BELL_STRETCH = 1.5
-BELL_STRETCHES = 3
+BELL_STRETCHES = 4
 """Share of a joint's acceleration limit its braking distance to a position limit assumes."""
 
 
@@ -205,8 +205,10 @@ class QpSolver:
         two bells or more. Eq. 9's bells scale with T (peak velocity ∝ 1/T, acceleration
         ∝ 1/T²), so a segment whose tracking met the bound on more than
         `BELL_CLIPPED_SHARE` of its steps is solved again at T × `BELL_STRETCH` (at most
-        `BELL_STRETCHES` times, within the budget); the first run that stays clear (or the
-        last) is kept, with its factor in `stats["stretched_by"]`."""
+        `BELL_STRETCHES` times, within the budget) as long as each stretch lowers that
+        share (otherwise what clips is not the bells' pace and T is kept); the last
+        run kept has its factor in `stats["stretched_by"]` and the reason in
+        `stats["bell_stretch"]` and its message."""
         factor = 1.0
         duration = float(segment.duration)  # type: ignore[arg-type]
         for _ in range(BELL_STRETCHES):
@@ -218,8 +220,11 @@ class QpSolver:
             factor *= BELL_STRETCH
             longer = segment.with_duration(duration * factor)
             retry = _Run(self, arm, world, longer, q_start, deadline).execute(perf_counter())
-            if retry.status is not SegmentStatus.REACHED:
-                break
+            if (
+                retry.status is not SegmentStatus.REACHED
+                or float(retry.stats.get("acceleration_bound_share", 0.0)) >= share
+            ):
+                break  # what clips is not the bells' pace (a damper, a limit): keep T
             why = (
                 f"T stretched by {factor:.3g} to {duration * factor:.2f} s: the acceleration "
                 f"limits clipped {100 * share:.0f} % of the steps at T = {duration:.2f} s"

@@ -348,3 +348,22 @@ def test_the_arm_plane_normal_is_held_through_the_straight_arm(arm):
     assert alpha0 == pytest.approx(math.pi - 0.01, abs=1e-9)
     assert alpha1 == pytest.approx(math.pi + 0.01, abs=1e-9)  # continuous through π
     assert evaluator.jacobian[3, 3] == pytest.approx(-row1) and row0 == pytest.approx(-row1)
+
+
+def test_a_segment_too_fast_for_the_acceleration_limits_is_stretched_to_one_bell(arm):
+    """A 10 cm line in 0.15 s needs ~20 m/s² at the wrist: the step's velocity change bound
+    clips the tracking, which then lags and catches up in a second surge. The QP solves the
+    segment again at a longer T until the bound no longer clips (eq. 9's accelerations scale
+    as 1/T²), and reports the stretch; the wrist speed is then one bell."""
+    from a2ml_tamp.backends.qp import BELL_CLIPPED_SHARE
+    from a2ml_tamp.outputs.likeness import motion_likeness
+
+    q0 = _away_from_the_wrist_singularity(arm)
+    fast = "Pw^p(linear, d=[0, 0, 1], S=0.1, T=0.15) +Pa Pw^-p(void, T=0.15)"
+    result = QpSolver().solve(arm, CollisionWorld(arm), parse(fast), q0, time_budget=30)
+    assert result.status is SegmentStatus.REACHED, result.message
+    assert result.stats["stretched_by"] >= 1.5
+    assert "T stretched by" in result.stats["bell_stretch"] in result.message
+    assert result.stats["acceleration_bound_share"] <= BELL_CLIPPED_SHARE
+    assert motion_likeness(arm, result.trajectory).wrist.peaks == 1
+    assert validate_trajectory(arm, CollisionWorld(arm), result.trajectory).ok
