@@ -3,6 +3,8 @@ search goes around obstacles, failures are results, runs are reproducible."""
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -206,3 +208,47 @@ def test_plain_ompl_motion_check_misses_a_thin_wall_that_ours_sees():
     assert not all(dense(a, b) for a, b in zip(plain.path, plain.path[1:], strict=False))
     ours = plan(problem(dense), seed=0, time_budget=0.5)
     assert ours.found and all(dense(a, b) for a, b in zip(ours.path, ours.path[1:], strict=False))
+
+
+def test_the_simplifier_keeps_a_margin_made_stricter_after_the_search():
+    """`before_simplifying` makes the checks stricter between the search and the
+    simplification: the result's path (simplified again from the search's) keeps 5 cm from
+    the wall's tip at every vertex and along every motion; `tight_path`, simplified with
+    the search's own checks, is pulled closer."""
+    margin = [0.0]
+
+    def clear(x):  # distance to the 2 cm wall x ∈ [−0.01, 0.01], y ≤ 0.8, beyond the margin
+        dx = max(abs(x[0]) - 0.01, 0.0)
+        dy = max(x[1] - 0.8, 0.0)
+        return float(np.hypot(dx, dy)) > margin[0] if (dx or dy) else False
+
+    def motion(a, b):
+        n = int(np.ceil(np.linalg.norm(b - a) / 0.002)) + 1
+        return all(clear(a + (b - a) * t) for t in np.linspace(0, 1, n))
+
+    def stricter():
+        margin[0] = 0.05
+
+    problem = SamplingProblem(
+        [RealInterval([-1, -1], [1, 1])],
+        np.array([-0.5, 0.0]),
+        [np.array([0.5, 0.0])],
+        clear,
+        motion,
+        before_simplifying=stricter,
+    )
+    result = plan(problem, seed=1, time_budget=1.0)
+    assert result.found and result.tight_path is not None
+    assert margin[0] == 0.05
+    assert all(motion(a, b) for a, b in zip(result.path, result.path[1:], strict=False))
+
+    def closest(path):
+        tip = np.array([0.0, 0.8])
+        return min(
+            float(np.linalg.norm(a + (b - a) * t - tip))
+            for a, b in itertools.pairwise(path)
+            for t in np.linspace(0, 1, 200)
+        )
+
+    assert closest(result.path) > 0.05
+    assert closest(result.tight_path) < closest(result.path)
