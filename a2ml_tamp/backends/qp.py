@@ -39,8 +39,11 @@ it report failure, that step's velocity is zero (always feasible; counted in
 After the segment's T a settle phase (V_ref = 0, feedback only, at most `settle_time`)
 lets the arm converge; it ends early once the state is within a tenth of the tolerances,
 or once the arm has stopped (against a limit or an obstacle). Then the arm brakes to rest
-at its acceleration limits. The result is REACHED when the end state is within `position_tolerance`
-[m] / `angle_tolerance` [rad] of the reference end, STALLED otherwise (with the limits and
+at its acceleration limits. A segment whose tracking the acceleration bound clipped on
+more than a tenth of its steps is solved again at a longer T (`_stretched_for_bells`:
+eq. 9's accelerations scale as 1/T²), reported in `stats["bell_stretch"]`. The result is
+REACHED when the end state is within `position_tolerance` [m] / `angle_tolerance` [rad] of
+the reference end, STALLED otherwise (with the limits and
 pairs it stopped against, and the residual per variable), TIMEOUT when the time budget ran
 out, UNSAFE if the validator finds any violation (never returned as REACHED).
 """
@@ -89,7 +92,7 @@ NEAR_SAFETY = 2e-3
 """[m] A pair within d_s + this at the end is reported as what stopped the arm."""
 _CLOCK_EVERY = 8  # steps between two looks at the clock
 BRAKING_SHARE = 0.8
-BELL_CLIPPED_SHARE = 0.02
+BELL_CLIPPED_SHARE = 0.1
 """Share of a segment's tracking steps at the acceleration bound above which T is stretched."""
 BELL_STRETCH = 1.5
 BELL_STRETCHES = 4
@@ -202,39 +205,41 @@ class QpSolver:
 
         Where a step's velocity change meets q''_max dt the arm falls behind eq. 9's
         reference; the feedback K e then catches up in a second surge, and the speed has
-        two bells or more. Eq. 9's bells scale with T (peak velocity ∝ 1/T, acceleration
-        ∝ 1/T²), so a segment whose tracking met the bound on more than
-        `BELL_CLIPPED_SHARE` of its steps is solved again at T × `BELL_STRETCH` (at most
-        `BELL_STRETCHES` times, within the budget) as long as each stretch lowers that
-        share (otherwise what clips is not the bells' pace and T is kept); the last
-        run kept has its factor in `stats["stretched_by"]` and the reason in
-        `stats["bell_stretch"]` and its message."""
+        two bells or more. Eq. 9's accelerations scale as 1/T², so a segment whose
+        tracking met the bound on more than `BELL_CLIPPED_SHARE` of its steps is solved
+        again at T × `BELL_STRETCH`, × its square, … (at most `BELL_STRETCHES` times,
+        within the budget); the first run that meets the bound on at most that share is
+        returned, with its factor in `stats["stretched_by"]` and the reason in
+        `stats["bell_stretch"]` and its message. If none does, what clips is not the
+        bells' pace (a damper, a joint braking at a limit) and the segment keeps its T.
+        (A binding velocity limit is left to the weights of sec. 5.3.1, which decide what
+        gives way.)"""
+        share = float(result.stats.get("acceleration_bound_share", 0.0))
+        if share <= BELL_CLIPPED_SHARE or result.status is not SegmentStatus.REACHED:
+            return result
         factor = 1.0
         duration = float(segment.duration)  # type: ignore[arg-type]
         for _ in range(BELL_STRETCHES):
-            share = float(result.stats.get("acceleration_bound_share", 0.0))
-            if share <= BELL_CLIPPED_SHARE or result.status is not SegmentStatus.REACHED:
-                break
             if perf_counter() > deadline:
                 break
             factor *= BELL_STRETCH
             longer = segment.with_duration(duration * factor)
             retry = _Run(self, arm, world, longer, q_start, deadline).execute(perf_counter())
-            if (
-                retry.status is not SegmentStatus.REACHED
-                or float(retry.stats.get("acceleration_bound_share", 0.0)) >= share
-            ):
-                break  # what clips is not the bells' pace (a damper, a limit): keep T
+            if retry.status is not SegmentStatus.REACHED:
+                break
+            if float(retry.stats.get("acceleration_bound_share", 0.0)) > BELL_CLIPPED_SHARE:
+                continue
             why = (
                 f"T stretched by {factor:.3g} to {duration * factor:.2f} s: the acceleration "
-                f"limits clipped {100 * share:.0f} % of the steps at T = {duration:.2f} s"
+                f"limits clipped {100 * share:.0f} % of the steps at "
+                f"T = {duration:.2f} s"
             )
             stats = {
                 **retry.stats,
                 "stretched_by": factor * float(retry.stats.get("stretched_by", 1.0)),
                 "bell_stretch": why,
             }
-            result = dataclasses.replace(retry, stats=stats, message=f"{retry.message}; {why}")
+            return dataclasses.replace(retry, stats=stats, message=f"{retry.message}; {why}")
         return result
 
 
