@@ -84,7 +84,8 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
     try:
         result = solve(domain, domain_problem, robot=robot, timeout_s=TIMEOUT_S)
     except Exception as error:  # a problem the robot cannot load / ground is a row too
-        return {"status": f"error: {type(error).__name__}: {error}"[:200], "solve_s": None}
+        text = str(error).replace(f"{harness.ROOT}/", "")  # the repository's paths, relative
+        return {"status": f"error: {type(error).__name__}: {text}"[:200], "solve_s": None}
     seconds = time.perf_counter() - began
     row: dict[str, Any] = {"status": result.status, "solve_s": seconds}
     traj = result.trajectory
