@@ -267,14 +267,16 @@ def plan(
             started = time.perf_counter()
             strict = problem.before_simplifying
             found = og.PathGeometric(setup.getSolutionPath()) if strict is not None else None
-            setup.simplifySolution(allowance if strict is None else 0.5 * allowance)
-            if strict is not None and found is not None:
+            setup.simplifySolution(allowance)
+            spent = time.perf_counter() - started
+            second = min(allowance, float(time_budget) - result.planning_time - spent)
+            if strict is not None and found is not None and second > 0.0:
                 tight = setup.getSolutionPath()
                 result.tight_path = [
                     codec.read(tight.getState(i)) for i in range(tight.getStateCount())
                 ]
                 strict()
-                setup.getPathSimplifier().simplify(found, 0.5 * allowance)
+                setup.getPathSimplifier().simplify(found, second)
                 result.path = [codec.read(found.getState(i)) for i in range(found.getStateCount())]
             result.simplification_time = time.perf_counter() - started
         if not result.path:

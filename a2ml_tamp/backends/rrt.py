@@ -183,7 +183,6 @@ class RrtSolver:
             self._keep_margin_unless_longer(result, stats)
         if result.found and self.simplify and space is not None:
             shortcut_started = time.perf_counter()
-            self._keep_margin()
             deadline = started + time_budget
             result.path = round_corners(
                 shortcut(result.path, problem.motion_is_valid, deadline),
@@ -235,6 +234,23 @@ class RrtSolver:
             trajectory, report = stretch.trajectory, stretch.after
             stats["stretched_by"] = stretch.factor
             stats["stretch"] = stretch.describe()
+        tight_path = result.tight_path
+        if not report.ok and space is None and tight_path and tight_path is not result.path:
+            # the margin's path bends hard around a body (its spline's accelerations peak
+            # between the grid's points): the path simplified to collision-free only, again
+            self._margin = 0.0
+            stats["clearance_margin_dropped"] = (
+                f"the path that keeps it fails validation: {report.first_violation}"
+            )
+            tight = self._smooth_trajectory(arm, tight_path, problem, radii, nominal, stats)
+            if tight is not None:
+                trajectory, report = tight, validate_trajectory(arm, world, tight)
+                stretch = stretched_for_limits(arm, world, trajectory, report)
+                if stretch is not None:
+                    trajectory, report = stretch.trajectory, stretch.after
+                    stats["stretched_by"] = stretch.factor
+                    stats["stretch"] = stretch.describe()
+                checked = len(trajectory)
         stats["validation"] = report.to_data()
         stats["solve_time"] = time.perf_counter() - started
         residuals = self._residuals(arm, segment, space, trajectory.q[-1])
@@ -368,10 +384,10 @@ class RrtSolver:
     def _clearance_margin(
         self, world: CollisionWorld, q_start: np.ndarray, q_goal: np.ndarray
     ) -> float:
-        """[m] the clearance every state and motion that the path's simplification
-        (OMPL's simplifier, or the shortcuts and corner cuts in a constrained space) and
-        the spline accept must keep — they pull a path tight against the bodies the search
-        went around: the `safety_distance`, or less where the start or the nearest goal
+        """[m] the clearance every state and motion that OMPL's simplifier and the spline
+        accept must keep in joint space — they pull a path tight against the bodies the
+        search went around (a constrained space's shortcuts keep the search's checks): the
+        `safety_distance`, or less where the start or the nearest goal
         configuration is itself closer to a body (`MARGIN_SHARE` of theirs). The search
         itself is held to collision-free only (a passage may be narrower), and where its
         path comes closer the spline falls back to collision-free too."""
@@ -401,9 +417,6 @@ class RrtSolver:
             return None, info
         info["goal_configurations"] = 1
         info["goal_q"] = [goal_q.tolist()]
-        info["clearance_margin"] = self._path_margin = self._clearance_margin(
-            world, space.q_start, goal_q
-        )
         # the configuration each search state was reached with (continuity, see rrt_space)
         reached: dict[bytes, np.ndarray] = {
             space.start.tobytes(): space.q_start,
