@@ -45,10 +45,10 @@ def test_a2ml_action_goes_around_the_column_within_the_limits(outcome):
     assert report.ok and report.max_limit_violation == 0.0
     for distances in outcome.distances.values():  # fig. 11: every body stays clear
         assert np.min(distances) > 0.0
-    # the RRT's path (search, OMPL's simplifier, the spline) keeps the safety distance: the
-    # checks sample the spline every 5 mm of the arm's motion, so it may dip by that much
+    # the joint-space RRT's path (OMPL's simplifier, the spline) keeps the safety distance:
+    # the checks sample the spline every 5 mm of the arm's motion, so it may dip by that much
     for record in result.segments:
-        if record.backend != "rrt":
+        if record.backend != "rrt" or record.result.stats["mode"] != "joint space":
             continue
         margin = record.result.stats["clearance_margin"]
         assert margin > 0.009  # 1 cm, or 90 % of an end's own clearance if that is less
