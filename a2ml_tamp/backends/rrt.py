@@ -26,6 +26,7 @@ reached.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 import time
@@ -61,6 +62,11 @@ class _DensePath:
     x: list[np.ndarray] | None  # the constrained coordinates of each q, if any
 
 
+def _joint_length(path: list[np.ndarray]) -> float:
+    """[rad] the length of a joint-space polyline."""
+    return float(sum(np.linalg.norm(b - a) for a, b in itertools.pairwise(path)))
+
+
 def _max_rates(trajectory: JointTrajectory) -> np.ndarray:
     """The largest |dq/dt| [rad/s] of each joint over the whole trajectory, as the validator
     measures it: the cubic Hermite curve through the samples (at the samples and at the
@@ -93,6 +99,16 @@ def _contact(world: CollisionWorld, q: np.ndarray) -> str:
     return f"pair {'–'.join(world.pairs[index].names)}, {1e3 * distance:.1f} mm"
 
 
+SAFETY_DISTANCE = 0.01
+"""[m] the clearance a joint-space path keeps by default (the decomposition's safety distance)."""
+MARGIN_COST = 1.05
+"""The path that keeps the clearance margin is taken when at most this factor longer (in
+joint space) than the one simplified to collision-free only."""
+MARGIN_SHARE = 0.9
+"""The share of the start's or goal's own clearance a path keeps where that is below the
+safety distance."""
+
+
 class RrtSolver:
     """Sampling-based segment solver (see the module docstring)."""
 
@@ -106,6 +122,7 @@ class RrtSolver:
         velocity_fraction: float = 0.9,
         simplify: bool = True,
         report_time_optimal: bool = False,
+        safety_distance: float = SAFETY_DISTANCE,
     ) -> None:
         if planner not in ompl_adapter.PLANNERS:
             from a2ml_tamp.errors import UnknownNameError
@@ -119,6 +136,9 @@ class RrtSolver:
         self.velocity_fraction = velocity_fraction
         self.simplify = simplify
         self.report_time_optimal = report_time_optimal
+        if not safety_distance >= 0.0:
+            raise A2mlError(f"safety_distance must be at least 0 m, got {safety_distance!r}")
+        self.safety_distance = safety_distance
 
     def supports(self, segment: Segment) -> bool:
         return True
@@ -139,6 +159,7 @@ class RrtSolver:
         q_start = np.asarray(q_start, dtype=float)
         started = time.perf_counter()
         self._deadline = started + time_budget
+        self._margin = self._path_margin = 0.0  # the checks' margin [m], the path's
         radii = world.motion_radii()
         if segment_is_all_goal(segment):
             problem, goal_info = self._joint_problem(arm, world, segment, q_start, radii)
@@ -157,13 +178,9 @@ class RrtSolver:
                 stats=stats,
             )
         budget = max(0.05, time_budget - (time.perf_counter() - started))
-        result = ompl_adapter.plan(
-            problem,
-            planner=self.planner,
-            seed=seed,
-            time_budget=budget,
-            simplify=self.simplify and space is None,  # OMPL's PathSimplifier (joint space)
-        )
+        result = self._plan_nearest_goal_first(problem, seed, budget, space is None, stats)
+        if result.found and result.tight_path is not None:
+            self._keep_margin_unless_longer(result, stats)
         if result.found and self.simplify and space is not None:
             shortcut_started = time.perf_counter()
             deadline = started + time_budget
@@ -182,6 +199,7 @@ class RrtSolver:
             motions_checked=result.motions_checked,
             invalid_motions=result.invalid_motions,
             waypoints=len(result.path),
+            path_length=_joint_length(result.path),
         )
         if not result.found:
             status = SegmentStatus.NOT_FOUND
@@ -216,6 +234,23 @@ class RrtSolver:
             trajectory, report = stretch.trajectory, stretch.after
             stats["stretched_by"] = stretch.factor
             stats["stretch"] = stretch.describe()
+        tight_path = result.tight_path
+        if not report.ok and space is None and tight_path and tight_path is not result.path:
+            # the margin's path bends hard around a body (its spline's accelerations peak
+            # between the grid's points): the path simplified to collision-free only, again
+            self._margin = 0.0
+            stats["clearance_margin_dropped"] = (
+                f"the path that keeps it fails validation: {report.first_violation}"
+            )
+            tight = self._smooth_trajectory(arm, tight_path, problem, radii, nominal, stats)
+            if tight is not None:
+                trajectory, report = tight, validate_trajectory(arm, world, tight)
+                stretch = stretched_for_limits(arm, world, trajectory, report)
+                if stretch is not None:
+                    trajectory, report = stretch.trajectory, stretch.after
+                    stats["stretched_by"] = stretch.factor
+                    stats["stretch"] = stretch.describe()
+                checked = len(trajectory)
         stats["validation"] = report.to_data()
         stats["solve_time"] = time.perf_counter() - started
         residuals = self._residuals(arm, segment, space, trajectory.q[-1])
@@ -236,6 +271,40 @@ class RrtSolver:
             + (f"; {stats['stretch']}" if "stretch" in stats else ""),
             residuals=residuals,
             stats=stats,
+        )
+
+    def _plan_nearest_goal_first(
+        self,
+        problem: ompl_adapter.SamplingProblem,
+        seed: int,
+        budget: float,
+        joint_space: bool,
+        stats: dict[str, Any],
+    ) -> ompl_adapter.SamplingResult:
+        """Plan to the valid goal configuration nearest the start (the IK branch the arm is
+        on: the shortest joint motion) with half the budget; only if that fails, to any of
+        them. A tree grown towards every IK branch at once reaches whichever it meets
+        first — on Centauro's shelf transfer a branch 4.7 rad away instead of 1.05 rad."""
+        simplify = self.simplify and joint_space  # OMPL's PathSimplifier (joint space)
+        goals = list(problem.goals)
+        if len(goals) > 1:
+            began = time.perf_counter()
+            nearest = dataclasses.replace(problem, goals=goals[:1])
+            first = ompl_adapter.plan(
+                nearest,
+                planner=self.planner,
+                seed=seed,
+                time_budget=0.5 * budget,
+                simplify=simplify,
+            )
+            if first.found:
+                stats["goal_choice"] = "nearest"
+                return first
+            stats["goal_choice"] = "any (the nearest was not reached in half the budget)"
+            budget = max(0.05, budget - (time.perf_counter() - began))
+            self._margin = 0.0  # the search again: collision-free only
+        return ompl_adapter.plan(
+            problem, planner=self.planner, seed=seed, time_budget=budget, simplify=simplify
         )
 
     # -- problems --------------------------------------------------------------------
@@ -270,14 +339,17 @@ class RrtSolver:
             )
             return None, info
         resolution = self.resolution
+        info["clearance_margin"] = self._path_margin = self._clearance_margin(
+            world, q_start, goals[0]
+        )
 
         def valid(q: np.ndarray) -> bool:
-            return not world.in_collision(q)
+            return self._clear(world, q)
 
         def motion(q1: np.ndarray, q2: np.ndarray) -> bool:
             if time.perf_counter() > self._deadline:
                 return False
-            return world.free_motion(q1, q2, resolution)
+            return world.free_motion(q1, q2, resolution, self._margin)
 
         problem = ompl_adapter.SamplingProblem(
             components=[ompl_adapter.RealInterval(arm.lower.tolist(), arm.upper.tolist())],
@@ -285,8 +357,50 @@ class RrtSolver:
             goals=goals,
             is_valid=valid,
             motion_is_valid=motion,
+            before_simplifying=self._keep_margin,
         )
         return problem, info
+
+    def _keep_margin_unless_longer(
+        self, result: ompl_adapter.SamplingResult, stats: dict[str, Any]
+    ) -> None:
+        """Of the two simplifications of the search's path (OMPL's simplifier with the
+        clearance margin, and with collision-free only), the one that keeps the margin
+        unless it is longer than `MARGIN_COST` times the other: a detour the search took
+        close to a body (a table under a narrow reach) is not lengthened for clearance."""
+        tight = result.tight_path or result.path
+        lengths = {"margin": _joint_length(result.path), "tight": _joint_length(tight)}
+        stats["simplified_lengths"] = lengths
+        if lengths["margin"] > MARGIN_COST * lengths["tight"]:
+            result.path = tight
+            self._margin = 0.0
+            stats["clearance_margin_dropped"] = "the path that keeps it is longer"
+
+    def _keep_margin(self) -> None:
+        """From now on (the simplification and the spline) states and motions keep the
+        path's clearance margin; the search itself needs only to be collision-free."""
+        self._margin = self._path_margin
+
+    def _clearance_margin(
+        self, world: CollisionWorld, q_start: np.ndarray, q_goal: np.ndarray
+    ) -> float:
+        """[m] the clearance every state and motion that OMPL's simplifier and the spline
+        accept must keep in joint space — they pull a path tight against the bodies the
+        search went around (a constrained space's shortcuts keep the search's checks): the
+        `safety_distance`, or less where the start or the nearest goal
+        configuration is itself closer to a body (`MARGIN_SHARE` of theirs). The search
+        itself is held to collision-free only (a passage may be narrower), and where its
+        path comes closer the spline falls back to collision-free too."""
+        if self.safety_distance <= 0.0 or not world.pairs:
+            return 0.0
+        ends = min(world.clearance(q_start), world.clearance(q_goal))
+        return max(0.0, min(self.safety_distance, MARGIN_SHARE * ends))
+
+    def _clear(self, world: CollisionWorld, q: np.ndarray) -> bool:
+        """Whether q keeps the constrained search's clearance margin (no contact at 0)."""
+        if self._margin > 0.0:
+            return world.clearance(q) > self._margin
+        return not world.in_collision(q)
 
     def _constrained_problem(
         self, arm: Arm, world: CollisionWorld, space: ConstrainedSpace, radii: np.ndarray
@@ -313,7 +427,7 @@ class RrtSolver:
             q = reached.get(x.tobytes())
             if q is None:
                 q = space.configuration(x)
-            return q is not None and not world.in_collision(q)
+            return q is not None and self._clear(world, q)
 
         def motion(x1: np.ndarray, x2: np.ndarray) -> bool:
             if time.perf_counter() > self._deadline:
@@ -372,7 +486,7 @@ class RrtSolver:
             qb = space.configuration(xb, qa)
             keys_b = self._step_keys(space, qa, keys_a, qb)
             if keys_b is not None:
-                if world is not None and world.in_collision(qb):
+                if world is not None and not self._clear(world, qb):
                     return None
                 points.append((xb, qb))
                 # the next step: as long as this one would have moved the arm 90 % of the
@@ -490,6 +604,12 @@ class RrtSolver:
             return arm.within_limits(q) and bool(problem.is_valid(q))
 
         spline = smooth_path(path, valid, radii, self.resolution)
+        if spline is None and self._margin > 0.0:
+            # the search's own path comes closer than the margin somewhere (a narrow
+            # passage): a spline through it is held to collision-free only
+            self._margin = 0.0
+            spline = smooth_path(path, valid, radii, self.resolution)
+        stats["clearance_margin_kept"] = self._margin > 0.0
         if spline is None:
             stats["smoothing"] = {"spline": False, "seconds": time.perf_counter() - began}
             return None

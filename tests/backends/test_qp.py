@@ -303,6 +303,28 @@ def test_the_registry_builds_it_with_options():
     assert solver.dt == 0.02 and solver.solver == "daqp"
 
 
+def _straight_elbow(evaluator, q: np.ndarray) -> float:
+    """q_4 where the evaluator's α = |ψ| reaches π (ψ = ψ0 + q_4): from a grid, refined."""
+    from scipy.optimize import minimize_scalar
+
+    def alpha(q4: float) -> float:
+        trial = q.copy()
+        trial[3] = q4
+        evaluator.update(trial)
+        return float(evaluator.state[9])
+
+    grid = np.linspace(-math.pi, math.pi, 721)
+    best = float(grid[int(np.argmax([alpha(v) for v in grid]))])
+    step = float(grid[1] - grid[0])
+    found = minimize_scalar(
+        lambda v: -alpha(v),
+        bounds=(best - step, best + step),
+        method="bounded",
+        options={"xatol": 1e-12},
+    )
+    return float(found.x)
+
+
 def test_the_arm_plane_normal_is_held_through_the_straight_arm(arm):
     """At α = π (the elbow straight) the evaluator's l = ±z_4 flips with the sign of sin ψ;
     the QP holds it: l keeps its sense, α continues beyond π, θ_e's row changes sign."""
@@ -310,7 +332,7 @@ def test_the_arm_plane_normal_is_held_through_the_straight_arm(arm):
 
     evaluator = arm.evaluator("hat")
     q = np.array(arm.home, dtype=float)
-    straight = math.pi - evaluator._triangle.offset  # q_4 where ψ = π (ψ = ψ0 + q_4)
+    straight = _straight_elbow(evaluator, q)  # q_4 where ψ = π
     samples = []
     held = None
     for q4 in (straight - 0.01, straight + 0.01):
@@ -326,3 +348,22 @@ def test_the_arm_plane_normal_is_held_through_the_straight_arm(arm):
     assert alpha0 == pytest.approx(math.pi - 0.01, abs=1e-9)
     assert alpha1 == pytest.approx(math.pi + 0.01, abs=1e-9)  # continuous through π
     assert evaluator.jacobian[3, 3] == pytest.approx(-row1) and row0 == pytest.approx(-row1)
+
+
+def test_a_segment_too_fast_for_the_acceleration_limits_is_stretched_to_one_bell(arm):
+    """A 10 cm line in 0.15 s needs ~20 m/s² at the wrist: the step's velocity change bound
+    clips the tracking, which then lags and catches up in a second surge. The QP solves the
+    segment again at a longer T until the bound no longer clips (eq. 9's accelerations scale
+    as 1/T²), and reports the stretch; the wrist speed is then one bell."""
+    from a2ml_tamp.backends.qp import BELL_CLIPPED_SHARE
+    from a2ml_tamp.outputs.likeness import motion_likeness
+
+    q0 = _away_from_the_wrist_singularity(arm)
+    fast = "Pw^p(linear, d=[0, 0, 1], S=0.1, T=0.15) +Pa Pw^-p(void, T=0.15)"
+    result = QpSolver().solve(arm, CollisionWorld(arm), parse(fast), q0, time_budget=30)
+    assert result.status is SegmentStatus.REACHED, result.message
+    assert result.stats["stretched_by"] >= 1.5
+    assert "T stretched by" in result.stats["bell_stretch"] in result.message
+    assert result.stats["acceleration_bound_share"] <= BELL_CLIPPED_SHARE
+    assert motion_likeness(arm, result.trajectory).wrist.peaks == 1
+    assert validate_trajectory(arm, CollisionWorld(arm), result.trajectory).ok
