@@ -71,7 +71,7 @@ def main(argv: list[str] | None = None) -> None:
     from a2ml_tamp import load_arm
     from a2ml_tamp.decompose.decomposition import decompose
     from a2ml_tamp.execution import parse_constraints
-    from a2ml_tamp.execution.timing import initial_state, segment_duration
+    from a2ml_tamp.motion.timing import initial_state, segment_duration
 
     arm = load_arm(sec62.ROBOT)
     q_start = sec62.start_configuration(arm)

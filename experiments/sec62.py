@@ -50,8 +50,8 @@ from a2ml_tamp.arm import Arm, CpsaState
 from a2ml_tamp.backends.base import SegmentResult, get_solver
 from a2ml_tamp.decompose.decomposition import Decomposition, decompose
 from a2ml_tamp.execution import parse_constraints
-from a2ml_tamp.execution.timing import initial_state, segment_duration
 from a2ml_tamp.language import Segment
+from a2ml_tamp.motion.timing import initial_state, segment_duration
 from a2ml_tamp.scene import CollisionWorld, scene_from_data
 from experiments.common import deg, fmt, output_dir, pyplot
 

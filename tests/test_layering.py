@@ -23,6 +23,7 @@ LAYERS = {
     "arm": 1,
     "scene": 2,
     "language": 3,
+    "motion": 4,
     "decompose": 4,
     "backends": 5,
     "execution": 6,

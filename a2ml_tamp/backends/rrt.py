@@ -42,9 +42,9 @@ from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.backends.path_smoothing import linear, round_corners, shortcut
 from a2ml_tamp.backends.path_timing import bell_timed, smooth_path, time_optimal_duration
 from a2ml_tamp.backends.rrt_space import ConstrainedSpace, segment_is_all_goal
-from a2ml_tamp.decompose.values import goal_value, residuals, state_of, state_values
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Segment, progress
+from a2ml_tamp.motion.values import goal_value, residuals, state_of, state_values
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.scene.validate import stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory

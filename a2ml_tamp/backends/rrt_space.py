@@ -33,7 +33,6 @@ from scipy.spatial.transform import Rotation as _Rotation
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.ompl_adapter import Angle, Component, RealInterval, Rotation3
-from a2ml_tamp.decompose.values import goal_value, state_of, state_values
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import (
     Kind,
@@ -46,6 +45,7 @@ from a2ml_tamp.language import (
 )
 from a2ml_tamp.language.features import Axis
 from a2ml_tamp.language.values import direction
+from a2ml_tamp.motion.values import goal_value, state_of, state_values
 from a2ml_tamp.rotations import axis_angle_matrix
 
 SIGMA_RANGE = (-0.5, 1.5)  # how far before / beyond its end the path's progress may go

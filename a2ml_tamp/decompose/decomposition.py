@@ -63,7 +63,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.decompose.action_types import ActionType, Classification, classify, primitive_space
 from a2ml_tamp.decompose.optimizers import (
     ClearanceFunction,
     ConfigurationSearch,
@@ -72,7 +71,6 @@ from a2ml_tamp.decompose.optimizers import (
     opt1,
     opt2,
 )
-from a2ml_tamp.decompose.values import Values, goal_values
 from a2ml_tamp.errors import LanguageRuleError
 from a2ml_tamp.language import (
     Action,
@@ -88,6 +86,8 @@ from a2ml_tamp.language import (
     Void,
     complete_variables,
 )
+from a2ml_tamp.motion.action_types import ActionType, Classification, classify, primitive_space
+from a2ml_tamp.motion.values import Values, goal_values
 
 DEFAULT_TOLERANCE = 1e-3  # scaled residual below which a goal counts as reached (1 mm / 1 mrad)
 

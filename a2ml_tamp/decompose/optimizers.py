@@ -36,14 +36,6 @@ from scipy.optimize import minimize
 from scipy.spatial.transform import Rotation
 
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.decompose.values import (
-    Values,
-    goal_values,
-    residuals,
-    state_of,
-    state_values,
-    variable_error,
-)
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import (
     BasicPrimitive,
@@ -55,6 +47,14 @@ from a2ml_tamp.language import (
 from a2ml_tamp.language.features import Axis, Linear
 from a2ml_tamp.language.features import Rotation as RotationFeature
 from a2ml_tamp.language.values import direction
+from a2ml_tamp.motion.values import (
+    Values,
+    goal_values,
+    residuals,
+    state_of,
+    state_values,
+    variable_error,
+)
 from a2ml_tamp.rotations import axis_angle_matrix, rotvec_matrix
 
 POSITION_SCALE = 0.1  # [m] that count like 1 rad in the error

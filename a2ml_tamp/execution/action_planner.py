@@ -28,11 +28,8 @@ from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus, get_solver
 from a2ml_tamp.backends.rrt_space import segment_is_all_goal
 from a2ml_tamp.budget import DEFAULT_TIMEOUT_S, renamed_timeout
-from a2ml_tamp.decompose.action_types import ActionType
 from a2ml_tamp.decompose.decomposition import Decomposition, decompose
-from a2ml_tamp.decompose.values import goal_domain_faults
 from a2ml_tamp.errors import A2mlError, InputError, Location
-from a2ml_tamp.execution.timing import initial_state, segment_duration
 from a2ml_tamp.language import (
     Action,
     GoalConstraint,
@@ -43,6 +40,9 @@ from a2ml_tamp.language import (
     parse,
     to_text,
 )
+from a2ml_tamp.motion.action_types import ActionType
+from a2ml_tamp.motion.timing import initial_state, segment_duration
+from a2ml_tamp.motion.values import goal_domain_faults
 from a2ml_tamp.scene import CollisionWorld, ValidationReport, validate_trajectory
 from a2ml_tamp.scene.validate import stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
@@ -282,8 +282,8 @@ def _relax_soft_holds(
     QP's low weights do. None when there is no such completion (or nothing to relax)."""
     from a2ml_tamp.decompose.decomposition import _goal_primitive
     from a2ml_tamp.decompose.optimizers import ConfigurationSearch, nearest_completion
-    from a2ml_tamp.decompose.values import goal_values
     from a2ml_tamp.language import Kind, Primitive
+    from a2ml_tamp.motion.values import goal_values
 
     goals = [b for b in segment.basics if b.kind is Kind.GOAL]
     held = [b for b in segment.basics if b.variable in soft]

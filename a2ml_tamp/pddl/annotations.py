@@ -42,7 +42,6 @@ from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, fields, is_dataclass
 from typing import TYPE_CHECKING, Literal, cast, get_args
 
-from a2ml_tamp.decompose.action_types import ActionType, classify
 from a2ml_tamp.errors import (
     A2mlError,
     A2mlSyntaxError,
@@ -53,6 +52,7 @@ from a2ml_tamp.errors import (
 )
 from a2ml_tamp.language import GoalConstraint, PathConstraint, parse
 from a2ml_tamp.language.expressions import Parameter
+from a2ml_tamp.motion.action_types import ActionType, classify
 from a2ml_tamp.pddl.atoms import Atom
 from a2ml_tamp.status import FeedbackCause
 

@@ -17,8 +17,8 @@ from scipy.signal import savgol_filter
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.errors import InputError, Location
-from a2ml_tamp.execution.timing import PEAK_SPEED
 from a2ml_tamp.language import StateVariable
+from a2ml_tamp.motion.timing import PEAK_SPEED
 from a2ml_tamp.transfer.recording import Recording
 
 SAMPLE_STEP = 0.01  # [s] the uniform grid the recording is resampled on

@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 
 from a2ml_tamp import load_arm
-from a2ml_tamp.decompose.action_types import ActionType, classify
 from a2ml_tamp.decompose.decomposition import decompose
 from a2ml_tamp.errors import LanguageRuleError
 from a2ml_tamp.language import GoalConstraint, Kind, PathConstraint, StateVariable, parse
 from a2ml_tamp.language.features import Void
+from a2ml_tamp.motion.action_types import ActionType, classify
 
 G1 = "Pw Ow^g(Pw=[0.27,-0.10,0.05], Ow=(f=[1,0,0], p=[0,1,0]))"
 G2 = "Os^g(Os=(r=[0.70710678,-0.70710678,0], l=[0,0,-1]))"

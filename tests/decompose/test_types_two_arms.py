@@ -28,10 +28,10 @@ import pytest
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.arm import Arm, HatState
-from a2ml_tamp.decompose.action_types import ActionType
 from a2ml_tamp.errors import LanguageRuleError
 from a2ml_tamp.execution import plan_action
 from a2ml_tamp.language import Kind, StateVariable
+from a2ml_tamp.motion.action_types import ActionType
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 
 ROBOTS = ["coman_right_arm", "centauro_right_arm", "g1_right_arm", "talos_right_arm", "panda_arm"]

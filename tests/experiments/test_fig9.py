@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from a2ml_tamp.decompose.action_types import ActionType
+from a2ml_tamp.motion.action_types import ActionType
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from experiments import fig9, fig9_two_arms
 from experiments.common import G1_O_W, G1_P_W

@@ -12,7 +12,7 @@ import pytest
 
 from a2ml_tamp.backends.base import SegmentStatus
 from a2ml_tamp.backends.rrt_space import ConstrainedSpace
-from a2ml_tamp.decompose.action_types import ActionType
+from a2ml_tamp.motion.action_types import ActionType
 from a2ml_tamp.scene import validate_trajectory
 from experiments import sec62
 

@@ -7,9 +7,9 @@ from __future__ import annotations
 
 import pytest
 
-from a2ml_tamp.decompose.action_types import ActionType, classify
 from a2ml_tamp.errors import InputError, LanguageRuleError
 from a2ml_tamp.language import GoalConstraint, PathConstraint, parse
+from a2ml_tamp.motion.action_types import ActionType, classify
 from a2ml_tamp.pddl import load_domain
 
 from .helpers import domain_text

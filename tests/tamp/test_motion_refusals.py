@@ -9,11 +9,11 @@ import pytest
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
-from a2ml_tamp.decompose.action_types import ActionType
 from a2ml_tamp.decompose.decomposition import Decomposition
 from a2ml_tamp.execution import plan_action
 from a2ml_tamp.execution.action_planner import _not_thrashing
 from a2ml_tamp.language import Action, parse
+from a2ml_tamp.motion.action_types import ActionType
 from a2ml_tamp.scene import CollisionWorld, Scene
 from a2ml_tamp.trajectory import JointTrajectory
 
