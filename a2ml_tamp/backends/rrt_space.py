@@ -43,10 +43,8 @@ from a2ml_tamp.language import (
     StateVariable,
     Void,
 )
-from a2ml_tamp.language.features import Axis
-from a2ml_tamp.language.values import direction
-from a2ml_tamp.motion.values import goal_value, state_of, state_values
-from a2ml_tamp.rotations import axis_angle_matrix
+from a2ml_tamp.language.features import path_unit
+from a2ml_tamp.motion.values import goal_value, moved_value, state_of, state_values
 
 SIGMA_RANGE = (-0.5, 1.5)  # how far before / beyond its end the path's progress may go
 _IDENTITY = np.eye(3)
@@ -94,12 +92,7 @@ class _PathPart:
     unit: np.ndarray | None  # the direction (linear) or axis (rotation)
 
     def value(self, sigma: float) -> object:
-        amount = sigma * self.size
-        if self.variable is StateVariable.P_W:
-            return np.asarray(self.start) + amount * self.unit
-        if self.variable in (StateVariable.O_W, StateVariable.O_S):
-            return axis_angle_matrix(self.unit, amount) @ np.asarray(self.start)
-        return float(self.start) + amount  # type: ignore[arg-type]
+        return moved_value(self.variable, self.start, self.unit, sigma * self.size)
 
 
 def segment_is_all_goal(segment: Segment) -> bool:
@@ -133,14 +126,9 @@ class ConstrainedSpace:
             if isinstance(feature, Void) or size == 0.0:
                 self.fixed[variable] = start[variable]
                 continue
-            unit: np.ndarray | None = None
-            if isinstance(feature, Linear):
-                unit = direction(feature.direction)  # type: ignore[arg-type]
-            elif isinstance(feature, Rotation):
-                axis = feature.axis
-                unit = direction(axis.vector(shoulder) if isinstance(axis, Axis) else axis)  # type: ignore[arg-type]
-            elif not isinstance(feature, Monotonic):
+            if not isinstance(feature, Linear | Rotation | Monotonic):
                 raise A2mlError(f"no sampling space for a {feature!r} path")
+            unit = path_unit(feature, shoulder)
             self.moving.append(_PathPart(variable, start[variable], size, unit))
         self.components: list[Component] = []
         if self.moving:

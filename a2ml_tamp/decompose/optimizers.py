@@ -44,18 +44,17 @@ from a2ml_tamp.language import (
     StateVariable,
     complete_variables,
 )
-from a2ml_tamp.language.features import Axis, Linear
-from a2ml_tamp.language.features import Rotation as RotationFeature
-from a2ml_tamp.language.values import direction
+from a2ml_tamp.language.features import path_unit
 from a2ml_tamp.motion.values import (
     Values,
     goal_values,
+    moved_value,
     residuals,
     state_of,
     state_values,
     variable_error,
 )
-from a2ml_tamp.rotations import axis_angle_matrix, rotvec_matrix
+from a2ml_tamp.rotations import rotvec_matrix
 
 POSITION_SCALE = 0.1  # [m] that count like 1 rad in the error
 LIMIT_MARGIN = 0.005  # [rad] a computed goal keeps this far inside every joint limit
@@ -349,34 +348,15 @@ class PathEnd:
         self.parts: list[tuple[StateVariable, object, np.ndarray | None, bool]] = []
         shoulder = np.asarray(initial[StateVariable.O_S])
         for basic in path.basics:
-            variable, feature = basic.variable, basic.feature
-            start = initial[variable]
-            if _is_void(basic):
-                self.parts.append((variable, start, None, False))
-                continue
-            if isinstance(feature, Linear):
-                unit = direction(feature.direction)  # type: ignore[arg-type]
-            elif isinstance(feature, RotationFeature):
-                axis = feature.axis
-                unit = direction(axis.vector(shoulder) if isinstance(axis, Axis) else axis)  # type: ignore[arg-type]
-            else:
-                unit = None  # monotonic: an angle
-            self.parts.append((variable, start, unit, True))
+            moves = not _is_void(basic)
+            unit = path_unit(basic.feature, shoulder) if moves else None
+            self.parts.append((basic.variable, initial[basic.variable], unit, moves))
 
     def values(self, size: float) -> Values:
-        out: Values = {}
-        for variable, start, unit, moves in self.parts:
-            if not moves:
-                out[variable] = start
-            elif variable is StateVariable.P_W:
-                assert unit is not None  # a moving P_w is a linear path with its direction
-                out[variable] = np.asarray(start) + size * unit
-            elif variable in (StateVariable.O_W, StateVariable.O_S):
-                assert unit is not None  # a moving orientation turns about its axis
-                out[variable] = axis_angle_matrix(unit, size) @ np.asarray(start)
-            else:
-                out[variable] = float(start) + size  # type: ignore[arg-type]
-        return out
+        return {
+            variable: moved_value(variable, start, unit, size) if moves else start
+            for variable, start, unit, moves in self.parts
+        }
 
 
 def path_end_values(path: Primitive, size: float, initial: Values) -> Values:

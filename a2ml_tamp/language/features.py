@@ -23,7 +23,7 @@ import numpy as np
 
 from a2ml_tamp.errors import InputError, LanguageRuleError
 from a2ml_tamp.language.expressions import Expr
-from a2ml_tamp.language.values import Vector3, as_vector3
+from a2ml_tamp.language.values import Vector3, as_vector3, direction
 from a2ml_tamp.language.variables import StateVariable
 
 _FEATURE_RULE = "eq. 3 and sec. 4.2: the features P of a variable's path"
@@ -135,3 +135,17 @@ Feature = Void | Linear | Rotation | Monotonic
 
 FEATURES: dict[str, type[Feature]] = {f.name: f for f in (Void, Linear, Rotation, Monotonic)}
 """The features by their name in the notation."""
+
+
+def path_unit(feature: Feature | None, shoulder: np.ndarray | None = None) -> np.ndarray | None:
+    """Where a path feature moves its variable: the unit direction of a linear path (P_w moves
+    by S along it), the unit axis of a rotation (O_s or O_w turns by S about it; r and l are
+    columns of the initial O_s, `shoulder`); None for a monotonic angle or a void path."""
+    if isinstance(feature, Linear):
+        assert not isinstance(feature.direction, Expr), "ground the path first"
+        return direction(feature.direction)
+    if isinstance(feature, Rotation):
+        axis = feature.axis
+        assert not isinstance(axis, Expr), "ground the path first"
+        return direction(axis.vector(shoulder) if isinstance(axis, Axis) else axis)
+    return None

@@ -25,11 +25,10 @@ from numpy.typing import ArrayLike
 from scipy.spatial.transform import Rotation as _Rotation
 
 from a2ml_tamp.errors import A2mlError, InputError
-from a2ml_tamp.language.expressions import Expr
-from a2ml_tamp.language.features import Axis, Linear, Monotonic, Rotation, Void
+from a2ml_tamp.language.features import Linear, Monotonic, Rotation, Void, path_unit
 from a2ml_tamp.language.primitives import BasicPrimitive
 from a2ml_tamp.language.structure import Segment
-from a2ml_tamp.language.values import Orientation, Position, direction
+from a2ml_tamp.language.values import Orientation, Position
 from a2ml_tamp.language.variables import (
     VELOCITY_SIZE,
     Kind,
@@ -206,9 +205,9 @@ class BasicReference:
         size = basic.size
         assert isinstance(size, float)
         if isinstance(basic.feature, Linear):
-            line = basic.feature.direction
-            assert not isinstance(line, Expr), "a profile is made of a grounded primitive"
-            return size * direction(line)
+            unit = path_unit(basic.feature)
+            assert unit is not None
+            return size * unit
         if isinstance(basic.feature, Monotonic):
             return np.asarray(size)
         assert isinstance(basic.feature, Void)
@@ -226,15 +225,11 @@ class BasicReference:
             angle = float(np.linalg.norm(rotvec))
             axis = rotvec / angle if angle > 0.0 else np.zeros(3)
         elif isinstance(basic.feature, Rotation):
-            given = basic.feature.axis
-            if isinstance(given, Axis):
-                if shoulder is None and basic.variable is StateVariable.O_S:
-                    shoulder = start
-                axis = direction(given.vector(shoulder))
-            else:
-                assert not isinstance(given, Expr), "a profile is made of a grounded primitive"
-                axis = direction(given)
-            assert isinstance(basic.size, float)
+            if shoulder is None and basic.variable is StateVariable.O_S:
+                shoulder = start
+            unit = path_unit(basic.feature, shoulder)
+            assert unit is not None and isinstance(basic.size, float)
+            axis = unit
             angle = basic.size
         else:
             angle, axis = 0.0, np.zeros(3)

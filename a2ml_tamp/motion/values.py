@@ -1,7 +1,7 @@
 """The local state variables as plain values, and their bridge to the arm: the values at a
-configuration, a goal primitive's values, the CPSA or HAT state of one space's values, and
-the distance between two values of a variable. Shared by the optimisers (Opt1/Opt2), the
-RRT's constrained spaces and the solvers' residuals.
+configuration, a goal primitive's values, the CPSA or HAT state of one space's values, the
+distance between two values of a variable, and a value moved along its path. Shared by the
+optimisers (Opt1/Opt2), the RRT's constrained spaces and the solvers' residuals.
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ import numpy as np
 from a2ml_tamp.arm import Arm, CpsaState, HatState
 from a2ml_tamp.errors import A2mlError
 from a2ml_tamp.language import Orientation, Position, Primitive, Space, StateVariable
+from a2ml_tamp.rotations import axis_angle_matrix
 
 Values = dict[StateVariable, object]  # P_w: (3,), O_*: (3, 3), angles: float
 
@@ -43,6 +44,21 @@ def goal_value(goal: object) -> object:
 def goal_values(primitive: Primitive) -> Values:
     """The goal values G of a goal-directed primitive, as arrays and floats."""
     return {basic.variable: goal_value(basic.goal) for basic in primitive.basics}
+
+
+def moved_value(
+    variable: StateVariable, start: object, unit: np.ndarray | None, amount: float
+) -> object:
+    """`start` moved by `amount` along its path (`language.features.path_unit` gives `unit`):
+    P_w + amount·unit [m], the frame turned by `amount` [rad] about the axis unit, an angle
+    plus `amount` [rad]."""
+    if variable is StateVariable.P_W:
+        assert unit is not None, "a moving P_w is a linear path with its direction"
+        return np.asarray(start) + amount * unit
+    if variable in (StateVariable.O_W, StateVariable.O_S):
+        assert unit is not None, "a moving orientation turns about its axis"
+        return axis_angle_matrix(unit, amount) @ np.asarray(start)
+    return float(start) + amount  # type: ignore[arg-type]
 
 
 def state_of(space: Space, values: Values, *, trusted: bool = True) -> CpsaState | HatState:
