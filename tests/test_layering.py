@@ -1,5 +1,5 @@
 """The layers of docs/ARCHITECTURE.md ("Layers"), enforced: a module imports only its own
-layer and those below.
+package and the layers below, never a sibling package of its own layer.
 
 Also: only the collision module imports coal, only the OMPL adapter imports ompl.
 """
@@ -14,28 +14,31 @@ API = Path(__file__).resolve().parents[1] / "api"
 
 LAYERS = {
     "errors": 0,
-    "config_file": 0,
-    "budget": 0,
-    "status": 0,
-    "resources": 0,
-    "trajectory": 0,
-    "rotations": 0,
-    "arm": 1,
-    "scene": 2,
-    "language": 3,
-    "motion": 4,
-    "decompose": 4,
-    "backends": 5,
-    "execution": 6,
-    "pddl": 7,
-    "tamp": 7,
-    "outputs": 8,
-    "transfer": 8,
-    "facade": 8,
-    "cli": 9,
-    "api": 9,
-    "__init__": 9,
+    "budget": 1,
+    "config_file": 1,
+    "resources": 1,
+    "rotations": 1,
+    "status": 1,
+    "trajectory": 1,
+    "arm": 2,
+    "scene": 3,
+    "language": 4,
+    "motion": 5,
+    "backends": 6,
+    "decompose": 6,
+    "pddl": 6,
+    "execution": 7,
+    "tamp": 8,
+    "outputs": 9,
+    "facade": 10,
+    "__init__": 11,
+    "transfer": 11,
+    "api": 12,
+    "cli": 13,
 }
+SIBLING_EXCEPTIONS: dict[tuple[str, str], str] = {}
+"""(importer, imported) pairs of one layer that may import each other, each with its reason.
+Empty: siblings share what they need through a lower layer."""
 ONLY_IMPORTER = {
     "coal": "a2ml_tamp/scene/collision.py",
     "ompl": "a2ml_tamp/backends/ompl_adapter.py",
@@ -76,6 +79,22 @@ def test_lower_layers_never_import_higher_ones():
             target = parts[1] if len(parts) > 1 else "__init__"
             if LAYERS.get(target, 99) > own:
                 problems.append(f"{path.relative_to(PACKAGE.parent)} imports {name}")
+    assert not problems, "\n".join(problems)
+
+
+def test_siblings_never_import_each_other():
+    """Two packages of one layer (decompose, backends and pddl above motion, say) are
+    independent: what both need lives below them."""
+    problems = []
+    for path, _, top in _modules():
+        for name in _imports(path):
+            if not name.startswith("a2ml_tamp.") and name != "a2ml_tamp":
+                continue
+            parts = name.split(".")
+            target = parts[1] if len(parts) > 1 else "__init__"
+            sibling = target != top and LAYERS.get(target) == LAYERS[top]
+            if sibling and (top, target) not in SIBLING_EXCEPTIONS:
+                problems.append(f"{path.relative_to(PACKAGE.parent)} imports its sibling {name}")
     assert not problems, "\n".join(problems)
 
 
