@@ -31,8 +31,8 @@ TIMEOUT = 120.0
 
 def _phases() -> dict[str, list[Callable[..., Any]]]:
     """Phase name → the product's functions (and methods) whose time it is."""
-    from a2ml_tamp.backends.qp import QpSolver
-    from a2ml_tamp.backends.rrt import RrtSolver
+    from a2ml_tamp.backends.qp.solver import QpSolver
+    from a2ml_tamp.backends.rrt.solver import RrtSolver
     from a2ml_tamp.decompose import decomposition
     from a2ml_tamp.pddl import domain, planner, problem
     from a2ml_tamp.scene import validate

@@ -26,7 +26,7 @@ import numpy as np
 sys.path.insert(0, str(harness.ROOT))
 from a2ml_tamp import load_arm
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.backends.qp import QpSolver
+from a2ml_tamp.backends.qp.solver import QpSolver
 from a2ml_tamp.errors import A2mlError
 from a2ml_tamp.facade import solve
 from a2ml_tamp.language import parse

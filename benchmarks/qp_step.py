@@ -39,8 +39,8 @@ import numpy as np
 import pinocchio as pin
 
 from a2ml_tamp import load_arm
-from a2ml_tamp.backends.qp import QpSolver
-from a2ml_tamp.backends.qp_solvers import qp_backend
+from a2ml_tamp.backends.qp.kernel import qp_backend
+from a2ml_tamp.backends.qp.solver import QpSolver
 from a2ml_tamp.language import parse, progress
 from a2ml_tamp.scene import CollisionWorld, scene_from_data
 

@@ -35,9 +35,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from a2ml_tamp.backends import ompl_adapter
-from a2ml_tamp.backends.rrt import RrtSolver
-from a2ml_tamp.backends.rrt_space import ConstrainedSpace
+from a2ml_tamp.backends.rrt import ompl_adapter
+from a2ml_tamp.backends.rrt.solver import RrtSolver
+from a2ml_tamp.backends.rrt.space import ConstrainedSpace
 from a2ml_tamp.scene import validate_trajectory
 from experiments import sec62
 

@@ -46,8 +46,8 @@ if __package__ in (None, ""):  # run as a script: python experiments/fig10_12.py
 from a2ml_tamp import load_arm
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult
-from a2ml_tamp.backends.gpm import GpmSolver
-from a2ml_tamp.backends.gpm_path import WristPath
+from a2ml_tamp.backends.gpm.path import WristPath
+from a2ml_tamp.backends.gpm.solver import GpmSolver
 from a2ml_tamp.execution import ActionResult, plan_action
 from a2ml_tamp.language import StateVariable, parse
 from a2ml_tamp.outputs.likeness import likeness_table, motion_likeness

@@ -41,7 +41,7 @@ SIBLING_EXCEPTIONS: dict[tuple[str, str], str] = {}
 Empty: siblings share what they need through a lower layer."""
 ONLY_IMPORTER = {
     "coal": "a2ml_tamp/scene/collision.py",
-    "ompl": "a2ml_tamp/backends/ompl_adapter.py",
+    "ompl": "a2ml_tamp/backends/rrt/ompl_adapter.py",
 }
 
 

@@ -97,9 +97,9 @@ class SegmentSolver(Protocol):
 
 # name -> "module:factory"; imported when first asked for
 _REGISTRY: dict[str, str] = {
-    "qp": "a2ml_tamp.backends.qp:QpSolver",
-    "rrt": "a2ml_tamp.backends.rrt:RrtSolver",
-    "gpm": "a2ml_tamp.backends.gpm:GpmSolver",
+    "qp": "a2ml_tamp.backends.qp.solver:QpSolver",
+    "rrt": "a2ml_tamp.backends.rrt.solver:RrtSolver",
+    "gpm": "a2ml_tamp.backends.gpm.solver:GpmSolver",
 }
 
 

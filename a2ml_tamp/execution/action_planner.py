@@ -26,7 +26,7 @@ import numpy as np
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus, get_solver
-from a2ml_tamp.backends.rrt_space import segment_is_all_goal
+from a2ml_tamp.backends.rrt.space import segment_is_all_goal
 from a2ml_tamp.budget import DEFAULT_TIMEOUT_S, renamed_timeout
 from a2ml_tamp.decompose.decomposition import Decomposition, decompose
 from a2ml_tamp.errors import A2mlError, InputError, Location

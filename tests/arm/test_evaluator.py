@@ -15,7 +15,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from a2ml_tamp.arm.evaluator import rotation_error, wrap_angle
-from a2ml_tamp.backends.qp_kinematics import residuals
+from a2ml_tamp.backends.qp.kinematics import residuals
 from a2ml_tamp.errors import A2mlError
 from a2ml_tamp.language import Space
 from tests.conftest import random_configurations

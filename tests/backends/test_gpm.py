@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from a2ml_tamp.backends.base import SegmentStatus, get_solver
-from a2ml_tamp.backends.gpm import GpmSolver
-from a2ml_tamp.backends.gpm_path import WristPath
+from a2ml_tamp.backends.gpm.path import WristPath
+from a2ml_tamp.backends.gpm.solver import GpmSolver
 from a2ml_tamp.errors import A2mlError
 from a2ml_tamp.language import parse, progress
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory

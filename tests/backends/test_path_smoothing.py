@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from a2ml_tamp.backends.path_smoothing import linear, round_corners, shortcut
+from a2ml_tamp.backends.rrt.path_smoothing import linear, round_corners, shortcut
 
 FAR = math.inf
 

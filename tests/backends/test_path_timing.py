@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from a2ml_tamp import load_arm
-from a2ml_tamp.backends.path_timing import bell_timed, smooth_path, time_optimal_duration
+from a2ml_tamp.backends.rrt.path_timing import bell_timed, smooth_path, time_optimal_duration
 from a2ml_tamp.outputs.likeness import motion_likeness
 from a2ml_tamp.scene import CollisionWorld, Scene, validate_trajectory
 

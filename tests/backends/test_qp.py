@@ -14,9 +14,9 @@ import numpy as np
 import pytest
 
 from a2ml_tamp.backends.base import SegmentStatus, get_solver
-from a2ml_tamp.backends.qp import QpSolver
-from a2ml_tamp.backends.qp_solvers import installed_solvers
-from a2ml_tamp.backends.qp_weights import WeightSchedule
+from a2ml_tamp.backends.qp.kernel import installed_solvers
+from a2ml_tamp.backends.qp.solver import QpSolver
+from a2ml_tamp.backends.qp.weights import WeightSchedule
 from a2ml_tamp.errors import A2mlError, OutOfLimitsError, UnknownNameError
 from a2ml_tamp.language import (
     BasicPrimitive,
@@ -328,7 +328,7 @@ def _straight_elbow(evaluator, q: np.ndarray) -> float:
 def test_the_arm_plane_normal_is_held_through_the_straight_arm(arm):
     """At α = π (the elbow straight) the evaluator's l = ±z_4 flips with the sign of sin ψ;
     the QP holds it: l keeps its sense, α continues beyond π, θ_e's row changes sign."""
-    from a2ml_tamp.backends.qp import _hold_arm_plane_normal
+    from a2ml_tamp.backends.qp.solver import _hold_arm_plane_normal
 
     evaluator = arm.evaluator("hat")
     q = np.array(arm.home, dtype=float)
@@ -355,7 +355,7 @@ def test_a_segment_too_fast_for_the_acceleration_limits_is_stretched_to_one_bell
     clips the tracking, which then lags and catches up in a second surge. The QP solves the
     segment again at a longer T until the bound no longer clips (eq. 9's accelerations scale
     as 1/T²), and reports the stretch; the wrist speed is then one bell."""
-    from a2ml_tamp.backends.qp import BELL_CLIPPED_SHARE
+    from a2ml_tamp.backends.qp.solver import BELL_CLIPPED_SHARE
     from a2ml_tamp.outputs.likeness import motion_likeness
 
     q0 = _away_from_the_wrist_singularity(arm)

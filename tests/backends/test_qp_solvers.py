@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import qpsolvers
 
-from a2ml_tamp.backends.qp_solvers import (
+from a2ml_tamp.backends.qp.kernel import (
     check_solver_name,
     installed_solvers,
     known_solvers,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from a2ml_tamp.backends.qp_weights import WeightSchedule
+from a2ml_tamp.backends.qp.weights import WeightSchedule
 from a2ml_tamp.errors import A2mlError, UnknownNameError
 from a2ml_tamp.language import parse
 

@@ -10,7 +10,7 @@ import pytest
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.backends.base import SegmentStatus, get_solver
-from a2ml_tamp.backends.ompl_adapter import RealInterval, SamplingProblem, plan, planner_names
+from a2ml_tamp.backends.rrt.ompl_adapter import RealInterval, SamplingProblem, plan, planner_names
 from a2ml_tamp.errors import UnknownNameError
 from a2ml_tamp.execution import plan_action
 from a2ml_tamp.language import parse
@@ -155,7 +155,7 @@ def test_time_parameterisation_bounds_the_rate_between_samples_as_the_validator_
     against the curve evaluated densely. A trajectory whose sample velocities are within
     the limits can exceed them between samples; the RRT scales its duration by this
     measure, so its trajectories pass the validator's velocity check."""
-    from a2ml_tamp.backends.rrt import _max_rates
+    from a2ml_tamp.backends.rrt.solver import _max_rates
     from a2ml_tamp.trajectory import JointTrajectory
 
     rng = np.random.default_rng(4)

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from a2ml_tamp.backends.base import SegmentStatus
-from a2ml_tamp.backends.rrt_space import ConstrainedSpace
+from a2ml_tamp.backends.rrt.space import ConstrainedSpace
 from a2ml_tamp.motion.action_types import ActionType
 from a2ml_tamp.scene import validate_trajectory
 from experiments import sec62

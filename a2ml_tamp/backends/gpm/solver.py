@@ -32,10 +32,10 @@ import numpy as np
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult
-from a2ml_tamp.backends.gpm_path import WristPath
-from a2ml_tamp.backends.qp_integration import TrapezoidRecorder
-from a2ml_tamp.backends.qp_kinematics import reference_on_grid, residuals, space_kinematics
-from a2ml_tamp.backends.qp_result import (
+from a2ml_tamp.backends.gpm.path import WristPath
+from a2ml_tamp.backends.qp.integration import TrapezoidRecorder
+from a2ml_tamp.backends.qp.kinematics import reference_on_grid, residuals, space_kinematics
+from a2ml_tamp.backends.qp.result import (
     check_budget,
     check_number,
     check_start,

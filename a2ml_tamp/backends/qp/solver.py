@@ -61,22 +61,22 @@ import numpy as np
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
-from a2ml_tamp.backends.qp_integration import TrapezoidRecorder
-from a2ml_tamp.backends.qp_kinematics import (
+from a2ml_tamp.backends.qp.integration import TrapezoidRecorder
+from a2ml_tamp.backends.qp.kernel import check_solver_name, qp_backend
+from a2ml_tamp.backends.qp.kinematics import (
     RESIDUAL_BLOCKS,
     reference_on_grid,
     residuals,
     space_kinematics,
 )
-from a2ml_tamp.backends.qp_result import (
+from a2ml_tamp.backends.qp.result import (
     check_budget,
     check_number,
     check_start,
     conclude,
     within_tolerance,
 )
-from a2ml_tamp.backends.qp_solvers import check_solver_name, qp_backend
-from a2ml_tamp.backends.qp_weights import WeightSchedule
+from a2ml_tamp.backends.qp.weights import WeightSchedule
 from a2ml_tamp.errors import A2mlError
 from a2ml_tamp.language import Segment, SegmentReference, Space, SpaceState
 from a2ml_tamp.scene import CollisionWorld

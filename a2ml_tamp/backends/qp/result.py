@@ -18,7 +18,7 @@ import numpy as np
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
-from a2ml_tamp.backends.qp_integration import TrapezoidRecorder
+from a2ml_tamp.backends.qp.integration import TrapezoidRecorder
 from a2ml_tamp.errors import A2mlError, OutOfLimitsError
 from a2ml_tamp.language import StateVariable
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory

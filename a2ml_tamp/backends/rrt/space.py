@@ -32,7 +32,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation as _Rotation
 
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.backends.ompl_adapter import Angle, Component, RealInterval, Rotation3
+from a2ml_tamp.backends.rrt.ompl_adapter import Angle, Component, RealInterval, Rotation3
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import (
     Kind,

@@ -37,11 +37,11 @@ import numpy as np
 from scipy.interpolate import CubicSpline, PchipInterpolator
 
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.backends import ompl_adapter
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
-from a2ml_tamp.backends.path_smoothing import linear, round_corners, shortcut
-from a2ml_tamp.backends.path_timing import bell_timed, smooth_path, time_optimal_duration
-from a2ml_tamp.backends.rrt_space import ConstrainedSpace, segment_is_all_goal
+from a2ml_tamp.backends.rrt import ompl_adapter
+from a2ml_tamp.backends.rrt.path_smoothing import linear, round_corners, shortcut
+from a2ml_tamp.backends.rrt.path_timing import bell_timed, smooth_path, time_optimal_duration
+from a2ml_tamp.backends.rrt.space import ConstrainedSpace, segment_is_all_goal
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Segment, progress
 from a2ml_tamp.motion.values import goal_value, residuals, state_of, state_values
