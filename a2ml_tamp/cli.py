@@ -16,12 +16,14 @@ from typing import Any, TextIO
 
 from a2ml_tamp.budget import DEFAULT_TIMEOUT_S
 from a2ml_tamp.errors import A2mlError
+from a2ml_tamp.motion.solver_names import BACKENDS
 from a2ml_tamp.status import TaskStatus
 
 EXIT_OK = 0
 EXIT_NO_PLAN = 1
 EXIT_BAD_INPUT = 2
 EXIT_TIMEOUT = 3
+BACKEND_HELP = " | ".join(BACKENDS)  # the segment solver: auto, or one for every segment
 EXIT_CODES = {
     TaskStatus.SOLVED: EXIT_OK,
     TaskStatus.UNSOLVABLE: EXIT_NO_PLAN,
@@ -379,7 +381,7 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--scene", help="scene file (default: <problem>.scene.yaml beside it)")
     solve.add_argument("--robot", help="a shipped robot's name or a descriptor path")
     solve.add_argument("--planner", default="pyperplan", help="pyperplan | fast-downward")
-    solve.add_argument("--backend", default="auto", help="auto | qp | rrt")
+    solve.add_argument("--backend", default="auto", help=BACKEND_HELP)
     _add_timeout_argument(solve)
     solve.add_argument("--seed", type=int, default=0)
     solve.add_argument("--out", help="write the plan result here")
@@ -400,7 +402,7 @@ def build_parser() -> argparse.ArgumentParser:
     act.add_argument("--scene", help="scene file (default: an empty scene)")
     act.add_argument("--q", help="start: 7 comma-separated joint values (default: the scene's)")
     act.add_argument("--deg", action="store_true", help="--q is in degrees")
-    act.add_argument("--backend", default="auto", help="auto | qp | rrt")
+    act.add_argument("--backend", default="auto", help=BACKEND_HELP)
     _add_timeout_argument(act)
     act.add_argument("--seed", type=int, default=0)
     act.add_argument("--out", help="write the plan result (one step) here")
@@ -465,7 +467,7 @@ def build_parser() -> argparse.ArgumentParser:
     where.add_argument("--workers", type=int, help="processes on this machine (default: cores)")
     where.add_argument("--broker", help="redis://host:port/db: plan on the Celery workers")
     batch.add_argument("--planner", default="pyperplan")
-    batch.add_argument("--backend", default="auto")
+    batch.add_argument("--backend", default="auto", help=BACKEND_HELP)
     _add_timeout_argument(batch)
     batch.add_argument("--seed", type=int, default=0)
     batch.set_defaults(handler=_command_batch)

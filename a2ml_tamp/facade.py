@@ -170,7 +170,7 @@ def solve(
 ) -> Any:
     """Plan a task end to end (see the module docstring) within `timeout_s` seconds; returns a
     TaskResult. `timeout` is the former name of `timeout_s` (deprecated)."""
-    from a2ml_tamp.execution.action_planner import BACKENDS
+    from a2ml_tamp.motion.solver_names import BACKENDS
     from a2ml_tamp.pddl import PLANNERS, default_worker
     from a2ml_tamp.tamp import solve_task
 

@@ -11,10 +11,10 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, StrictInt
 
+from a2ml_tamp.motion.solver_names import Backend
+
 PLANNERS = ("pyperplan", "fast-downward")
 """The symbolic planners (a2ml_tamp.pddl.PLANNERS; a test keeps the two equal)."""
-BACKENDS = ("auto", "qp", "rrt")
-"""The segment solvers a request may ask for (a2ml_tamp.execution BACKENDS; kept equal)."""
 MAX_TIMEOUT_S = 3600.0
 """The ceiling no server goes above; the OpenAPI page states the server's own
 (`max_timeout_s`, main.py writes it into the schema)."""
@@ -22,7 +22,6 @@ NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_\-]*$"
 """A shipped robot's name (inputs.NAME); the server answers another with a 422 or a 404."""
 
 Planner = Literal["pyperplan", "fast-downward"]
-Backend = Literal["auto", "qp", "rrt"]
 
 TINY_DOMAIN = """(define (domain corridor)
   (:requirements :strips)

@@ -29,8 +29,8 @@ from rrt_vs_ompl import TIME_BUDGET
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.backends.base import get_solver
 from a2ml_tamp.backends.qp.solver import QpSolver
+from a2ml_tamp.backends.registry import get_solver
 from a2ml_tamp.language import parse
 from a2ml_tamp.scene import CollisionWorld, scene_from_data
 

@@ -35,7 +35,7 @@ from ompl import util as ou
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.backends.base import get_solver
+from a2ml_tamp.backends.registry import get_solver
 from a2ml_tamp.language import Segment, parse
 from a2ml_tamp.scene import CollisionWorld, scene_from_data
 from a2ml_tamp.scene import collision as collision_module

@@ -47,7 +47,8 @@ if __package__ in (None, ""):  # run as a script: python experiments/sec62.py
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.arm import Arm, CpsaState
-from a2ml_tamp.backends.base import SegmentResult, get_solver
+from a2ml_tamp.backends.base import SegmentResult
+from a2ml_tamp.backends.registry import get_solver
 from a2ml_tamp.decompose.decomposition import Decomposition, decompose
 from a2ml_tamp.execution import parse_constraints
 from a2ml_tamp.language import Segment

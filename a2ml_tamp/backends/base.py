@@ -7,12 +7,11 @@ against an obstacle or a limit, no valid goal, search exhausted, budget spent), 
 closest configuration it reached. Misuse (an incomplete segment, an unknown solver)
 raises.
 
-Solvers are registered by name and imported on first use (`get_solver`).
+The solvers are found by name in `backends.registry`.
 """
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from enum import Enum
@@ -20,7 +19,6 @@ from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from a2ml_tamp.errors import UnknownNameError
 from a2ml_tamp.trajectory import JointTrajectory
 
 if TYPE_CHECKING:
@@ -82,6 +80,11 @@ class SegmentSolver(Protocol):
         """Whether this solver can solve `segment` at all (e.g. the GPM baseline needs
         a CPSA segment)."""
 
+    def prefers(self, segment: Segment) -> bool:
+        """Whether this solver is a first choice for `segment` (sec. 5.3: the QP for one
+        with a path constraint, the RRT for a free motion to a goal); "auto" tries the
+        solvers that prefer a segment before the others that support it."""
+
     def solve(
         self,
         arm: Arm,
@@ -93,24 +96,3 @@ class SegmentSolver(Protocol):
         seed: int = 0,
     ) -> SegmentResult:
         """The segment's joint trajectory from `q_start`, within `time_budget` seconds."""
-
-
-# name -> "module:factory"; imported when first asked for
-_REGISTRY: dict[str, str] = {
-    "qp": "a2ml_tamp.backends.qp.solver:QpSolver",
-    "rrt": "a2ml_tamp.backends.rrt.solver:RrtSolver",
-    "gpm": "a2ml_tamp.backends.gpm.solver:GpmSolver",
-}
-
-
-def solver_names() -> list[str]:
-    return sorted(_REGISTRY)
-
-
-def get_solver(name: str, **options: Any) -> SegmentSolver:
-    """A new solver instance by name ('qp', 'rrt', 'gpm'), with its options."""
-    if name not in _REGISTRY:
-        raise UnknownNameError("segment solver", name, solver_names())
-    module_name, factory = _REGISTRY[name].split(":")
-    module = importlib.import_module(module_name)
-    return getattr(module, factory)(**options)

@@ -25,8 +25,8 @@ from typing import Any
 import numpy as np
 
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.backends.base import SegmentResult, SegmentStatus, get_solver
-from a2ml_tamp.backends.rrt.space import segment_is_all_goal
+from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
+from a2ml_tamp.backends.registry import automatic_order, get_solver
 from a2ml_tamp.budget import DEFAULT_TIMEOUT_S, renamed_timeout
 from a2ml_tamp.decompose.decomposition import Decomposition, decompose
 from a2ml_tamp.errors import A2mlError, InputError, Location
@@ -41,13 +41,13 @@ from a2ml_tamp.language import (
     to_text,
 )
 from a2ml_tamp.motion.action_types import ActionType
+from a2ml_tamp.motion.solver_names import AUTO, BACKENDS
 from a2ml_tamp.motion.timing import initial_state, segment_duration
 from a2ml_tamp.motion.values import goal_domain_faults
 from a2ml_tamp.scene import CollisionWorld, ValidationReport, validate_trajectory
 from a2ml_tamp.scene.validate import stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
 
-BACKENDS = ("auto", "qp", "rrt")
 BLOCKING_DISTANCE = 0.02  # [m] scene bodies this close to a stalled arm count as blocking it
 SOFT_HOLD_WEIGHT = 0.05  # QP weight of a soft hold: below a goal's weight even at its dip
 SLOWED_PEAK = 0.95  # a trajectory slowed down for its velocity limits peaks at this fraction
@@ -300,10 +300,6 @@ def _relax_soft_holds(
     return Segment(Primitive(tuple(goals)), rest)
 
 
-def _default_backend(segment: Segment) -> str:
-    return "rrt" if segment_is_all_goal(segment) else "qp"
-
-
 def _blocking(world: CollisionWorld, q: np.ndarray) -> tuple[str, ...]:
     """Scene bodies (obstacles, objects) closer than BLOCKING_DISTANCE to the arm or to what
     it holds, nearest first."""
@@ -493,13 +489,13 @@ def _refine(
     clock = 0.0
     for index, (segment, choice) in enumerate(zip(segments, backends, strict=True)):
         timed = segment.with_duration(segment_duration(segment, initial_state(arm, q)))
-        order = [choice] if choice != "auto" else [_default_backend(timed)]
-        if choice == "auto":
-            order.append("qp" if order[0] == "rrt" else "rrt")
+        soft = decomposition.soft_hold(index)
+        order = [choice]
+        if choice == AUTO:
+            order = automatic_order(timed, lambda name, soft=soft: solver(name, soft))
         attempts: list[tuple[str, str, str]] = []
         result: SegmentResult | None = None
         used = order[0]
-        soft = decomposition.soft_hold(index)
         soft_path = decomposition.soft_path and index == 0
         tries = [(name, 0) for name in order]
         while tries:

@@ -17,7 +17,13 @@ from dataclasses import dataclass
 from a2ml_tamp.errors import A2mlError, InputError, LanguageRuleError
 from a2ml_tamp.language.expressions import Expr
 from a2ml_tamp.language.primitives import PARALLEL_RULE, BasicPrimitive, Primitive, complement
-from a2ml_tamp.language.variables import Space, StateVariable, complete_variables, in_space_order
+from a2ml_tamp.language.variables import (
+    Kind,
+    Space,
+    StateVariable,
+    complete_variables,
+    in_space_order,
+)
 
 SEGMENT_RULE = "eq. 4, lines 14-16: MS = MP +Pa MP^- gives every variable of one space once"
 TRANSITION_RULE = "eq. 4 line 17 and App. A: a transition overlaps the ends of both neighbours"
@@ -105,6 +111,12 @@ class Segment:
 
     def is_complete(self) -> bool:
         return all(b.is_complete() for b in self.basics)
+
+    @property
+    def all_goal(self) -> bool:
+        """Pattern 2 of sec. 5.3: MS = MP^g +Pa MP⁻^g, no path-constrained primitive at all
+        (a free motion to a goal)."""
+        return all(b.kind is Kind.GOAL for b in self.basics)
 
     def with_duration(self, duration: float | Expr | None) -> Segment:
         rest = self.complement.with_duration(duration) if self.complement else None

@@ -53,6 +53,7 @@ from a2ml_tamp.errors import (
 from a2ml_tamp.language import GoalConstraint, PathConstraint, parse
 from a2ml_tamp.language.expressions import Parameter
 from a2ml_tamp.motion.action_types import ActionType, classify
+from a2ml_tamp.motion.solver_names import BACKENDS, Backend
 from a2ml_tamp.pddl.atoms import Atom
 from a2ml_tamp.status import FeedbackCause
 
@@ -60,10 +61,8 @@ if TYPE_CHECKING:
     from unified_planning.model import Problem
 
 Role = Literal["carries", "grasps", "releases", "removes"]
-Backend = Literal["auto", "qp", "rrt"]
 CAUSES: tuple[str, ...] = tuple(FeedbackCause)
 ROLES: tuple[str, ...] = get_args(Role)
-BACKENDS: tuple[str, ...] = get_args(Backend)
 KEYS: tuple[str, ...] = ("gc", "pc", *ROLES, "backend", "on-failure")
 
 

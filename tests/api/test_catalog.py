@@ -7,7 +7,7 @@ import httpx
 import a2ml_tamp
 from a2ml_tamp.api import schemas
 from a2ml_tamp.arm import robot_names
-from a2ml_tamp.execution.action_planner import BACKENDS
+from a2ml_tamp.motion.solver_names import BACKENDS
 from a2ml_tamp.pddl import PLANNERS, shipped_domains, shipped_problems
 from a2ml_tamp.scene import scene_from_data
 
@@ -85,4 +85,5 @@ def test_the_openapi_page_documents_every_endpoint_with_examples(client: httpx.C
 
 def test_the_schemas_name_the_librarys_planners_and_backends() -> None:
     assert schemas.PLANNERS == PLANNERS
-    assert schemas.BACKENDS == BACKENDS
+    backend = schemas.PlanRequest.model_json_schema()["properties"]["backend"]
+    assert tuple(backend["enum"]) == BACKENDS

@@ -9,9 +9,10 @@ import math
 import numpy as np
 import pytest
 
-from a2ml_tamp.backends.base import SegmentStatus, get_solver
+from a2ml_tamp.backends.base import SegmentStatus
 from a2ml_tamp.backends.gpm.path import WristPath
 from a2ml_tamp.backends.gpm.solver import GpmSolver
+from a2ml_tamp.backends.registry import get_solver
 from a2ml_tamp.errors import A2mlError
 from a2ml_tamp.language import parse, progress
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory

@@ -13,10 +13,11 @@ import math
 import numpy as np
 import pytest
 
-from a2ml_tamp.backends.base import SegmentStatus, get_solver
+from a2ml_tamp.backends.base import SegmentStatus
 from a2ml_tamp.backends.qp.kernel import installed_solvers
 from a2ml_tamp.backends.qp.solver import QpSolver
 from a2ml_tamp.backends.qp.weights import WeightSchedule
+from a2ml_tamp.backends.registry import get_solver
 from a2ml_tamp.errors import A2mlError, OutOfLimitsError, UnknownNameError
 from a2ml_tamp.language import (
     BasicPrimitive,

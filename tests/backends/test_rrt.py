@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from a2ml_tamp import load_arm
-from a2ml_tamp.backends.base import SegmentStatus, get_solver
+from a2ml_tamp.backends.base import SegmentStatus
+from a2ml_tamp.backends.registry import get_solver
 from a2ml_tamp.backends.rrt.ompl_adapter import RealInterval, SamplingProblem, plan, planner_names
 from a2ml_tamp.errors import UnknownNameError
 from a2ml_tamp.execution import plan_action

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from a2ml_tamp import load_arm
-from a2ml_tamp.backends.base import SegmentStatus, get_solver
+from a2ml_tamp.backends.base import SegmentStatus
+from a2ml_tamp.backends.registry import get_solver
 from a2ml_tamp.language import parse
 from a2ml_tamp.outputs.likeness import (
     BELL_NORMALISED_JERK,

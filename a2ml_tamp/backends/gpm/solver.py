@@ -88,6 +88,10 @@ class GpmSolver:
             isinstance(segment, Segment) and segment.is_complete() and segment.space is Space.CPSA
         )
 
+    def prefers(self, segment: Segment) -> bool:
+        """None: the GPM is a baseline for comparison (sec. 6)."""
+        return False
+
     def solve(
         self,
         arm: Arm,

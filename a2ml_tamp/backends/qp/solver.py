@@ -169,6 +169,10 @@ class QpSolver:
         """Any complete segment, in either space."""
         return isinstance(segment, Segment) and segment.is_complete()
 
+    def prefers(self, segment: Segment) -> bool:
+        """A segment with a path constraint: the QP tracks its eq. 9 reference exactly."""
+        return not segment.all_goal
+
     def solve(
         self,
         arm: Arm,

@@ -141,7 +141,13 @@ class RrtSolver:
         self.safety_distance = safety_distance
 
     def supports(self, segment: Segment) -> bool:
+        """Any segment: a free motion in joint space, a constrained one in its space."""
         return True
+
+    def prefers(self, segment: Segment) -> bool:
+        """A free motion to a goal (sec. 5.3's pattern 2): around obstacles a search does
+        better than tracking a reference."""
+        return segment.all_goal
 
     # ---------------------------------------------------------------------------------
     def solve(

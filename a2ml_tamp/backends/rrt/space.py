@@ -97,7 +97,7 @@ class _PathPart:
 
 def segment_is_all_goal(segment: Segment) -> bool:
     """Pattern 2 of sec. 5.3: MS = MP^g +Pa MP⁻^g (no path-constrained primitive at all)."""
-    return all(b.kind is Kind.GOAL for b in segment.basics)
+    return segment.all_goal
 
 
 class ConstrainedSpace:
