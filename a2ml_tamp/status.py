@@ -39,6 +39,7 @@ class FailureCause(StrEnum):
     NOT_FOUND = "not_found"  # a search ended without a path
     STALLED = "stalled"  # stopped short without a blocker
     UNSAFE = "unsafe"  # a trajectory broke the limits or collided (validation)
+    THRASHING = "thrashing"  # every path found travels absurdly far for where it goes
     TIMEOUT = "timeout"  # the budget ran out inside the action
 
 

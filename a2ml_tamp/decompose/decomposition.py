@@ -76,9 +76,7 @@ from a2ml_tamp.language import (
     Action,
     BasicPrimitive,
     GoalConstraint,
-    Orientation,
     PathConstraint,
-    Position,
     Primitive,
     Segment,
     Space,
@@ -87,7 +85,7 @@ from a2ml_tamp.language import (
     complete_variables,
 )
 from a2ml_tamp.motion.action_types import ActionType, Classification, classify, primitive_space
-from a2ml_tamp.motion.values import Values, goal_values
+from a2ml_tamp.motion.values import goal_primitive, goal_values
 
 DEFAULT_TOLERANCE = 1e-3  # scaled residual below which a goal counts as reached (1 mm / 1 mrad)
 
@@ -116,21 +114,6 @@ class Decomposition:
     @property
     def segments(self) -> tuple[Segment, ...]:
         return self.action.segments if self.action is not None else ()
-
-
-def _goal_primitive(values: Values) -> Primitive:
-    basics = []
-    for variable, value in values.items():
-        if variable is StateVariable.P_W:
-            goal: Position | Orientation | float = Position(
-                tuple(np.asarray(value, dtype=float).tolist())
-            )
-        elif variable in (StateVariable.O_W, StateVariable.O_S):
-            goal = Orientation.from_matrix(np.asarray(value, dtype=float))
-        else:
-            goal = float(value)  # type: ignore[arg-type]
-        basics.append(BasicPrimitive.goal_directed(variable, goal))
-    return Primitive(tuple(basics))
 
 
 def _held(variables: tuple[StateVariable, ...] | list[StateVariable]) -> Primitive:
@@ -272,7 +255,7 @@ def decompose(
         completion = dict(first.values)
         if kind is ActionType.III:
             ms1 = _hold_rest(g1, g1_space)
-            ms2 = _segment(_held(list(g1.variables)), _goal_primitive(completion))
+            ms2 = _segment(_held(list(g1.variables)), goal_primitive(completion))
             return Decomposition(
                 kind,
                 goal,
@@ -313,7 +296,7 @@ def decompose(
             searches[-1].infeasibility_kind,
         )
     free = dict(second.values)  # empty when the path covers its whole space
-    ms1 = _segment(_sized(path.primitive, second.size), _goal_primitive(free) if free else None)
+    ms1 = _segment(_sized(path.primitive, second.size), goal_primitive(free) if free else None)
     hard = kind in (ActionType.IV, ActionType.VI)
     if second.approached_only(tolerance):
         which = "G1" if kind in (ActionType.IV, ActionType.V) else "G1 ∪ G4"
@@ -351,7 +334,7 @@ def decompose(
                 "no configuration within the limits realises G1 near the end of the path",
                 searches[-1].infeasibility_kind,
             )
-        ms2 = _segment(g1, _goal_primitive(dict(g4.values)))
+        ms2 = _segment(g1, goal_primitive(dict(g4.values)))
         return Decomposition(
             kind,
             goal,
@@ -365,7 +348,7 @@ def decompose(
         )
     # VII (eq. 12)
     ms2 = _hold_rest(g1, g1_space)
-    ms3 = _segment(_held(list(g1.variables)), _goal_primitive(completion))
+    ms3 = _segment(_held(list(g1.variables)), goal_primitive(completion))
     return Decomposition(
         kind,
         goal,

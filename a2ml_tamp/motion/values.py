@@ -12,7 +12,14 @@ import numpy as np
 
 from a2ml_tamp.arm import Arm, CpsaState, HatState
 from a2ml_tamp.errors import A2mlError
-from a2ml_tamp.language import Orientation, Position, Primitive, Space, StateVariable
+from a2ml_tamp.language import (
+    BasicPrimitive,
+    Orientation,
+    Position,
+    Primitive,
+    Space,
+    StateVariable,
+)
 from a2ml_tamp.rotations import axis_angle_matrix
 
 Values = dict[StateVariable, object]  # P_w: (3,), O_*: (3, 3), angles: float
@@ -59,6 +66,22 @@ def moved_value(
         assert unit is not None, "a moving orientation turns about its axis"
         return axis_angle_matrix(unit, amount) @ np.asarray(start)
     return float(start) + amount  # type: ignore[arg-type]
+
+
+def goal_primitive(values: Values) -> Primitive:
+    """Values as the goal-directed primitive that reaches them (T left unknown)."""
+    basics = []
+    for variable, value in values.items():
+        if variable is StateVariable.P_W:
+            goal: Position | Orientation | float = Position(
+                tuple(np.asarray(value, dtype=float).tolist())
+            )
+        elif variable in (StateVariable.O_W, StateVariable.O_S):
+            goal = Orientation.from_matrix(np.asarray(value, dtype=float))
+        else:
+            goal = float(value)  # type: ignore[arg-type]
+        basics.append(BasicPrimitive.goal_directed(variable, goal))
+    return Primitive(tuple(basics))
 
 
 def state_of(space: Space, values: Values, *, trusted: bool = True) -> CpsaState | HatState:

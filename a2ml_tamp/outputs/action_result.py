@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.execution.action_planner import ActionResult
+from a2ml_tamp.execution.results import ActionResult
 from a2ml_tamp.pddl.atoms import GroundAction
 from a2ml_tamp.scene import CollisionWorld
 from a2ml_tamp.tamp.loop import StepRecord, TaskResult

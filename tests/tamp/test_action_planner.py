@@ -11,7 +11,8 @@ import pytest
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
-from a2ml_tamp.execution.action_planner import SLOWED_PEAK, _distinct_times, _slowed_down
+from a2ml_tamp.execution.acceptance import SLOWED_PEAK, slowed_down
+from a2ml_tamp.execution.joining import distinct_times
 from a2ml_tamp.language import parse
 from a2ml_tamp.scene import CollisionWorld, Scene, validate_trajectory
 from a2ml_tamp.trajectory import JointTrajectory
@@ -46,7 +47,7 @@ def test_a_timing_only_fault_is_stretched(arm) -> None:
     report = validate_trajectory(arm, world, fast)
     assert {v.kind for v in report.violations} == {"velocity_limit", "acceleration_limit"}
     unsafe = SegmentResult(SegmentStatus.UNSAFE, "rrt", fast, message="too fast")
-    slowed = _slowed_down(arm, world, unsafe, SEGMENT, frozenset())
+    slowed = slowed_down(arm, world, unsafe, SEGMENT, frozenset())
     assert slowed.status is SegmentStatus.REACHED
     np.testing.assert_array_equal(slowed.trajectory.q, fast.q)  # the same path
     factor = max(
@@ -71,7 +72,7 @@ def test_an_acceleration_only_fault_is_stretched_by_its_square_root(arm) -> None
     report = validate_trajectory(arm, world, fast)
     assert {v.kind for v in report.violations} == {"acceleration_limit"}
     unsafe = SegmentResult(SegmentStatus.UNSAFE, "rrt", fast, message="too brisk")
-    slowed = _slowed_down(arm, world, unsafe, SEGMENT, frozenset())
+    slowed = slowed_down(arm, world, unsafe, SEGMENT, frozenset())
     assert slowed.status is SegmentStatus.REACHED
     factor = math.sqrt(report.max_acceleration_ratio / SLOWED_PEAK)
     assert slowed.trajectory.duration == pytest.approx(0.05 * factor)
@@ -86,16 +87,16 @@ def test_other_faults_are_left_alone(arm) -> None:
     q1[3] = arm.upper[3] + 0.05  # beyond the elbow's limit: no retiming can mend it
     motion = cosine_motion(arm, q0, q1, 0.1)
     unsafe = SegmentResult(SegmentStatus.UNSAFE, "rrt", motion)
-    assert _slowed_down(arm, world, unsafe, SEGMENT, frozenset()) is unsafe
+    assert slowed_down(arm, world, unsafe, SEGMENT, frozenset()) is unsafe
     stalled = SegmentResult(SegmentStatus.STALLED, "qp", motion)
-    assert _slowed_down(arm, world, stalled, SEGMENT, frozenset()) is stalled
+    assert slowed_down(arm, world, stalled, SEGMENT, frozenset()) is stalled
 
 
 def test_near_duplicate_sample_times_are_merged() -> None:
     t = np.array([0.0, 1.0, 2.5, 2.5 + 4.4e-16, 3.0])
     q = np.zeros((5, 7))
-    trajectory = _distinct_times(JointTrajectory(t, q, q))
+    trajectory = distinct_times(JointTrajectory(t, q, q))
     np.testing.assert_array_equal(trajectory.t, [0.0, 1.0, 2.5, 3.0])
     trajectory.shifted(5.515632998333784)  # the shift that made the pair collide
     plain = JointTrajectory(np.array([0.0, 1.0]), np.zeros((2, 7)), np.zeros((2, 7)))
-    assert _distinct_times(plain) is plain
+    assert distinct_times(plain) is plain

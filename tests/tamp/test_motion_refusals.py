@@ -11,7 +11,7 @@ from a2ml_tamp import load_arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.decompose.decomposition import Decomposition
 from a2ml_tamp.execution import plan_action
-from a2ml_tamp.execution.action_planner import _not_thrashing
+from a2ml_tamp.execution.acceptance import not_thrashing
 from a2ml_tamp.language import Action, parse
 from a2ml_tamp.motion.action_types import ActionType
 from a2ml_tamp.scene import CollisionWorld, Scene
@@ -59,7 +59,7 @@ def test_a_computed_goal_outside_its_domain_is_decomposed_again(centauro, monkey
         segment = parse(ISSUE_SEGMENT.format(theta_e=4.4))
         return Decomposition(ActionType.V, goal, path, Action((segment,)), soft_path=True)
 
-    monkeypatch.setattr(planner, "_decomposition", decomposition_of)
+    monkeypatch.setattr(planner, "decomposition_of", decomposition_of)
     result = plan_action(centauro, world, centauro.home, goal=goal, path=path)
     assert len(seeds) == 3 and len(set(seeds)) == 3
     assert result.message.startswith("after 3 decompositions: decomposition 1 (seed 0): refused")
@@ -95,7 +95,7 @@ def test_a_thrashing_segment_is_not_reached(centauro):
     qd[:, 3] = 0.5 * np.pi * np.sin(2 * np.pi * t) + 0.5 / 4.0
     trajectory = JointTrajectory(t, q, qd)
     reached = SegmentResult(SegmentStatus.REACHED, "qp", trajectory, message="reached")
-    judged = _not_thrashing(centauro, world, reached)
+    judged = not_thrashing(centauro, world, reached)
     assert judged.status is SegmentStatus.THRASHING and not judged.reached
     assert "the joints travel" in judged.message and "straight joint distance" in judged.message
     lengths = judged.stats["path_lengths"]
@@ -106,4 +106,4 @@ def test_a_thrashing_segment_is_not_reached(centauro):
     steady[:, 3] = 0.5 / 4.0
     straight = JointTrajectory(t, q - swing[:, None] * np.eye(7)[3], steady)
     plain = SegmentResult(SegmentStatus.REACHED, "qp", straight, message="reached")
-    assert _not_thrashing(centauro, world, plain) is plain
+    assert not_thrashing(centauro, world, plain) is plain
