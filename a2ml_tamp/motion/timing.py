@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from a2ml_tamp.arm import Arm
 from a2ml_tamp.language import Segment, SegmentReference, SpaceState, StateVariable
 
 PEAK_SPEED = {
@@ -35,7 +36,7 @@ def segment_duration(segment: Segment, initial: SpaceState) -> float:
     return float(max(MIN_DURATION, *needed)) if needed else MIN_DURATION
 
 
-def initial_state(arm, q: np.ndarray) -> SpaceState:  # type: ignore[no-untyped-def]
+def initial_state(arm: Arm, q: np.ndarray) -> SpaceState:
     """Both spaces' values at q, for references of either space."""
     cpsa, hat = arm.states(q)
     return SpaceState.from_states(cpsa, hat)

@@ -144,7 +144,7 @@ class _Daqp(QpBackend):
     ) -> np.ndarray | None:
         k = 0 if C is None else C.shape[0]
         upper, lower, sense = self._views[k]
-        if k:
+        if C is not None and k:
             lower[self.n :] = l
             C = C if C.flags.c_contiguous else np.ascontiguousarray(C)
         else:
@@ -207,7 +207,7 @@ class _Proxqp(QpBackend):
                 self._C[k : self._used] = 0.0
                 self._l[k : self._used] = -INFINITY
             self._used = k
-            rows = (self._C, self._l, self._u)
+            rows: tuple[np.ndarray | None, ...] = (self._C, self._l, self._u)
         else:
             rows = (None, None, None)
         if self._ready:
@@ -253,7 +253,7 @@ class _Osqp(QpBackend):
         self._A[:n] = np.eye(n)
         self._lower = np.full(rows, -math.inf)
         self._upper = np.full(rows, math.inf)
-        self._solver = None
+        self._solver: Any = None  # an osqp.OSQP (no stubs) once set up
         self._used = 0
 
     def _setup(self, P: np.ndarray, c: np.ndarray) -> None:

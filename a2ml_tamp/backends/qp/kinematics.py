@@ -53,6 +53,7 @@ def reference_on_grid(
     to [0, T] by eq. 9's profile)."""
     state = reference.state(times)
     count = np.asarray(times).reshape(-1).shape[0]
+    parts: tuple[object, ...]
     if reference.space is Space.CPSA:
         parts = (state.P_w, state.O_w, state.theta_sw)
     else:

@@ -74,7 +74,8 @@ class WeightSchedule:
 
     def base_weight(self, variable: StateVariable, kind: Kind) -> float:
         """The weight of `variable` at the start and end of the motion."""
-        for name, weight in self.variables:  # type: ignore[misc]
+        assert not isinstance(self.variables, Mapping)  # __post_init__ made it sorted pairs
+        for name, weight in self.variables:
             if name == variable.symbol:
                 return weight
         return self.goal if kind is Kind.GOAL else self.path

@@ -219,7 +219,9 @@ def plan(
     class _Motion(ob.MotionValidator):
         def checkMotion(self, s1: ob.State, s2: ob.State, *rest: object) -> bool:
             counters.motions += 1
-            ok = bool(problem.motion_is_valid(codec.read(s1), codec.read(s2)))
+            check = problem.motion_is_valid
+            assert check is not None  # installed only when the problem has its check
+            ok = bool(check(codec.read(s1), codec.read(s2)))
             if not ok:
                 counters.invalid_motions += 1
             return ok

@@ -187,12 +187,13 @@ class RrtSolver:
         result = self._plan_nearest_goal_first(problem, seed, budget, space is None, stats)
         if result.found and result.tight_path is not None:
             self._keep_margin_unless_longer(result, stats)
-        if result.found and self.simplify and space is not None:
+        check = problem.motion_is_valid  # a constrained space's problem always has it
+        if result.found and self.simplify and space is not None and check is not None:
             shortcut_started = time.perf_counter()
             deadline = started + time_budget
             result.path = round_corners(
-                shortcut(result.path, problem.motion_is_valid, deadline),
-                problem.motion_is_valid,
+                shortcut(result.path, check, deadline),
+                check,
                 linear if space is None else space.interpolate,
                 deadline,
             )
@@ -491,7 +492,7 @@ class RrtSolver:
             xb = x2 if target >= 1.0 else space.interpolate(x1, x2, target)
             qb = space.configuration(xb, qa)
             keys_b = self._step_keys(space, qa, keys_a, qb)
-            if keys_b is not None:
+            if keys_b is not None and qb is not None:  # keys only for a configuration
                 if world is not None and not self._clear(world, qb):
                     return None
                 points.append((xb, qb))

@@ -177,7 +177,7 @@ class ConstrainedSpace:
         self, values: dict[StateVariable, object], sigma: float, q: np.ndarray
     ) -> np.ndarray:
         """Coordinates of `values` at progress σ; a free O_w is read as q's wrist joints."""
-        parts: list[Sequence[float]] = [[sigma]] if self.moving else []
+        parts: list[Sequence[float] | np.ndarray] = [[sigma]] if self.moving else []
         for variable in self.free:
             value = values[variable]
             if variable is StateVariable.P_W:
