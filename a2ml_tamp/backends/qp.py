@@ -22,7 +22,9 @@ At every control step (fixed rate 1/dt) it solves
   q'_k ± q''_max dt (the arm's acceleration limits: the trapezoid rule's acceleration is
   constant on each step, so this bounds the validated curve's exactly), and towards a
   position limit |q'| ≤ √(2 · 0.8 q''_max · gap) so that every joint can brake before its
-  limit; where the bounds still contradict, the position bound wins;
+  limit; where the bounds still contradict, the position bound wins; q4's limits are
+  tightened to keep a bent elbow off the straight arm (`elbow_off_straight`: at α = π the
+  arm-plane normal l flips and θ_sw jumps by π; past it the elbow is hyperextended);
 - dampers (Faverjon–Tournassoud, refs. [46, 53]): for every link–obstacle or self pair
   closer than `influence_distance`, ḋ = J_d Q' ≥ −κ_d max(d̃ − d_s, 0) (the rows
   C_col = −J_d, Δ'_max = κ_d max(d̃ − d_s, 0)), d̃ = d + ḋ_k·dt/2 the look-ahead distance,
@@ -64,6 +66,8 @@ from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.backends.qp_integration import TrapezoidRecorder
 from a2ml_tamp.backends.qp_kinematics import (
     RESIDUAL_BLOCKS,
+    elbow_off_straight,
+    end_elbow_angle,
     reference_on_grid,
     residuals,
     space_kinematics,
@@ -268,6 +272,13 @@ class _Run:
         self.states = states.tolist()
         self.velocities = velocities.tolist()
         self.end_state = reference_on_grid(reference, np.array([duration]))[0][0].tolist()
+        # the joint limits, q4's tightened to keep the elbow off the straight arm
+        self.limits = np.stack([arm.lower, arm.upper])
+        low, high = elbow_off_straight(
+            arm, float(q_start[3]), end_elbow_angle(arm, self.space, self.end_state)
+        )
+        self.limits[0, 3] = max(self.limits[0, 3], low)
+        self.limits[1, 3] = min(self.limits[1, 3], high)
         self.weights = options.weights.weights(segment, times).tolist()
         # eq. 7 as least squares: rows 0–6 of `system` hold W J (written by the kinematics),
         # rows 7–13 √λ I, so that H = systemᵀ system = JᵀWᵀWJ + λI (footnote 5, damped)
@@ -292,7 +303,7 @@ class _Run:
         hessian, linear, target = np.empty((7, 7)), np.empty(7), np.empty(7)
         # f_min(Q), f_max(Q) = clip(κ_q (limits − q̃), −q'_max, q'_max), written straight into
         # the solver's box
-        limits = np.stack([arm.lower, arm.upper])
+        limits = self.limits
         speed = np.array(arm.velocity_limit, dtype=float)
         negative_speed = -speed
         change = np.asarray(arm.acceleration_limit, dtype=float) * options.dt
@@ -461,6 +472,14 @@ class _Run:
                 reasons.append(f"{name} at its lower limit {lo:.4g} rad")
             elif hi - value < AT_LIMIT:
                 reasons.append(f"{name} at its upper limit {hi:.4g} rad")
+        elbow = float(q[3])
+        if min(elbow - self.limits[0, 3], self.limits[1, 3] - elbow) < AT_LIMIT and not (
+            min(elbow - arm.lower[3], arm.upper[3] - elbow) < AT_LIMIT
+        ):
+            reasons.append(
+                f"the elbow held off the straight arm (α = {arm.pose(q).alpha:.3f} rad, "
+                "where the arm-plane normal l flips)"
+            )
         if self.watch_pairs:
             near = self.options.safety_distance + NEAR_SAFETY
             distance, _, pairs = self.world.distance_rows(q, near)

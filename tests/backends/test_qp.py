@@ -367,3 +367,53 @@ def test_a_segment_too_fast_for_the_acceleration_limits_is_stretched_to_one_bell
     assert result.stats["acceleration_bound_share"] <= BELL_CLIPPED_SHARE
     assert motion_likeness(arm, result.trajectory).wrist.peaks == 1
     assert validate_trajectory(arm, CollisionWorld(arm), result.trajectory).ok
+
+
+def _swivel_jumps(arm, trajectory) -> float:
+    """The largest change of θ_sw between two samples [rad] (wrapped to (−π, π])."""
+    theta = np.array([arm.cpsa(q).theta_sw for q in trajectory.q])
+    return float(np.max(np.abs(np.remainder(np.diff(theta) + math.pi, 2 * math.pi) - math.pi)))
+
+
+def test_the_elbow_bound_sits_at_the_straight_arm_on_the_bent_side(arm):
+    """On a triangle ⟂ the elbow axis α = |ψ0 + q4|: the bound puts q4 where α = π − δ on the
+    side the elbow bends to, δ shrinks to the start's or the end's own distance from the
+    straight arm, and a hyperextended start (the other side) is not bounded."""
+    from a2ml_tamp.backends.qp_kinematics import STRAIGHT_MARGIN, elbow_off_straight
+
+    triangle = arm._ik.triangle
+    assert triangle.flat  # the shipped arms are ideal
+    q4 = float(arm.home[3])
+    low, high = elbow_off_straight(arm, q4, 1.0)
+    bound = high if math.isfinite(high) else low
+    assert abs(triangle.psi(bound)) == pytest.approx(math.pi - STRAIGHT_MARGIN, abs=1e-9)
+    assert abs(triangle.psi(q4 + 0.5 * (bound - q4))) < math.pi - STRAIGHT_MARGIN
+    _, closer = elbow_off_straight(arm, q4, math.pi - 0.01)
+    assert abs(triangle.psi(closer)) == pytest.approx(math.pi - 0.01, abs=1e-9)
+    straight = q4 + (math.copysign(math.pi, triangle.psi(q4)) - triangle.psi(q4))
+    beyond = straight + 0.05 * math.copysign(1.0, straight - q4)
+    assert elbow_off_straight(arm, beyond, 1.0) == (-math.inf, math.inf)
+
+
+def test_a_reach_beyond_the_arm_stops_at_the_straight_arm_without_a_swivel_jump(arm):
+    """P_w straight out of the shoulder 3 cm beyond the arm's reach, O_w and θ_sw held: the
+    elbow straightens, and at α = π the arm-plane normal l (and θ_sw) would flip. The QP
+    stops the elbow at the straight arm: θ_sw never jumps, the accelerations keep their
+    limits and the residual is the unreachable 3 cm (not a hyperextended elbow that went
+    through and back, tens of cm away)."""
+    from a2ml_tamp.trajectory import hermite_accelerations
+
+    q0 = np.array(arm.home, dtype=float)
+    P_w = arm.cpsa(q0).P_w
+    out = P_w / np.linalg.norm(P_w)
+    beyond = arm.l_u + arm.l_f - float(np.linalg.norm(P_w)) + 0.03
+    segment = parse(
+        f"Pw^p(linear, d=[{out[0]}, {out[1]}, {out[2]}], S={beyond}, T=2) +Pa Pw^-p(void, T=2)"
+    )
+    result = QpSolver().solve(arm, CollisionWorld(arm), segment, q0, time_budget=30)
+    trajectory = result.trajectory
+    assert _swivel_jumps(arm, trajectory) < 0.05
+    assert result.residuals["Pw"] < 0.032
+    acceleration = np.abs(hermite_accelerations(trajectory.t, trajectory.q, trajectory.qd))
+    assert np.all(acceleration.reshape(-1, 7) <= arm.acceleration_limit * (1 + 1e-6))
+    assert max(arm.pose(q).alpha for q in trajectory.q) <= math.pi
