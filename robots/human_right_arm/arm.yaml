@@ -4,7 +4,7 @@ description: human-proportioned right arm (0.30 / 0.27 / 0.09 m); shoulder y-x-z
 urdf: human_right_arm.urdf
 base_frame: torso
 joints: [shoulder_flexion, shoulder_abduction, shoulder_rotation, elbow_flexion,
-         forearm_pronation, wrist_deviation, wrist_flexion]
+         forearm_pronation, wrist_flexion, wrist_deviation]
 hand:
   frame: palm
   finger_axis: [0, 0, -1]

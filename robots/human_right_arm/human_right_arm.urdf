@@ -1,10 +1,13 @@
 <?xml version="1.0"?>
 <!-- A human-proportioned 7-DoF right arm, written for a2ml-tamp: upper arm 0.30 m,
      forearm 0.27 m (elbow to wrist centre), hand 0.09 m to the palm frame, no elbow
-     offset, joint ranges from human ranges of motion. Its wrist turns
-     pronation (z), deviation (x), flexion (y), unlike COMAN (z, y, x) and Centauro
-     (z, y, z). The elbow stops 0.05 rad short of straight, so the arm triangle never
-     degenerates. Mount: the torso at shoulder height (x forward, y left, z up). -->
+     offset, joint ranges from human ranges of motion. At q = 0 the arm hangs with the
+     palm to the thigh (the descriptor's palm axis: y), the forearm mid-way between
+     pronation and supination. Its wrist turns pronation (z), flexion (x: the axis across
+     the palm) and deviation (y: the palm normal), COMAN's axes in the other order (z, y, x:
+     RWrj1, the narrow one, about the palm normal) and unlike Centauro (z, y, z). The
+     elbow stops 0.05 rad short of straight, so the arm triangle never degenerates.
+     Mount: the torso at shoulder height (x forward, y left, z up). -->
 <robot name="human_right_arm">
   <link name="torso">
     <inertial><origin xyz="0 0 -0.2"/><mass value="20.0"/>
@@ -80,22 +83,24 @@
       <inertia ixx="0.0008" ixy="0" ixz="0" iyy="0.0008" iyz="0" izz="0.0002"/></inertial>
   </link>
 
-  <joint name="wrist_deviation" type="revolute">
+  <!-- flexion (+, towards the palm) and extension about the axis across the palm -->
+  <joint name="wrist_flexion" type="revolute">
     <parent link="forearm_distal"/><child link="wrist"/>
     <origin xyz="0 0 -0.15" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.45" upper="0.35" velocity="4.0" effort="8"/>
+    <limit lower="-1.2" upper="1.1" velocity="4.0" effort="8"/>
   </joint>
   <link name="wrist">
     <inertial><origin xyz="0 0 0"/><mass value="0.1"/>
       <inertia ixx="0.00005" ixy="0" ixz="0" iyy="0.00005" iyz="0" izz="0.00005"/></inertial>
   </link>
 
-  <joint name="wrist_flexion" type="revolute">
+  <!-- deviation about the palm normal: ulnar (+, 34 deg) and radial (-, 20 deg) -->
+  <joint name="wrist_deviation" type="revolute">
     <parent link="wrist"/><child link="hand"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-1.2" upper="1.1" velocity="4.0" effort="8"/>
+    <limit lower="-0.35" upper="0.6" velocity="4.0" effort="8"/>
   </joint>
   <link name="hand">
     <inertial><origin xyz="0 0 -0.07"/><mass value="0.45"/>
