@@ -5,8 +5,13 @@
 # paper ran the task in two set-ups. Only --robot changes.
 frame: shoulder
 scale:
+  # the human arm: l_u + l_f 0.57 m, 1.52 x COMAN's
+  human_right_arm: 1.5
   centauro_right_arm: 1.5
 initial_q:
+  # the human arm: COMAN's start wrist state (P_w x 1.5, O_w, θ_sw), by IK; 0.44 rad inside
+  # every joint limit
+  human_right_arm: [-0.125, -1.387, -0.062, -1.676, 0.165, 0.203, 0.094]
   # the hand 4 cm above the table's front right corner, palm down, holding the thing
   coman_right_arm: [0.609, -1.311, -0.780, -1.815, 0.184, 0.058, 0.198]
   centauro_right_arm: [-0.993, -2.267, 1.475, -1.365, -1.112, -0.354, 0.641]

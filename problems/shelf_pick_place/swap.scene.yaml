@@ -4,8 +4,13 @@
 # sized for COMAN; Centauro runs the layout scaled by 1.5 about its own S.
 frame: shoulder
 scale:
+  # the human arm: l_u + l_f 0.57 m, 1.52 x COMAN's
+  human_right_arm: 1.5
   centauro_right_arm: 1.5
 initial_q:
+  # the human arm: COMAN's start wrist state (P_w x 1.5, O_w), by IK, θ_sw 0.15 rad lower to
+  # keep 0.26 rad inside every joint limit (shoulder rotation, pronation)
+  human_right_arm: [0.124, -0.696, 1.001, -0.955, -1.138, -0.157, 0.338]
   # the arm at `home`: hanging by the thigh, fingers down, palm to the body
   coman_right_arm: [0.107, -0.825, 1.144, -1.071, -1.333, 0.267, -0.198]
   centauro_right_arm: [0.234, -0.800, 1.181, -0.990, -0.332, 0.171, -1.458]
