@@ -342,14 +342,13 @@ def solve_task(
         try:
             learnt = annotation.failure_facts(cause, action.args, blocker)
         except A2mlError as error:  # e.g. a collision rule naming ?other, but the body hit
-            # is no object of the problem (the table): nothing can be learnt from it
+            # is no object of the problem (the table): the rule teaches nothing, and the
+            # action is refuted where it failed, as any failure no rule explains
             blocked_by = ", ".join(result.blocking) or "no named body"
-            replans.append(Replan(iteration, str(action), reason, (), f"none: {error}"))
-            return finish(
-                TaskStatus.GEOMETRIC_FAILURE,
-                steps,
-                f"{action} failed ({reason}); blocked by {blocked_by}, which no failure rule of "
-                f"the domain can name ({error})",
+            learnt = ()
+            reason = (
+                f"{reason}; blocked by {blocked_by}, which no failure rule of the domain can "
+                f"name ({error})"
             )
         facts = [f for f in learnt if current.accepts(f)]
         if iteration > max_replans:

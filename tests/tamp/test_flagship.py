@@ -101,10 +101,12 @@ def test_a_budget_that_runs_out_mid_action_is_a_timeout_not_a_lesson() -> None:
     assert "time budget" in result.message
 
 
-def test_a_push_blocked_by_the_table_ends_as_a_geometric_failure(tmp_path) -> None:
-    """one_box on G1 (not its layout): the push's goal configuration hits the table, a static
-    obstacle the push's failure rule (?other) cannot name. The loop ends with a status that
-    says so (it used to escape as an error of the domain's rule)."""
+def test_a_push_blocked_by_the_table_is_refuted_and_tried_again_elsewhere(tmp_path) -> None:
+    """one_box on G1 (not its layout): the first push's goal configuration hits the table, a
+    static obstacle the push's failure rule (?other) cannot name. The rule teaches nothing;
+    the push is refuted where it failed (it used to end the task, and before that to escape
+    as an error of the domain's rule), and the plan from there withdraws the hand,
+    approaches A again and pushes it from where the second approach ends."""
     from a2ml_tamp.resources import shipped_dir
 
     folder = shipped_dir("problems") / "push_box"
@@ -115,6 +117,11 @@ def test_a_push_blocked_by_the_table_ends_as_a_geometric_failure(tmp_path) -> No
     (tmp_path / "one_box.scene.yaml").write_text(scene.replace(start, start + g1))
     (tmp_path / "one_box.pddl").write_text((folder / "one_box.pddl").read_text())
     result = solve("push_box", str(tmp_path / "one_box.pddl"), robot="g1_right_arm", timeout_s=120)
-    assert result.status == "geometric_failure"
-    assert "(push box-a) failed" in result.message and "blocked by table" in result.message
-    assert result.verification["ok"] is True  # the executed prefix still validates
+    first = result.replans[0]
+    assert first.failed_action == "(push box-a)" and "blocked by table" in first.reason
+    assert first.facts_added == ("(a2ml-refuted-push box-a)",)
+    assert first.replanned_from == "failure state"
+    assert result.status == "solved", result.message
+    actions = [str(step.action) for step in result.steps]
+    assert actions[-3:] == ["(withdraw box-a)", "(approach-to-push box-a)", "(push box-a)"]
+    assert result.verification["ok"] is True
