@@ -5,7 +5,7 @@ priority over G2 (`//`). Each G is a goal-directed primitive; its T may be left 
 PC(A) = void | {P, S} | {P, hard} | {P, soft}: one path, a path-constrained primitive whose
 sizes S may be unknown (the decomposition's Opt2 computes them). A path over several variables
 of one space is one path constraint (footnote 2). Which action type a pair (GC, PC) makes is
-the decomposition's business (`decompose.action_types`); these are the values and their notation.
+the decomposition's business (`motion.action_types`); these are the values and their notation.
 """
 
 from __future__ import annotations

@@ -380,7 +380,7 @@ def test_the_elbow_bound_sits_at_the_straight_arm_on_the_bent_side(arm):
     """On a triangle ⟂ the elbow axis α = |ψ0 + q4|: the bound puts q4 where α = π − δ on the
     side the elbow bends to, δ shrinks to the start's or the end's own distance from the
     straight arm, and a hyperextended start (the other side) is not bounded."""
-    from a2ml_tamp.backends.qp_kinematics import STRAIGHT_MARGIN, elbow_off_straight
+    from a2ml_tamp.backends.qp.kinematics import STRAIGHT_MARGIN, elbow_off_straight
 
     triangle = arm._ik.triangle
     assert triangle.flat  # the shipped arms are ideal

@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pytest
 
-from a2ml_tamp.backends.qp_kinematics import STRAIGHT_MARGIN
+from a2ml_tamp.backends.qp.kinematics import STRAIGHT_MARGIN
 from a2ml_tamp.facade import solve
 from a2ml_tamp.trajectory import hermite_accelerations
 

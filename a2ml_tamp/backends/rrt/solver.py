@@ -1,7 +1,7 @@
 """The RRT backend: the global solver of movement segments (sec. 5.3.2, fig. 7 b).
 
 It samples in joint space for an all-goal segment and in the segment's constrained CPSA or
-HAT space otherwise (`a2ml_tamp.backends.rrt_space`), through the one OMPL adapter
+HAT space otherwise (`a2ml_tamp.backends.rrt.space`), through the one OMPL adapter
 (RRTConnect by default; RRT, RRT*, informed RRT* and PRM selectable; seeded; within a time
 budget). Every state is checked for the joint limits and collisions; every motion is
 checked at the validator's resolution — no point of the arm moves more than `resolution`
