@@ -15,6 +15,7 @@ robot, else COMAN).
 
 from __future__ import annotations
 
+import time
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -129,11 +130,39 @@ def unplanned_result(
 ) -> Any:
     """The TaskResult of a task stopped before the planning loop answered (a budget that ran
     out, a job cancelled): no plan, the arm at rest at its start, nothing to verify."""
+    arm, based, q_start = start_state(scene, robot, problem_path)
+    return _stopped_result(
+        arm,
+        based,
+        q_start,
+        status=status,
+        message=message,
+        elapsed_s=elapsed_s,
+        planner=planner,
+        backend=backend,
+        domain=domain,
+        problem=problem,
+    )
+
+
+def _stopped_result(
+    arm: Arm,
+    based: Scene,
+    q_start: np.ndarray,
+    *,
+    status: str,
+    message: str,
+    elapsed_s: float,
+    planner: str,
+    backend: str,
+    domain: str,
+    problem: str,
+) -> Any:
+    """The TaskResult of `unplanned_result` for an arm, scene and start already resolved."""
     from a2ml_tamp.tamp import TaskResult
     from a2ml_tamp.tamp.loop import no_motion_verification
     from a2ml_tamp.trajectory import JointTrajectory
 
-    arm, based, q_start = start_state(scene, robot, problem_path)
     return TaskResult(
         status=status,
         arm=arm,
@@ -168,10 +197,15 @@ def solve(
     progress: Any = None,
     timeout: float | None = None,
 ) -> Any:
-    """Plan a task end to end (see the module docstring) within `timeout_s` seconds; returns a
-    TaskResult. `timeout` is the former name of `timeout_s` (deprecated)."""
+    """Plan a task end to end (see the module docstring) within `timeout_s` seconds, counted
+    from this call: reading the domain, the problem and the scene and building the collision
+    world spend the budget too (a cold process reads its first domain in ~0.8 s), and the loop
+    gets what is left; returns a TaskResult whose `timings` add `loading_s` and whose
+    `total_s` is the whole call. `timeout` is the former name of `timeout_s` (deprecated)."""
+    started = time.perf_counter()
     from a2ml_tamp.motion.solver_names import BACKENDS
     from a2ml_tamp.pddl import PLANNERS, default_worker
+    from a2ml_tamp.status import TaskStatus
     from a2ml_tamp.tamp import solve_task
 
     if planner not in PLANNERS:
@@ -201,7 +235,24 @@ def solve(
             f"{distances.distance[worst] * 1000:.1f} mm)",
             Location(scene_obj.source, field="initial_q"),
         )
-    return solve_task(
+    loading_s = time.perf_counter() - started
+    if loading_s >= timeout_s:
+        return _stopped_result(
+            arm,
+            based,
+            q,
+            status=TaskStatus.TIMEOUT,
+            message=(
+                f"the time budget of {timeout_s:g} s ran out while loading the task "
+                f"({loading_s:.2f} s): nothing was planned"
+            ),
+            elapsed_s=time.perf_counter() - started,
+            planner=planner,
+            backend=backend,
+            domain=domain_obj.name,
+            problem=problem_obj.name,
+        )
+    result = solve_task(
         arm,
         domain_obj,
         problem_obj,
@@ -209,11 +260,14 @@ def solve(
         q,
         planner=planner,
         backend=backend,
-        timeout_s=timeout_s,
+        timeout_s=timeout_s - loading_s,
         seed=int(seed),
         max_replans=int(max_replans),
         progress=progress,
     )
+    result.timings["loading_s"] = loading_s
+    result.timings["total_s"] = time.perf_counter() - started
+    return result
 
 
 def plan_action(

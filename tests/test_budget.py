@@ -42,3 +42,20 @@ def test_a_bad_budget_is_refused_naming_the_field(bad) -> None:
     with pytest.raises(InputError) as caught:
         checked_timeout_s(bad)
     assert caught.value.location.field == "timeout_s"
+
+
+def test_the_budget_counts_the_loading_too() -> None:
+    """A budget spent before the loop starts (reading the task, building the world) is answered
+    as a timeout right after the loading, with a result a viewer can read."""
+    from a2ml_tamp.outputs.result import result_to_json, validate
+
+    result = facade.solve("push_box", "push_box/paper_task", timeout_s=1e-4)
+    assert result.status == "timeout"
+    assert "while loading the task" in result.message
+    assert result.steps == () and result.trajectory.duration == 0.0
+    validate(result_to_json(result))
+
+
+def test_a_solve_reports_its_loading_within_its_total() -> None:
+    result = facade.solve("wave_and_point", "wave_and_point/one_visitor", timeout_s=60)
+    assert 0.0 < result.timings["loading_s"] < result.timings["total_s"]

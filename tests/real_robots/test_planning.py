@@ -104,12 +104,16 @@ def test_act_refuses_bad_input_without_a_traceback():
 
 @pytest.mark.slow
 def test_a_task_on_the_mesh_heavy_whole_body_robot_keeps_its_budget():
+    """The budget counts from the call (reading the task and building the world included)."""
     arm = load_arm("romeo_right_arm")
     for budget in (1.5, 3.0):
+        started = time.perf_counter()
         result = solve(
             "shelf_pick_place", "shelf_pick_place/cup_to_shelf", robot=arm, timeout_s=budget
         )
-        assert result.timings["total_s"] <= 1.1 * budget, (budget, result.timings)
+        wall = time.perf_counter() - started
+        assert wall <= 1.1 * budget, (budget, wall, result.timings)
+        assert result.timings["total_s"] <= wall
 
 
 def test_the_service_serves_the_operators_robots(tmp_path):

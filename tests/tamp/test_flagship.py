@@ -95,7 +95,7 @@ def test_a_budget_that_runs_out_mid_action_is_a_timeout_not_a_lesson() -> None:
 
     began = time.perf_counter()
     result = solve("push_box", "push_box/paper_task", robot="coman_right_arm", timeout_s=0.5)
-    assert time.perf_counter() - began < 3.0  # the budget is kept (loading aside)
+    assert time.perf_counter() - began < 3.0  # the budget, loading included, is kept
     assert result.status == "timeout"
     assert result.replans == ()
     assert "time budget" in result.message
