@@ -20,6 +20,7 @@ import json
 import os
 import signal
 import sys
+import threading
 import time
 
 # run as a script, the folder of this file leads sys.path: drop it, so that our module names
@@ -56,6 +57,25 @@ def _terminate(signum, frame):
         with contextlib.suppress(OSError):
             os.killpg(process.pid, signal.SIGKILL)
     os._exit(0)
+
+
+ORPHAN_CHECK_S = 0.5  # how often the worker looks whether its parent still lives
+PARENT_VARIABLE = "A2ML_TAMP_PLANNER_PARENT"  # the spawning process's pid (planner.py sets it)
+
+
+def _exit_with_parent(parent: int) -> None:
+    """Watch the parent process; when it is gone (killed: SIGKILL, a Celery hard time limit,
+    an out-of-memory kill), stop the planner run now (and its FD subprocess group) instead
+    of planning on for nobody. A daemon thread: getppid() changes once the worker is
+    reparented. (PR_SET_PDEATHSIG would fire when the parent *thread* that spawned the
+    worker ends, which a thread pool does routinely.)"""
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(ORPHAN_CHECK_S)
+        _terminate(signal.SIGTERM, None)
+
+    threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
 
 
 def _sibling(name: str):
@@ -196,6 +216,7 @@ def main() -> None:
     answers = os.fdopen(os.dup(1), "w", encoding="utf-8")
     os.dup2(2, 1)
     signal.signal(signal.SIGTERM, _terminate)
+    _exit_with_parent(int(os.environ.get(PARENT_VARIABLE, os.getppid())))
     _sibling("lazy_configspace").install()  # UP's environment without scipy.stats: -1.2 s
     from unified_planning.io import PDDLReader
 

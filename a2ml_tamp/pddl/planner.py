@@ -39,6 +39,7 @@ from typing import IO, TYPE_CHECKING
 
 from a2ml_tamp.budget import DEFAULT_TIMEOUT_S, checked_timeout_s, renamed_timeout
 from a2ml_tamp.errors import A2mlError, InputError, Location, UnknownNameError
+from a2ml_tamp.pddl._worker import PARENT_VARIABLE
 from a2ml_tamp.pddl.atoms import GroundAction
 
 if TYPE_CHECKING:
@@ -112,7 +113,8 @@ class PlannerWorker:
         if self._process is not None and self._process.poll() is None:
             return
         self._stderr = tempfile.TemporaryFile()  # noqa: SIM115 - lives as long as the worker
-        environment = {**os.environ, "PYTHONHASHSEED": "0"}
+        # the worker exits when this process is gone (its watchdog compares the pid)
+        environment = {**os.environ, "PYTHONHASHSEED": "0", PARENT_VARIABLE: str(os.getpid())}
         self._process = subprocess.Popen(
             [sys.executable, str(_WORKER)],
             stdin=subprocess.PIPE,

@@ -4,7 +4,10 @@ compilations chosen, misuse, unsupported features, time bounds and reproducibili
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 import time
+from pathlib import Path
 
 import pytest
 
@@ -226,3 +229,50 @@ def test_a_forked_child_starts_its_own_worker(worker) -> None:
     _, status = os.waitpid(child, 0)
     assert os.WEXITSTATUS(status) == 0
     assert worker.pid == parent and worker.plan(problem).solved
+
+
+_KILLED_PARENT = """
+import sys, threading
+sys.path.insert(0, {tests!r})
+from a2ml_tamp.pddl import PlannerWorker, load_domain, load_problem
+from pddl.test_pddl_planning import pigeonholes
+domain, text = pigeonholes(14, 13)
+worker = PlannerWorker()
+worker.start()
+hard = load_problem(load_domain(domain), text)
+threading.Thread(target=worker.plan, args=(hard, {planner!r}, 120.0), daemon=True).start()
+print(worker.pid, flush=True)
+threading.Event().wait()
+"""
+
+
+def _gone(pid: int) -> bool:
+    """No such process, or a zombie left for init to reap."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return True
+    return stat[stat.rfind(")") + 2] == "Z"
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not Path("/proc").is_dir(), reason="finds processes through /proc (Linux)")
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_a_worker_whose_parent_is_killed_stops_planning(planner) -> None:
+    """A parent killed mid-plan (SIGKILL: a Celery hard time limit, the OOM killer) leaves no
+    planner running for nobody: the worker notices within ORPHAN_CHECK_S and exits."""
+    tests = str(Path(__file__).resolve().parent.parent)
+    code = _KILLED_PARENT.format(tests=tests, planner=planner)
+    parent = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    try:
+        assert parent.stdout is not None
+        worker = int(parent.stdout.readline())
+        time.sleep(3.0)  # the worker imports and starts planning (it never finishes)
+        assert not _gone(worker)
+    finally:
+        parent.kill()
+        parent.wait()
+    deadline = time.monotonic() + 10.0
+    while not _gone(worker) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert _gone(worker), "the planner worker plans on after its parent was killed"
