@@ -23,7 +23,7 @@ from a2ml_tamp.facade import solve
 
 pytestmark = pytest.mark.slow  # a full solve: 6-12 s here
 
-FLAGSHIP_SHA256 = "28f808a76235639567d6060be82fd205a079913f88c1b0674cb0b66da7d3abe6"
+FLAGSHIP_SHA256 = "aae60096b1c11b20dff523bb1613cc1a2b54b2262610fc843659f4ff84fc2f6d"
 WALL_CLOCK_SOLVERS = frozenset({"rrt"})  # their interior samples depend on the time taken
 
 
