@@ -1,5 +1,5 @@
 """Motions that are not "reached": goal values outside their variable's domain are refused
-before any motion (the Centauro type V case of issue 13: θ_e = 4.4 rad), a thrashing segment
+before any motion (a type V case on Centauro with θ_e = 4.4 rad), a thrashing segment
 is not reached, and a failure keeps every solver attempt's reason in full."""
 
 from __future__ import annotations
