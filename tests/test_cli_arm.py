@@ -62,6 +62,7 @@ def test_bad_input_exits_2_without_traceback(args, message):
     assert "Traceback" not in result.stderr
 
 
+@pytest.mark.slow  # a CLI subprocess on a real robot
 def test_inspect_reports_a_near_arms_class_and_offsets():
     descriptor = "g1_right_arm"  # shipped in the robots extra
     text = run("inspect", str(descriptor))

@@ -7,9 +7,13 @@ import json
 import subprocess
 from pathlib import Path
 
+import pytest
+
 from a2ml_tamp.outputs.result import validate
 from tests.api.cluster import Cluster, cli
 from tests.api.tasks import CORRIDOR_DOMAIN, corridor_problem
+
+pytestmark = pytest.mark.slow  # batches through the service and the cluster
 
 
 def problems(folder: Path, count: int) -> list[str]:

@@ -15,6 +15,8 @@ from tests.api.cluster import VISIBILITY_TIMEOUT_S, Cluster
 from tests.api.tasks import CORRIDOR_DOMAIN, corridor_problem, hard_task, plan_body
 from tests.api.test_jobs import events, wait_finished
 
+pytestmark = pytest.mark.slow  # redis-server, two Celery workers and the API, killed and restarted
+
 
 def _running_on(client: httpx.Client, job_id: str, timeout_s: float = 60.0) -> dict[str, Any]:
     deadline = time.monotonic() + timeout_s

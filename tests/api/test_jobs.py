@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 import httpx
+import pytest
 
 import a2ml_tamp
 from a2ml_tamp.outputs.result import validate
@@ -24,6 +25,8 @@ from tests.api.tasks import (
     plan_body,
 )
 from tests.api.test_bounds import orphaned_planners as all_orphaned_planners
+
+pytestmark = pytest.mark.slow  # every test runs the service (and Redis, Celery workers)
 
 PACKAGE = str(Path(a2ml_tamp.__file__).parent).encode()
 

@@ -100,6 +100,7 @@ def test_a_cancelled_run_frees_its_slot_and_stops_its_worker() -> None:
     with_pool(1, test)
 
 
+@pytest.mark.slow  # plans until the durations are measured
 def test_retry_after_follows_the_measured_plan_durations() -> None:
     async def test(pool: PlanningPool) -> None:
         for _ in range(3):

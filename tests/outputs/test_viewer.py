@@ -111,6 +111,7 @@ def _canvas_ink(page) -> float:
     return float(np.mean(np.max(np.abs(crop - BACKGROUND), axis=-1) > 0.2))
 
 
+@pytest.mark.slow  # headless Chromium
 def test_the_page_runs_in_headless_chromium(browser_ready, tiny_data, tmp_path):
     path = tmp_path / "plan.html"
     write_viewer(tiny_data, path)
@@ -136,6 +137,7 @@ def test_the_page_runs_in_headless_chromium(browser_ready, tiny_data, tmp_path):
         assert page.problems() == []
 
 
+@pytest.mark.slow  # headless Chromium
 def test_a_page_without_motion_loads_too(browser_ready, symbolic_data, tmp_path):
     path = tmp_path / "still.html"
     write_viewer(symbolic_data, path)
@@ -147,6 +149,7 @@ def test_a_page_without_motion_loads_too(browser_ready, symbolic_data, tmp_path)
         assert text == "no geometric action"
 
 
+@pytest.mark.slow  # headless Chromium
 def test_a_broken_page_is_caught(browser_ready, tmp_path):
     """The harness itself: an exception and a console.error are reported."""
     path = tmp_path / "broken.html"

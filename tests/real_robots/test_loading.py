@@ -53,6 +53,7 @@ def test_ros_path_variables_are_searched_first(tmp_path, monkeypatch, variable):
     assert str(resolved).startswith(str(tmp_path.resolve()))
 
 
+@pytest.mark.slow  # loads a whole-body robot
 def test_package_dirs_of_the_descriptor_win(tmp_path):
     copy_package(tmp_path, "romeo_description")
     fields = romeo_fields()
@@ -201,6 +202,7 @@ def test_locked_joints_are_held_at_their_values():
 # -- hulls -----------------------------------------------------------------------------------
 
 
+@pytest.mark.slow  # hulls of every mesh of a real robot
 def test_meshes_become_convex_hulls_that_contain_them(tmp_path):
     hulls = load_arm("romeo_right_arm")
     fields = romeo_fields()
@@ -270,6 +272,7 @@ def test_no_collision_geometry_is_a_warning():
     assert arm.summary()["warnings"] == list(arm.warnings)
 
 
+@pytest.mark.slow  # loads a whole-body robot
 def test_a_locked_joint_outside_its_limits_and_guessed_axes_are_warnings(tmp_path):
     fields = romeo_fields()
     fields["locked_joints"] = {"LElbowYaw": 3.0}

@@ -92,6 +92,7 @@ def test_act_writes_a_plan_result_that_the_viewer_and_plots_take(tmp_path):
     assert (tmp_path / "act.html").stat().st_size > 1000
 
 
+@pytest.mark.slow  # CLI subprocesses
 def test_act_refuses_bad_input_without_a_traceback():
     result = subprocess.run(
         [EXE, "act", "romeo_right_arm", "GC(A) = {Pw^g(Pw=[1,2])}"],
@@ -116,6 +117,7 @@ def test_a_task_on_the_mesh_heavy_whole_body_robot_keeps_its_budget():
         assert result.timings["total_s"] <= wall
 
 
+@pytest.mark.slow  # runs the service
 def test_the_service_serves_the_operators_robots(tmp_path):
     robots = tmp_path / "robots" / "my_romeo"
     robots.mkdir(parents=True)

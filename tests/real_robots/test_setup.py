@@ -187,6 +187,7 @@ def test_check_reports_every_problem(tmp_path):
     assert "[collision.static_links]: unknown link 'hed'" in result.stdout
 
 
+@pytest.mark.slow  # 10 000 sampled configurations, twice
 def test_the_collision_matrix_is_deterministic_by_seed_and_sound():
     arm = load_arm("romeo_right_arm")
     assert DEFAULT_SAMPLES >= 10_000

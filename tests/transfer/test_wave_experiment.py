@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import pytest
+
 from experiments.wave_transfer import run
+
+pytestmark = pytest.mark.slow  # full solves on two arms
 
 
 def test_the_wave_is_reproduced_on_both_arms(tmp_path):
