@@ -15,6 +15,7 @@ with `collision.mesh: convex` (the default) each mesh is replaced by its cached 
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -123,6 +124,31 @@ def _scale_of(element: ET.Element) -> np.ndarray:
     return np.array(values * 3 if len(values) == 1 else values, dtype=float)
 
 
+_COLLADA_UP = re.compile(rb"<up_axis>\s*([XYZ])_UP\s*</up_axis>")
+# the turn taking a Y_UP Collada file's up (y) to z, +90° about x (coal reads the vertices
+# as they are; X_UP files are left as they are: no shipped robot has one to check against)
+_UP_TO_Z = {b"Y": np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])}
+
+
+def _turn_collada_up(collision: ET.Element, path: Path) -> None:
+    """A Collada mesh whose <up_axis> is Y_UP (iCub's) is turned up as the format says, by
+    composing the turn into the <collision>'s <origin>: coal reads the file's vertices as
+    they are, which left iCub's links 90° off their joints (the head behind the neck, each
+    forearm across the chest)."""
+    if path.suffix.lower() != ".dae":
+        return
+    with path.open("rb") as handle:
+        found = _COLLADA_UP.search(handle.read(65536))  # <asset> is the file's head
+    if found is None or found.group(1) not in _UP_TO_Z:
+        return
+    origin = collision.find("origin")
+    if origin is None:
+        origin = ET.SubElement(collision, "origin")
+    rpy = [float(v) for v in (origin.get("rpy") or "0 0 0").split()]
+    turned = pin.rpy.rpyToMatrix(*rpy) @ _UP_TO_Z[found.group(1)]
+    origin.set("rpy", " ".join(f"{v:.17g}" for v in pin.rpy.matrixToRpy(turned)))
+
+
 def build_collision_model(
     full: pin.Model, descriptor: ArmDescriptor, warnings: list[str]
 ) -> pin.GeometryModel:
@@ -152,7 +178,7 @@ def build_collision_model(
             for collision in link.findall("collision"):
                 link.remove(collision)
             continue
-        for mesh in link.iter("mesh"):
+        for collision, mesh in ((c, m) for c in link.findall("collision") for m in c.iter("mesh")):
             uri = mesh.get("filename", "")
             try:
                 path = resolver.resolve(uri)
@@ -160,6 +186,7 @@ def build_collision_model(
                 raise MeshNotFoundError(
                     f"link {link.get('name')!r}: {exc.message}", Location(descriptor.source)
                 ) from None
+            _turn_collada_up(collision, path)
             scale = _scale_of(mesh)
             key = hull_key(path, scale) if convex else None
             hull = cached_hull(key) if key else None

@@ -2,7 +2,7 @@
 # note: up: base_frame 'chest' is not z-up; its up is the URDF root's z, [0.0, 1.0, 0.0] in 'chest'
 # note: arm class: anthropomorphic (axes meet)
 # note: hand axes: finger_axis along the forearm, palm_axis towards the body at q = 0 (set after the draft, checked)
-# note: collision matrix: 41 pair(s) disabled, 14 checked (10000 sampled configurations, seed 0, contact below 10 mm)
+# note: collision matrix: 47 pair(s) disabled, 8 checked (10000 sampled configurations, seed 0, contact below 10 mm)
 name: icub_right_arm
 description: iCub, right arm of example-robot-data's whole-body URDF (pip install a2ml-tamp[robots]); anthropomorphic, its chest frame y-up (up:); its collision meshes as convex hulls, the other joints locked
 urdf: package://example-robot-data/robots/icub_description/robots/icub.urdf  # relative to this file, or package:// / file://
@@ -30,8 +30,9 @@ collision:
     - [neck_2, r_shoulder_1, adjacent]
     - [r_shoulder_1, r_shoulder_2, adjacent]
     - [r_shoulder_2, r_upper_arm, adjacent]
-    - [chest, r_shoulder_2, never]
+    - [chest, r_shoulder_2, always]
     - [l_shoulder_1, r_shoulder_2, never]
+    - [l_shoulder_1, r_upper_arm, never]
     - [l_shoulder_1, r_forearm, never]
     - [l_shoulder_1, r_hand, never]
     - [l_shoulder_2, r_shoulder_2, never]
@@ -40,23 +41,28 @@ collision:
     - [l_shoulder_2, r_hand, never]
     - [l_upper_arm, r_shoulder_2, never]
     - [l_upper_arm, r_upper_arm, never]
+    - [l_upper_arm, r_forearm, never]
     - [l_forearm, r_shoulder_2, never]
+    - [l_forearm, r_upper_arm, never]
+    - [l_forearm, r_forearm, never]
     - [l_hand, r_shoulder_2, never]
     - [l_hand, r_upper_arm, never]
     - [l_hand, r_forearm, never]
     - [l_hand, r_hand, never]
     - [neck_1, r_shoulder_2, never]
+    - [neck_1, r_upper_arm, never]
     - [neck_1, r_forearm, never]
     - [neck_1, r_hand, never]
     - [neck_2, r_shoulder_2, never]
+    - [neck_2, r_upper_arm, never]
     - [neck_2, r_forearm, never]
     - [neck_2, r_hand, never]
     - [head, r_shoulder_2, never]
-    - [head, r_forearm, never]
+    - [head, r_upper_arm, never]
+    - [r_shoulder_1, r_upper_arm, never]
     - [r_shoulder_1, r_forearm, never]
     - [r_shoulder_1, r_hand, never]
     - [r_shoulder_2, r_forearm, never]
     - [r_shoulder_2, r_hand, never]
-    - [r_upper_arm, r_forearm, never]
     - [r_upper_arm, r_hand, never]
-    - [r_forearm, r_hand, never]
+    - [r_forearm, r_hand, always]

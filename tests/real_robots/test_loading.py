@@ -6,6 +6,7 @@ import re
 from pathlib import Path
 
 import numpy as np
+import pinocchio as pin
 import pytest
 import yaml
 
@@ -224,6 +225,39 @@ def test_meshes_become_convex_hulls_that_contain_them(tmp_path):
         ):
             if pair.kind == "obstacle":
                 assert d_hull <= d_mesh + 1e-9, pair  # conservative
+
+
+def test_y_up_collada_meshes_are_turned_up_onto_their_links():
+    """iCub's meshes are Collada files marked <up_axis>Y_UP</up_axis>; read as they are, each
+    link's hull lay 90° off its joint (the head behind the neck, 132 mm from its inertial
+    centre; each forearm across the chest, the right one 107 mm off). Turned up, the hulls sit
+    where the URDF's inertial centres and the arm's own points put them."""
+    arm = load_arm("icub_right_arm")
+    q = np.clip(np.zeros(7), arm.lower, arm.upper)  # the arm hanging by the side
+    pose = arm.pose(q)
+    data = arm.model.createData()
+    geometry = pin.GeometryData(arm.collision_model)
+    pin.framesForwardKinematics(arm.model, data, q)
+    pin.updateGeometryPlacements(arm.model, data, arm.collision_model, geometry)
+
+    def points(name: str) -> np.ndarray:
+        index = arm.collision_model.getGeometryId(f"{name}_0")
+        placement = geometry.oMg[index]
+        local = np.asarray(arm.collision_model.geometryObjects[index].geometry.points())
+        return local @ placement.rotation.T + placement.translation
+
+    def to_segment(point: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
+        t = float(np.clip((point - a) @ (b - a) / ((b - a) @ (b - a)), 0.0, 1.0))
+        return float(np.linalg.norm(point - (a + t * (b - a))))
+
+    forearm = points("r_forearm").mean(axis=0)
+    upper_arm = points("r_upper_arm").mean(axis=0)
+    # the hulls' vertex centroids from the link's bone: 33 and 19 mm (read as they are: 91, 92)
+    assert to_segment(forearm, pose.elbow, pose.wrist) < 0.045
+    assert to_segment(upper_arm, pose.shoulder, pose.elbow) < 0.045
+    head = points("head")  # its lowest point 89 mm above S (was 39 mm below, behind the neck)
+    assert head[:, 2].min() > pose.shoulder[2] + 0.05
+    assert abs(head[:, 0].mean()) < 0.05  # over the chest (was 95 mm behind it)
 
 
 def test_hulls_are_cached_by_content(tmp_path):
