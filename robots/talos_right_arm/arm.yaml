@@ -1,6 +1,8 @@
 # a2ml-tamp arm descriptor, drafted by `a2ml-tamp setup` (format: README, 'Robot descriptors')
 # note: arm class: near-anthropomorphic: S to axis 1 136.59 mm, elbow 3-4 20.00 mm, elbow 4-5 20.00 mm
 # note: hand axes: finger_axis along the forearm out of the gripper, palm_axis towards the body at q = 0 (set after the draft, checked)
+# note: hand frame: the gripper's base (92.5 mm past the wrist centre along f, turned 180 deg about it) set after the draft: the draft's arm_right_7_link is at the wrist centre, where a held object sat inside link 5's hull (-54 mm); length 0.17 and depth 0.085 from the gripper's hulls (they span 0.079-0.244 m along f from the wrist centre and +-0.085 m along p)
+# note: collision: [arm_right_5_link, wrist_right_ft_link] excluded after the draft: the F/T sensor's cylinder is rigid on link 7 (whose pair with link 5 the draft excluded, always), 15-18 mm from link 5 over most wrist motions and touching it only at the ends (-1 mm); while checked, it kept the planner's 1 cm safety distance active on nearly every wrist pose
 # note: home: joint 2 or 6 bent off the aligned outer shoulder / wrist axes
 # note: collision matrix: 330 pair(s) disabled, 108 checked (10000 sampled configurations, seed 0, contact below 10 mm)
 name: talos_right_arm
@@ -9,11 +11,11 @@ urdf: package://example-robot-data/robots/talos_data/robots/talos_reduced.urdf  
 base_frame: torso_2_link  # every quantity is expressed in it
 joints: [arm_right_1_joint, arm_right_2_joint, arm_right_3_joint, arm_right_4_joint, arm_right_5_joint, arm_right_6_joint, arm_right_7_joint]  # shoulder (3), elbow, wrist (3), in chain order
 hand:
-  frame: arm_right_7_link
+  frame: gripper_right_base_link
   finger_axis: [0.0, 0.0, -1.0]  # f, hand frame
-  palm_axis: [0.0, 1.0, 0.0]  # p: outward palm normal, ⟂ f
-  length: 0.15  # [m] wrist centre to the palm's centre along f
-  depth: 0.045  # [m] palm centre to the palm's surface along p
+  palm_axis: [0.0, -1.0, 0.0]  # p: outward palm normal, ⟂ f
+  length: 0.17  # [m] wrist centre to the palm's centre along f
+  depth: 0.085  # [m] palm centre to the palm's surface along p
 home: [0.0, -0.7, 0.0, -1.2, 0.0, 0.0, 0.0]  # start configuration [rad], inside the limits
 collision:
   mesh: convex  # meshes as their convex hulls (conservative) | exact
@@ -340,6 +342,7 @@ collision:
     - [head_2_link, arm_right_4_link, never]
     - [rgbd_link, arm_right_4_link, never]
     - [arm_right_5_link, arm_right_7_link, always]
+    - [arm_right_5_link, wrist_right_ft_link, excluded]  # set after the draft (note above)
     - [arm_right_5_link, gripper_right_base_link, never]
     - [arm_right_5_link, gripper_right_inner_double_link, never]
     - [arm_right_5_link, gripper_right_fingertip_1_link, never]

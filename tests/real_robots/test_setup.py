@@ -153,7 +153,9 @@ def test_setup_gives_a_base_frame_that_is_not_z_up_its_up():
 
 def test_the_shipped_near_arms_are_what_setup_drafts():
     """G1, TALOS, Panda and iCub ship as `a2ml-tamp setup` wrote them (10 000 samples): the
-    chain, home and collision matrix unchanged; only the hand axes were set (and checked)."""
+    chain, home and sampled collision matrix unchanged; the hand axes were set (and checked),
+    and each change after the draft is a `# note:` (TALOS's hand frame and one excluded wrist
+    pair, Panda's hand size)."""
     for name in ("g1_right_arm", "talos_right_arm", "panda_arm", "icub_right_arm"):
         text = descriptor_path(name).read_text()
         assert text.startswith("# a2ml-tamp arm descriptor, drafted by `a2ml-tamp setup`")
