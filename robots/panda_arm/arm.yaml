@@ -1,6 +1,7 @@
 # a2ml-tamp arm descriptor, drafted by `a2ml-tamp setup` (format: README, 'Robot descriptors')
 # note: arm class: near-anthropomorphic: W to axis 7 88.00 mm, elbow 3-4 82.50 mm, elbow 4-5 82.50 mm
 # note: hand axes: finger_axis the flange normal (z of panda_link8), palm_axis its x (set after the draft, checked)
+# note: hand size: length 0.13, depth 0.15 set after the draft, from the hand's hull: 0.081-0.173 m along f from the wrist centre, up to 0.146 m along p (axis 7 misses W by 88 mm); the draft's default depth (0.03) put the hand into a box it approached
 # note: collision matrix: 27 pair(s) disabled, 22 checked (10000 sampled configurations, seed 0, contact below 10 mm)
 name: panda_arm
 description: Franka Emika Panda with its hand, example-robot-data's URDF (pip install a2ml-tamp[robots]); near-anthropomorphic (wrist axis 7 misses W by 88 mm, elbow offsets 82.5 mm); its collision meshes as convex hulls, the fingers locked
@@ -11,6 +12,8 @@ hand:
   frame: panda_link8
   finger_axis: [0.0, 0.0, 1.0]  # f, hand frame
   palm_axis: [1.0, 0.0, 0.0]  # p: outward palm normal, ⟂ f
+  length: 0.13  # [m] wrist centre to the palm's centre along f
+  depth: 0.15  # [m] palm centre to the palm's surface along p
 home: [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]  # start configuration [rad]: Franka's ready pose (set after the draft)
 collision:
   mesh: convex  # meshes as their convex hulls (conservative) | exact
