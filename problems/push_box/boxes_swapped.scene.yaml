@@ -9,6 +9,11 @@ scale:
   # the human arm: l_u + l_f 0.57 m, 1.52 x COMAN's
   human_right_arm: 1.5
   centauro_right_arm: 1.5
+  # example-robot-data's human model (robots extra; l_u + l_f 0.563 m, 1.50 x COMAN's)
+  human_model_right_arm: 1.5
+  # PAL TALOS's right arm (robots extra; l_u + l_f 0.539 m, 1.43 x COMAN's): 1.6, so that its
+  # 24 cm gripper goes under the table's edge at trash_drop (14 mm clear; 10 mm at 1.45)
+  talos_right_arm: 1.6
 initial_q:
   # the human arm: COMAN's start wrist state (P_w x 1.5, O_w, θ_sw), by IK; 0.44 rad inside
   # every joint limit
@@ -18,6 +23,12 @@ initial_q:
   centauro_right_arm: [-0.993, -2.267, 1.475, -1.365, -1.112, -0.354, 0.641]
   # Unitree G1's right arm (robots extra, scale 1): COMAN's start wrist state, by IK
   g1_right_arm: [-0.076, -1.39, -0.105, -0.114, -0.184, 0.114, 0.196]
+  # the human model: COMAN's start wrist state (P_w x 1.5, O_w, θ_sw), by IK; 0.78 rad inside
+  # every joint limit (its URDF has no collision geometry: only the objects are checked)
+  human_model_right_arm: [-0.219, 1.371, -0.4, 1.651, 1.754, 0.187, -0.001]
+  # TALOS: COMAN's start wrist state (P_w x 1.6, O_w, θ_sw), by IK; 0.55 rad inside every
+  # joint limit, 15 mm clear
+  talos_right_arm: [0.03, -1.39, -0.19, -1.576, 0.184, 0.187, 0.0]
 obstacles:
   - name: table            # top face 0.17 m below S; front edge 0.20 m ahead of S
     shape: box

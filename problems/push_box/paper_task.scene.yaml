@@ -8,6 +8,8 @@ scale:
   # the human arm: l_u + l_f 0.57 m, 1.52 x COMAN's
   human_right_arm: 1.5
   centauro_right_arm: 1.5
+  # example-robot-data's human model (robots extra; l_u + l_f 0.563 m, 1.50 x COMAN's)
+  human_model_right_arm: 1.5
 initial_q:
   # the human arm: COMAN's start wrist state (P_w x 1.5, O_w, θ_sw), by IK; 0.44 rad inside
   # every joint limit
@@ -18,6 +20,9 @@ initial_q:
   # Unitree G1's right arm (near-anthropomorphic; scale 1: l_u 0.192, l_f 0.161 m), the
   # robots extra's descriptor: COMAN's start wrist state, by IK
   g1_right_arm: [-0.076, -1.39, -0.105, -0.114, -0.184, 0.114, 0.196]
+  # the human model: COMAN's start wrist state (P_w x 1.5, O_w, θ_sw), by IK; 0.78 rad inside
+  # every joint limit (its URDF has no collision geometry: only the objects are checked)
+  human_model_right_arm: [-0.219, 1.371, -0.4, 1.651, 1.754, 0.187, -0.001]
 obstacles:
   - name: table            # top face 0.17 m below S; front edge 0.20 m ahead of S
     shape: box

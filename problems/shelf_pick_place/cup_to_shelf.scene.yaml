@@ -7,6 +7,8 @@ scale:
   # the human arm: l_u + l_f 0.57 m, 1.52 x COMAN's
   human_right_arm: 1.5
   centauro_right_arm: 1.5
+  # example-robot-data's human model (robots extra; l_u + l_f 0.563 m, 1.50 x COMAN's)
+  human_model_right_arm: 1.5
 initial_q:
   # the human arm: COMAN's start wrist state (P_w x 1.5, O_w), by IK, θ_sw 0.15 rad lower to
   # keep 0.26 rad inside every joint limit (shoulder rotation, pronation)
@@ -14,6 +16,9 @@ initial_q:
   # the arm at `home`: hanging by the thigh, fingers down, palm to the body
   coman_right_arm: [0.107, -0.825, 1.144, -1.071, -1.333, 0.267, -0.198]
   centauro_right_arm: [0.234, -0.800, 1.181, -0.990, -0.332, 0.171, -1.458]
+  # the human model: COMAN's start wrist state (P_w x 1.5, O_w, θ_sw), by IK; 0.53 rad inside
+  # every joint limit (its URDF has no collision geometry: only the objects are checked)
+  human_model_right_arm: [-0.053, 0.737, 1.182, 0.904, 0.287, -0.123, -0.252]
 obstacles:
   - name: table              # top face 0.22 m below S, front edge 0.15 m ahead, y from -0.10 to 0.30
     shape: box

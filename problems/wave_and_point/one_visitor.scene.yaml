@@ -4,10 +4,15 @@
 frame: shoulder
 scale:
   centauro_right_arm: 1.45
+  # PAL TALOS's right arm (robots extra; l_u + l_f 0.539 m, 1.43 x COMAN's)
+  talos_right_arm: 1.45
 initial_q:
   # the arm at rest by the thigh (the `rest` pose below), palm to the body
   coman_right_arm: [0.107, -0.825, 1.144, -1.071, -1.333, 0.267, -0.198]
   centauro_right_arm: [0.234, -0.800, 1.181, -0.990, -0.332, 0.171, -1.458]
+  # TALOS: COMAN's start wrist state (P_w x 1.45, O_w), by IK, θ_sw 30 deg higher to keep
+  # 0.69 rad inside every joint limit; 15 mm clear of the torso
+  talos_right_arm: [0.267, -0.818, 1.495, -1.01, -1.789, -0.201, 0.012]
 objects:
   - name: exit             # ahead and to the right: 34 deg right of straight ahead
     shape: box
