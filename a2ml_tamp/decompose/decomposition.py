@@ -57,7 +57,7 @@ clearance) makes the decomposition infeasible — a result, not an exception.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -85,7 +85,7 @@ from a2ml_tamp.language import (
     complete_variables,
 )
 from a2ml_tamp.motion.action_types import ActionType, Classification, classify, primitive_space
-from a2ml_tamp.motion.values import goal_primitive, goal_values
+from a2ml_tamp.motion.values import Values, goal_primitive, goal_values
 
 DEFAULT_TOLERANCE = 1e-3  # scaled residual below which a goal counts as reached (1 mm / 1 mrad)
 
@@ -153,24 +153,244 @@ def _hold_rest(mp: Primitive, space: Space) -> Segment:
     return _segment(mp, _held(rest) if rest else None)
 
 
-def _infeasible(
-    classification: Classification,
-    goal: GoalConstraint,
-    path: PathConstraint,
-    results: tuple[OptimisationResult, ...],
-    reason: str,
-    kind: str,
-) -> Decomposition:
-    return Decomposition(
-        classification.type,
-        goal,
-        path,
-        None,
-        results,
-        (classification.note,) if classification.note else (),
-        feasible=False,
-        reasons={"cause": f"{reason} ({kind})", "kind": kind},
+class _Infeasible(Exception):
+    """An optimiser found no feasible configuration: carries the infeasible decomposition
+    that `decompose` returns (a result, not an exception, to its callers)."""
+
+    def __init__(self, decomposition: Decomposition) -> None:
+        super().__init__(decomposition.reasons.get("cause", "infeasible"))
+        self.decomposition = decomposition
+
+
+@dataclass
+class _Decomposer:
+    """One call of `decompose`: the action's constraints and start, the optimisers' settings,
+    and what the type's handler gathers (optimiser results, notes, whether a lower-priority
+    goal could only be approached)."""
+
+    arm: Arm
+    goal: GoalConstraint
+    path: PathConstraint
+    q_start: np.ndarray
+    classification: Classification
+    clearance: ClearanceFunction | None
+    safety_distance: float
+    tolerance: float
+    seed: int
+    notes: list[str] = field(default_factory=list)
+    results: list[OptimisationResult] = field(default_factory=list)
+    approached: bool = False
+
+    @property
+    def kind(self) -> ActionType:
+        return self.classification.type
+
+    @property
+    def g1(self) -> Primitive:
+        """The goal constraint's primary primitive G1 (types II-VII have one)."""
+        assert self.goal.primary is not None
+        return self.goal.primary
+
+    @property
+    def p(self) -> Primitive:
+        """The path constraint's primitive P (types I, IV-VII, and II's footnote 3)."""
+        assert self.path.primitive is not None
+        return self.path.primitive
+
+    @property
+    def g1_space(self) -> Space:
+        """G1's space, told by G2 or else the path when G1 does not name it."""
+        g2 = self.goal.secondary
+        return primitive_space(self.g1, g2 if g2 is not None else self.path.primitive)
+
+    def search(self, seed_q: np.ndarray) -> ConfigurationSearch:
+        """A configuration search for one optimiser, seeded at `seed_q`."""
+        return ConfigurationSearch(self.arm, self.clearance, self.safety_distance, seed_q)
+
+    def infeasible(self, reason: str, search: ConfigurationSearch) -> _Infeasible:
+        """The stop of an optimiser that found nothing, with the search's cause kind."""
+        kind = search.infeasibility_kind
+        note = self.classification.note
+        return _Infeasible(
+            Decomposition(
+                type=self.kind,
+                goal=self.goal,
+                path=self.path,
+                action=None,
+                optimisations=tuple(self.results),
+                notes=(note,) if note else (),
+                feasible=False,
+                reasons={"cause": f"{reason} ({kind})", "kind": kind},
+            )
+        )
+
+    def done(
+        self,
+        segments: tuple[Segment, ...],
+        *,
+        predicted_q: np.ndarray | None = None,
+        soft_holds: tuple[frozenset[StateVariable], ...] = (),
+        soft_path: bool = False,
+    ) -> Decomposition:
+        """The feasible decomposition into `segments`."""
+        return Decomposition(
+            type=self.kind,
+            goal=self.goal,
+            path=self.path,
+            action=Action(segments),
+            optimisations=tuple(self.results),
+            notes=tuple(self.notes),
+            approached_only=self.approached,
+            predicted_q=predicted_q,
+            soft_holds=soft_holds,
+            soft_path=soft_path,
+        )
+
+    def completion_by_opt1(self) -> OptimisationResult:
+        """G3 (III) or G4 (VI, VII) = Opt1(G1, G2): the rest of G1's space nearest G2."""
+        g2 = self.goal.secondary
+        assert g2 is not None
+        search = self.search(self.q_start)
+        first = opt1(self.arm, self.g1, self.g1_space, g2, search, rng_seed=self.seed)
+        self.results.append(first)
+        if not first.feasible:
+            reason = "no configuration within the limits and clear of obstacles realises G1"
+            raise self.infeasible(reason, search)
+        if first.approached_only(self.tolerance):
+            self.approached = True
+            self.notes.append(
+                f"G2 could only be approached (Opt1 residuals {_fmt(first.residuals)})"
+            )
+        return first
+
+    def path_by_opt2(
+        self,
+        target: Values,
+        *,
+        hard: bool,
+        aim: str,
+        then_reachable: Values | None = None,
+    ) -> tuple[Segment, OptimisationResult]:
+        """MS1 = P^p(P, S) +Pa P⁻^g(G) with (S, G) = Opt2(`target`, P) (eq. 13-14); `hard`:
+        the path ends the action (IV, VI), so a target only approached is reported as such."""
+        search = self.search(self.q_start)
+        second = opt2(
+            self.arm,
+            target,
+            self.g1_space,
+            self.p,
+            primitive_space(self.p, self.g1),
+            search,
+            rng_seed=self.seed,
+            then_reachable=then_reachable,
+        )
+        self.results.append(second)
+        if not second.feasible or second.size is None:
+            reason = "no end of the path lies within the limits and clear of obstacles"
+            raise self.infeasible(reason, search)
+        free = dict(second.values)  # empty when the path covers its whole space
+        ms1 = _segment(_sized(self.p, second.size), goal_primitive(free) if free else None)
+        if second.approached_only(self.tolerance):
+            residuals = _fmt(second.residuals)
+            if hard:
+                self.approached = True
+                self.notes.append(
+                    f"{aim} could only be approached under the hard path "
+                    f"(Opt2 residuals {residuals})"
+                )
+            else:
+                self.notes.append(
+                    f"the soft path ends {residuals} from {aim}; later segments reach it"
+                )
+        return ms1, second
+
+
+def _type_i(d: _Decomposer) -> Decomposition:
+    """I: MS1 = P^p(P, S) +Pa P⁻^p(void), S given by the user."""
+    ms1 = _hold_rest(d.p, primitive_space(d.p))
+    return d.done((ms1,), soft_holds=(_rest_of(ms1),))
+
+
+def _type_ii(d: _Decomposer) -> Decomposition:
+    """II: MS1 = G^g(G) +Pa G⁻^p(void); footnote 3 (a goal and a path of one space):
+    MS1 = G^g(G) +Pa [P^p(P, S) +Pa rest^p(void)]."""
+    g1 = d.g1
+    if not d.classification.same_space_path:
+        ms1 = _hold_rest(g1, primitive_space(g1))
+        return d.done((ms1,), soft_holds=(_rest_of(ms1),))
+    space = primitive_space(g1, None) if g1.space else primitive_space(d.p)
+    rest = _rest(space, g1.variables + d.p.variables)
+    rest_basics = d.p.basics + tuple(BasicPrimitive.held(v) for v in rest)
+    return d.done((_segment(g1, Primitive(rest_basics)),), soft_holds=(frozenset(rest),))
+
+
+def _type_iii(d: _Decomposer) -> Decomposition:
+    """III: MS1 = G1^g(G1) +Pa G1⁻^p(void); MS2 = G1^p(void) +Pa G1⁻^g(G3), G3 = Opt1(G1, G2)."""
+    first = d.completion_by_opt1()
+    ms1 = _hold_rest(d.g1, d.g1_space)
+    ms2 = _segment(_held(list(d.g1.variables)), goal_primitive(dict(first.values)))
+    return d.done((ms1, ms2), predicted_q=first.q, soft_holds=(_rest_of(ms1), frozenset()))
+
+
+def _type_iv(d: _Decomposer) -> Decomposition:
+    """IV: MS1 = P2^p(P2, S2) +Pa P2⁻^g(G3), (S2, G3) = Opt2(G1, P2)."""
+    ms1, second = d.path_by_opt2(goal_values(d.g1), hard=True, aim="G1")
+    return d.done((ms1,), predicted_q=second.q)
+
+
+def _type_v(d: _Decomposer) -> Decomposition:
+    """V: MS1 as IV; MS2 = G1^g(G1) +Pa G1⁻^g(G4), G4 the rest of G1's space nearest (joint
+    space) to MS1's end."""
+    g1_values = goal_values(d.g1)
+    ms1, second = d.path_by_opt2(g1_values, hard=False, aim="G1")
+    assert second.q is not None
+    search = d.search(second.q)
+    g4 = nearest_completion(d.arm, g1_values, d.g1_space, second.q, search)
+    d.results.append(g4)
+    if not g4.feasible:
+        reason = "no configuration within the limits realises G1 near the end of the path"
+        raise d.infeasible(reason, search)
+    ms2 = _segment(d.g1, goal_primitive(dict(g4.values)))
+    return d.done((ms1, ms2), predicted_q=g4.q, soft_path=True)
+
+
+def _type_vi(d: _Decomposer) -> Decomposition:
+    """VI: G4 = Opt1(G1, G2); (S3, G5) = Opt2(G1 ∪ G4, P3); MS1 = P3^p(P3, S3) +Pa P3⁻^g(G5)."""
+    first = d.completion_by_opt1()
+    target = {**goal_values(d.g1), **dict(first.values)}
+    ms1, second = d.path_by_opt2(target, hard=True, aim="G1 ∪ G4")
+    return d.done((ms1,), predicted_q=second.q)
+
+
+def _type_vii(d: _Decomposer) -> Decomposition:
+    """VII (eq. 12): MS1 as VI with G1 reachable after it; MS2 = G1^g(G1) +Pa G1⁻^p(void);
+    MS3 = G1^p(void) +Pa G1⁻^g(G4)."""
+    first = d.completion_by_opt1()
+    g1_values = goal_values(d.g1)
+    completion = dict(first.values)
+    target = {**g1_values, **completion}
+    ms1, second = d.path_by_opt2(target, hard=False, aim="G1 ∪ G4", then_reachable=g1_values)
+    assert second.q is not None
+    ms2 = _hold_rest(d.g1, d.g1_space)
+    ms3 = _segment(_held(list(d.g1.variables)), goal_primitive(completion))
+    return d.done(
+        (ms1, ms2, ms3),
+        predicted_q=first.q,
+        soft_holds=(frozenset(), _rest_of(ms2), frozenset()),
+        soft_path=True,
     )
+
+
+_HANDLERS: dict[ActionType, Callable[[_Decomposer], Decomposition]] = {
+    ActionType.I: _type_i,
+    ActionType.II: _type_ii,
+    ActionType.III: _type_iii,
+    ActionType.IV: _type_iv,
+    ActionType.V: _type_v,
+    ActionType.VI: _type_vi,
+    ActionType.VII: _type_vii,
+}
+"""The decomposition rule of each action type (sec. 5.2, fig. 3; the module docstring)."""
 
 
 def decompose(
@@ -195,172 +415,22 @@ def decompose(
     if (kind is ActionType.I or classification.same_space_path) and not path.is_complete():
         # classify checked that P and S are written; here their values must be numbers
         raise LanguageRuleError("PC(A) has unknown path values: ground it first", "sec. 5.2")
-    q_start = np.asarray(q_start, dtype=float)
-    notes = [classification.note] if classification.note else []
-    results: list[OptimisationResult] = []
-
-    searches: list[ConfigurationSearch] = []
-
-    def search(seed_q: np.ndarray) -> ConfigurationSearch:
-        searches.append(ConfigurationSearch(arm, clearance, safety_distance, seed_q))
-        return searches[-1]
-
-    if kind is ActionType.I:
-        assert path.primitive is not None
-        space = primitive_space(path.primitive)
-        ms1 = _hold_rest(path.primitive, space)
-        return Decomposition(
-            kind, goal, path, Action((ms1,)), notes=tuple(notes), soft_holds=(_rest_of(ms1),)
-        )
-
-    g1 = goal.primary
-    assert g1 is not None
-    if kind is ActionType.II and classification.same_space_path:
-        assert path.primitive is not None
-        space = primitive_space(g1, None) if g1.space else primitive_space(path.primitive)
-        taken = g1.variables + path.primitive.variables
-        rest = _rest(space, taken)
-        rest_basics = path.primitive.basics + tuple(BasicPrimitive.held(v) for v in rest)
-        action = Action((_segment(g1, Primitive(rest_basics)),))
-        return Decomposition(
-            kind, goal, path, action, notes=tuple(notes), soft_holds=(frozenset(rest),)
-        )
-    if kind is ActionType.II:
-        ms1 = _hold_rest(g1, primitive_space(g1))
-        return Decomposition(
-            kind, goal, path, Action((ms1,)), notes=tuple(notes), soft_holds=(_rest_of(ms1),)
-        )
-
-    g2 = goal.secondary
-    g1_space = primitive_space(g1, g2 if g2 is not None else path.primitive)
-    g1_values = goal_values(g1)
-    approached = False
-
-    if kind in (ActionType.III, ActionType.VI, ActionType.VII):
-        assert g2 is not None
-        first = opt1(arm, g1, g1_space, g2, search(q_start), rng_seed=seed)
-        results.append(first)
-        if not first.feasible:
-            return _infeasible(
-                classification,
-                goal,
-                path,
-                tuple(results),
-                "no configuration within the limits and clear of obstacles realises G1",
-                searches[-1].infeasibility_kind,
-            )
-        if first.approached_only(tolerance):
-            approached = True
-            notes.append(f"G2 could only be approached (Opt1 residuals {_fmt(first.residuals)})")
-        completion = dict(first.values)
-        if kind is ActionType.III:
-            ms1 = _hold_rest(g1, g1_space)
-            ms2 = _segment(_held(list(g1.variables)), goal_primitive(completion))
-            return Decomposition(
-                kind,
-                goal,
-                path,
-                Action((ms1, ms2)),
-                tuple(results),
-                tuple(notes),
-                approached_only=approached,
-                predicted_q=first.q,
-                soft_holds=(_rest_of(ms1), frozenset()),
-            )
-        target = {**g1_values, **completion}
-    else:
-        completion = {}
-        target = g1_values
-
-    # IV, V, VI, VII: the path constraint and Opt2
-    assert path.primitive is not None
-    path_space = primitive_space(path.primitive, g1)
-    second = opt2(
-        arm,
-        target,
-        g1_space,
-        path.primitive,
-        path_space,
-        search(q_start),
-        rng_seed=seed,
-        then_reachable=g1_values if kind is ActionType.VII else None,
+    decomposer = _Decomposer(
+        arm=arm,
+        goal=goal,
+        path=path,
+        q_start=np.asarray(q_start, dtype=float),
+        classification=classification,
+        clearance=clearance,
+        safety_distance=safety_distance,
+        tolerance=tolerance,
+        seed=seed,
+        notes=[classification.note] if classification.note else [],
     )
-    results.append(second)
-    if not second.feasible or second.size is None:
-        return _infeasible(
-            classification,
-            goal,
-            path,
-            tuple(results),
-            "no end of the path lies within the limits and clear of obstacles",
-            searches[-1].infeasibility_kind,
-        )
-    free = dict(second.values)  # empty when the path covers its whole space
-    ms1 = _segment(_sized(path.primitive, second.size), goal_primitive(free) if free else None)
-    hard = kind in (ActionType.IV, ActionType.VI)
-    if second.approached_only(tolerance):
-        which = "G1" if kind in (ActionType.IV, ActionType.V) else "G1 ∪ G4"
-        if hard:
-            approached = True
-            notes.append(
-                f"{which} could only be approached under the hard path "
-                f"(Opt2 residuals {_fmt(second.residuals)})"
-            )
-        else:
-            notes.append(
-                f"the soft path ends {_fmt(second.residuals)} from {which}; later segments reach it"
-            )
-    if hard:
-        return Decomposition(
-            kind,
-            goal,
-            path,
-            Action((ms1,)),
-            tuple(results),
-            tuple(notes),
-            approached_only=approached,
-            predicted_q=second.q,
-        )
-    assert second.q is not None
-    if kind is ActionType.V:
-        g4 = nearest_completion(arm, g1_values, g1_space, second.q, search(second.q))
-        results.append(g4)
-        if not g4.feasible:
-            return _infeasible(
-                classification,
-                goal,
-                path,
-                tuple(results),
-                "no configuration within the limits realises G1 near the end of the path",
-                searches[-1].infeasibility_kind,
-            )
-        ms2 = _segment(g1, goal_primitive(dict(g4.values)))
-        return Decomposition(
-            kind,
-            goal,
-            path,
-            Action((ms1, ms2)),
-            tuple(results),
-            tuple(notes),
-            approached_only=approached,
-            predicted_q=g4.q,
-            soft_path=True,
-        )
-    # VII (eq. 12)
-    ms2 = _hold_rest(g1, g1_space)
-    ms3 = _segment(_held(list(g1.variables)), goal_primitive(completion))
-    return Decomposition(
-        kind,
-        goal,
-        path,
-        Action((ms1, ms2, ms3)),
-        tuple(results),
-        tuple(notes),
-        approached_only=approached,
-        predicted_q=results[0].q,
-        soft_holds=(frozenset(), _rest_of(ms2), frozenset()),
-        soft_path=True,
-    )
+    try:
+        return _HANDLERS[kind](decomposer)
+    except _Infeasible as stop:
+        return stop.decomposition
 
 
 def _fmt(values: Mapping[str, float]) -> str:
