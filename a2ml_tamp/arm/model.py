@@ -169,6 +169,20 @@ class Arm:
         """Notes on the model a user should see (CLI, plan results, GET /robots)."""
         self.data = self.model.createData()
         self.joint_names: tuple[str, ...] = tuple(self.model.names[1:8])
+        self._read_limits(descriptor)
+        self._hand_frame = self.model.getFrameId(descriptor.hand_frame)
+        self._analyse_chain(descriptor)
+        self._add_centre_frames()
+        self.data = self.model.createData()
+        self._compile_hand_and_link_columns(descriptor)
+        self._ik = AnalyticIk(self.geometry, self.lower, self.upper)
+        self._triangle = self._ik.triangle
+        self._read_hand_size(descriptor)
+        self._read_home(descriptor)
+
+    def _read_limits(self, descriptor: ArmDescriptor) -> None:
+        """Position and velocity limits from the URDF, acceleration and jerk limits from the
+        descriptor (else the documented default; no jerk limit); all read-only."""
         self.lower = self.model.lowerPositionLimit.copy()
         self.upper = self.model.upperPositionLimit.copy()
         self.velocity_limit = self.model.velocityLimit.copy()
@@ -182,7 +196,10 @@ class Arm:
         )  # [rad/s³] or None (not limited)
         for array in (self.lower, self.upper, self.velocity_limit, self.acceleration_limit):
             array.flags.writeable = False
-        self._hand_frame = self.model.getFrameId(descriptor.hand_frame)
+
+    def _analyse_chain(self, descriptor: ArmDescriptor) -> None:
+        """The arm's geometry (`analyse_chain`): l_u, l_f, its class and the shoulder centre;
+        a chain that is not anthropomorphic is refused with the descriptor's name."""
         try:
             self.geometry: ArmGeometry = analyse_chain(
                 self.model, self._hand_frame, descriptor.axis_tolerance, descriptor.source
@@ -199,6 +216,10 @@ class Arm:
         self.shoulder_centre = g.shoulder_centre.copy()
         """S at q = 0; it moves with q1, q2 only when the shoulder axes miss (ArmPose.shoulder)."""
         self.shoulder_centre.flags.writeable = False
+
+    def _add_centre_frames(self) -> None:
+        """Frames at the wrist centre W (on link 4) and the shoulder centre S (on link 3)."""
+        g = self.geometry
         self._wrist_frame = self.model.addFrame(
             pin.Frame(_WRIST_FRAME, 4, pin.SE3(np.eye(3), g.wrist_in_link4), pin.FrameType.OP_FRAME)
         )
@@ -208,7 +229,11 @@ class Arm:
                 _SHOULDER_FRAME, 3, pin.SE3(np.eye(3), g.shoulder_in_link3), pin.FrameType.OP_FRAME
             )
         )
-        self.data = self.model.createData()
+
+    def _compile_hand_and_link_columns(self, descriptor: ArmDescriptor) -> None:
+        """The constant columns `pose` multiplies by the link placements: the hand frame and
+        O_w = R_hand [f, p, f×p] in link 7; E, r, z_4, y = r × z_4 and S in link 3; W in 4."""
+        g = self.geometry
         hand_placement = self.model.frames[self._hand_frame].placement
         axes = np.column_stack(
             [
@@ -238,8 +263,9 @@ class Arm:
         self._link3_vectors[3, 0] = 1.0
         self._link3_vectors[3, 4] = 1.0
         self._wrist_in_4 = np.append(g.wrist_in_link4, 1.0)
-        self._ik = AnalyticIk(g, self.lower, self.upper)
-        self._triangle = self._ik.triangle
+
+    def _read_hand_size(self, descriptor: ArmDescriptor) -> None:
+        """The hand's length (the descriptor's, else wrist centre to hand frame) and depth."""
         pose = self.pose(np.zeros(7))  # the hand frame is rigid on the last link
         reach = float(np.linalg.norm(pose.hand_position - pose.wrist))
         self.hand_length: float = (
@@ -249,6 +275,8 @@ class Arm:
         self.hand_depth: float = descriptor.hand_depth
         """[m] palm centre to the palm's surface along p."""
 
+    def _read_home(self, descriptor: ArmDescriptor) -> None:
+        """The home configuration: the descriptor's (within the limits), else mid-range."""
         home = descriptor.home
         if home is not None:
             self._check_in_limits(home, "home")
@@ -574,18 +602,39 @@ def _build_models(
 ) -> tuple[pin.Model, pin.GeometryModel]:
     """The 7-joint pinocchio model and collision model, rooted at the descriptor's base frame
     (collision bodies: `collision_bodies`); notes for the user are appended to `warnings`."""
-    where = descriptor.source
+    full = _read_urdf(descriptor)
+    ids = _arm_joint_ids(full, descriptor)
+    geometry = build_collision_model(full, descriptor, warnings)
+    locked, reference = _locked_joints(full, ids, descriptor, warnings)
+    if locked:
+        model, geometry = pin.buildReducedModel(full, geometry, locked, reference)
+    else:
+        model = full
+    base_id = _base_frame_id(model, descriptor)
+    _reroot(model, geometry, _planning_frame(descriptor, model.frames[base_id].placement))
+    _check_limits(model, descriptor.source)
+    return model, geometry
+
+
+def _read_urdf(descriptor: ArmDescriptor) -> pin.Model:
+    """The full pinocchio model of the descriptor's URDF."""
     try:
-        full = pin.buildModelFromXML(descriptor.urdf_text)
+        return pin.buildModelFromXML(descriptor.urdf_text)
     except (RuntimeError, ValueError) as exc:
         raise RobotModelError(
-            f"cannot read URDF {descriptor.urdf_path}: {exc}", Location(where)
+            f"cannot read URDF {descriptor.urdf_path}: {exc}", Location(descriptor.source)
         ) from None
+
+
+def _arm_joint_ids(full: pin.Model, descriptor: ArmDescriptor) -> list[int]:
+    """The ids of the descriptor's 7 joints, checked: in the URDF, in chain order from the
+    shoulder, revolute; and the locked joints URDF joints outside the 7."""
+    where = Location(descriptor.source)
     for name in descriptor.joints:
         if not full.existJointName(name):
             raise RobotModelError(
                 f"joint {name!r} is not in the URDF; its joints: {', '.join(full.names[1:])}",
-                Location(where),
+                where,
             )
     ids = [full.getJointId(name) for name in descriptor.joints]
     for previous, current, name in zip(ids, ids[1:], descriptor.joints[1:], strict=False):
@@ -596,22 +645,27 @@ def _build_models(
             raise RobotModelError(
                 f"joints must be listed in chain order from the shoulder; {name!r} does not "
                 f"follow {full.names[previous]!r}",
-                Location(where),
+                where,
             )
     for name in descriptor.locked_joints:
         if not full.existJointName(name) or name in descriptor.joints:
-            raise RobotModelError(
-                f"locked joint {name!r} is not a URDF joint outside the 7", Location(where)
-            )
+            raise RobotModelError(f"locked joint {name!r} is not a URDF joint outside the 7", where)
     for joint_id, name in zip(ids, descriptor.joints, strict=True):
         joint = full.joints[joint_id]
         if joint.nq != 1 or not joint.shortname().startswith("JointModelR"):
             raise NotAnthropomorphicError(
                 f"joint {name!r} is {joint.shortname()}; an anthropomorphic arm needs 7 "
                 "revolute joints with limits (continuous or prismatic joints are refused)",
-                Location(where),
+                where,
             )
-    geometry = build_collision_model(full, descriptor, warnings)
+    return ids
+
+
+def _locked_joints(
+    full: pin.Model, ids: list[int], descriptor: ArmDescriptor, warnings: list[str]
+) -> tuple[list[int], np.ndarray]:
+    """Every joint outside the 7, and the configuration they are locked at (the descriptor's
+    `locked_joints`, else neutral); a locked value outside its limits is a warning."""
     reference = pin.neutral(full)
     locked = []
     for joint_id in range(1, full.njoints):
@@ -631,26 +685,33 @@ def _build_models(
                     f"[{lo:.4g}, {hi:.4g}]"
                 )
         locked.append(joint_id)
-    if locked:
-        model, geometry = pin.buildReducedModel(full, geometry, locked, reference)
-    else:
-        model = full
+    return locked, reference
+
+
+def _base_frame_id(model: pin.Model, descriptor: ArmDescriptor) -> int:
+    """The base frame's id, checked with the hand frame: both frames of the URDF, the base
+    fixed to the mount."""
+    where = Location(descriptor.source)
     if not model.existFrame(descriptor.base_frame):
         raise RobotModelError(
-            f"base_frame {descriptor.base_frame!r} is not a frame of the URDF", Location(where)
+            f"base_frame {descriptor.base_frame!r} is not a frame of the URDF", where
         )
     if not model.existFrame(descriptor.hand_frame):
         raise RobotModelError(
-            f"hand frame {descriptor.hand_frame!r} is not a frame of the URDF", Location(where)
+            f"hand frame {descriptor.hand_frame!r} is not a frame of the URDF", where
         )
     base_id = model.getFrameId(descriptor.base_frame)
     if model.frames[base_id].parentJoint != 0:
         raise RobotModelError(
             f"base_frame {descriptor.base_frame!r} is moved by the arm's joints; it must be "
             "fixed to the mount",
-            Location(where),
+            where,
         )
-    _reroot(model, geometry, _planning_frame(descriptor, model.frames[base_id].placement))
+    return int(base_id)
+
+
+def _check_limits(model: pin.Model, where: str) -> None:
+    """Every joint of the reduced model has finite position limits and a velocity limit."""
     for joint_id, name in enumerate(model.names[1:], start=1):
         lo, hi = model.lowerPositionLimit[joint_id - 1], model.upperPositionLimit[joint_id - 1]
         velocity = model.velocityLimit[joint_id - 1]
@@ -660,7 +721,6 @@ def _build_models(
             )
         if not (np.isfinite(velocity) and velocity > 0):
             raise RobotModelError(f"joint {name!r} has no positive velocity limit", Location(where))
-    return model, geometry
 
 
 def _planning_frame(descriptor: ArmDescriptor, base: pin.SE3) -> pin.SE3:
