@@ -121,34 +121,13 @@ def read_descriptor(path: str | Path) -> ArmDescriptor:
 
 
 def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescriptor:
+    """The descriptor a parsed document describes, its paths relative to `folder`; fields
+    are read (and refused) in the order a user sees them reported."""
     fields = FieldReader(document)
     fields.reject_unknown(_FIELDS)
     name = fields.string("name")
-    package_dirs: tuple[Path, ...] = ()
-    if fields.has("package_dirs"):
-        package_dirs = tuple((folder / p).resolve() for p in fields.string_list("package_dirs"))
-    paths: dict[str, Path] = {}
-    for key in ("urdf", "srdf"):
-        if key == "urdf" or fields.has(key):
-            try:
-                paths[key] = resolve_urdf_path(
-                    fields.string(key), folder, package_dirs, key.upper()
-                )
-            except RobotModelError as exc:
-                raise fields.error(key, exc.message) from None
-    urdf_path, srdf_path = paths["urdf"], paths.get("srdf")
-    try:
-        urdf_text = urdf_path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise fields.error("urdf", f"cannot read URDF {str(urdf_path)!r}: {exc.strerror}") from None
-    joints = fields.string_list("joints")
-    if len(joints) != 7:
-        raise fields.error(
-            "joints",
-            f"an anthropomorphic arm has 7 joints (3 shoulder, elbow, 3 wrist), got {len(joints)}",
-        )
-    if len(set(joints)) != 7:
-        raise fields.error("joints", "joint names repeat")
+    files = _model_files(fields, folder)
+    joints = _joint_names(fields)
     hand = fields.child("hand")
     hand.reject_unknown(
         frozenset({"frame", "finger_axis", "palm_axis", "length", "depth", "axes_guessed"})
@@ -161,11 +140,7 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
     up = unit_vector(fields, "up", notes) if fields.has("up") else None
     home = fields.vector("home", 7) if fields.has("home") else None
     tolerance = fields.number("axis_tolerance", DEFAULT_AXIS_TOLERANCE, exclusive_minimum=0.0)
-    locked: dict[str, float] = {}
-    if fields.has("locked_joints"):
-        locked_fields = fields.child("locked_joints")
-        for key in list(locked_fields.keys()):
-            locked[key] = locked_fields.number(key)
+    locked = _locked_joint_values(fields)
     collision = read_collision_options(fields)
     guessed = hand.get("axes_guessed", False)
     if not isinstance(guessed, bool):
@@ -174,8 +149,8 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
     jerk = _per_joint_limits(fields, "jerk_limits")
     return ArmDescriptor(
         name=name,
-        urdf_path=urdf_path,
-        urdf_text=urdf_text,
+        urdf_path=files.urdf_path,
+        urdf_text=files.urdf_text,
         base_frame=fields.string("base_frame"),
         joints=tuple(joints),
         hand_frame=hand.string("frame"),
@@ -189,8 +164,8 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
         locked_joints=locked,
         collision_exclude=tuple((a, b) for a, b, _ in collision.exclude),
         source=document.source,
-        package_dirs=package_dirs,
-        srdf_path=srdf_path,
+        package_dirs=files.package_dirs,
+        srdf_path=files.srdf_path,
         collision=collision,
         hand_axes_guessed=guessed,
         up=up,
@@ -198,6 +173,66 @@ def descriptor_from_document(document: ConfigDocument, folder: Path) -> ArmDescr
         acceleration_limits=acceleration,
         jerk_limits=jerk,
     )
+
+
+@dataclass(frozen=True)
+class _ModelFiles:
+    """The robot model's files a descriptor names, resolved, and the URDF's text."""
+
+    package_dirs: tuple[Path, ...]
+    urdf_path: Path
+    srdf_path: Path | None
+    urdf_text: str
+
+
+def _model_files(fields: FieldReader, folder: Path) -> _ModelFiles:
+    """`package_dirs`, `urdf` (read) and the optional `srdf`, resolved against `folder`."""
+    package_dirs: tuple[Path, ...] = ()
+    if fields.has("package_dirs"):
+        package_dirs = tuple((folder / p).resolve() for p in fields.string_list("package_dirs"))
+    paths: dict[str, Path] = {}
+    for key in ("urdf", "srdf"):
+        if key == "urdf" or fields.has(key):
+            try:
+                paths[key] = resolve_urdf_path(
+                    fields.string(key), folder, package_dirs, key.upper()
+                )
+            except RobotModelError as exc:
+                raise fields.error(key, exc.message) from None
+    urdf_path = paths["urdf"]
+    try:
+        urdf_text = urdf_path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise fields.error("urdf", f"cannot read URDF {str(urdf_path)!r}: {exc.strerror}") from None
+    return _ModelFiles(
+        package_dirs=package_dirs,
+        urdf_path=urdf_path,
+        srdf_path=paths.get("srdf"),
+        urdf_text=urdf_text,
+    )
+
+
+def _joint_names(fields: FieldReader) -> list[str]:
+    """The 7 arm joints, distinct, shoulder first."""
+    joints = fields.string_list("joints")
+    if len(joints) != 7:
+        raise fields.error(
+            "joints",
+            f"an anthropomorphic arm has 7 joints (3 shoulder, elbow, 3 wrist), got {len(joints)}",
+        )
+    if len(set(joints)) != 7:
+        raise fields.error("joints", "joint names repeat")
+    return joints
+
+
+def _locked_joint_values(fields: FieldReader) -> dict[str, float]:
+    """`locked_joints`: the value [rad or m] each joint outside the 7 is locked at."""
+    locked: dict[str, float] = {}
+    if fields.has("locked_joints"):
+        locked_fields = fields.child("locked_joints")
+        for key in list(locked_fields.keys()):
+            locked[key] = locked_fields.number(key)
+    return locked
 
 
 def _per_joint_limits(fields: FieldReader, key: str) -> np.ndarray | None:
