@@ -110,43 +110,18 @@ def draft_descriptor(
 ) -> Draft:
     """The descriptor draft of the arm between `base_frame` and `hand_frame` of `urdf` (a
     path, `file://` or `package://` name)."""
-    where = Location(urdf)
     folder = (output.parent if output is not None else Path.cwd()).resolve()
     dirs = tuple(str(Path(d).resolve()) for d in package_dirs)
-    resolver = PackageResolver(folder / "descriptor", tuple(Path(d) for d in dirs))
-    try:
-        urdf_path = resolver.resolve(urdf, "URDF")
-    except MeshNotFoundError as exc:
-        raise MeshNotFoundError(exc.message, Location("a2ml-tamp setup", field="URDF")) from None
-    try:
-        full = pin.buildModelFromUrdf(str(urdf_path))
-    except (RuntimeError, ValueError) as exc:
-        raise RobotModelError(f"cannot read URDF: {exc}", where) from None
-    joints = _chain_joints(full, base_frame, hand_frame, where)
+    urdf_path, full = _read_urdf(urdf, folder, dirs)
+    joints = _chain_joints(full, base_frame, hand_frame, Location(urdf))
     ids = [full.getJointId(j) for j in joints]
-    locked: dict[str, float] = {}
-    for joint_id in range(1, full.njoints):
-        joint = full.joints[joint_id]
-        if joint_id in ids or joint.nq != 1:
-            continue
-        lo = float(full.lowerPositionLimit[joint.idx_q])
-        hi = float(full.upperPositionLimit[joint.idx_q])
-        value = min(max(0.0, lo), hi) if lo <= hi else 0.0
-        if value != 0.0:
-            locked[full.names[joint_id]] = value
-    lower = np.array([full.lowerPositionLimit[full.joints[j].idx_q] for j in ids])
-    upper = np.array([full.upperPositionLimit[full.joints[j].idx_q] for j in ids])
-    margin = np.minimum(_HOME_MARGIN, 0.25 * (upper - lower))
-    home = np.clip(np.zeros(7), lower + margin, upper - margin)
-    if abs(home[3]) < 0.3:  # a straight elbow is singular: bend it the way the limits allow
-        bend = _ELBOW_BEND if upper[3] - margin[3] >= abs(lower[3]) - margin[3] else -_ELBOW_BEND
-        home[3] = float(np.clip(bend, lower[3] + margin[3], upper[3] - margin[3]))
-    relative = _urdf_reference(urdf, output)
+    locked = _locked_off_zero(full, ids)
+    home = _draft_home(full, ids)
     notes: list[str] = []
     up = _base_up(full, base_frame, locked)
     fields: dict[str, object] = {
         "name": name or f"{Path(urdf_path).stem}_{hand_frame}",
-        "urdf": relative,
+        "urdf": _urdf_reference(urdf, output),
         "base_frame": base_frame,
     }
     if up is not None:
@@ -164,14 +139,73 @@ def draft_descriptor(
         fields["package_dirs"] = [os.path.relpath(d, folder) for d in dirs]
     if locked:
         fields["locked_joints"] = locked
+    arm = _draft_arm(fields, urdf, folder, home, notes)
+    _guess_hand_axes(arm, fields, hand_frame, notes)
+    _exclude_collision_pairs(arm, fields, samples, seed, notes)
+    notes.extend(arm.warnings)
+    return Draft(fields=fields, notes=tuple(notes))
+
+
+def _read_urdf(urdf: str, folder: Path, dirs: tuple[str, ...]) -> tuple[Path, pin.Model]:
+    """The URDF's path (resolved like the descriptor will resolve it) and its full model."""
+    resolver = PackageResolver(folder / "descriptor", tuple(Path(d) for d in dirs))
+    try:
+        urdf_path = resolver.resolve(urdf, "URDF")
+    except MeshNotFoundError as exc:
+        raise MeshNotFoundError(exc.message, Location("a2ml-tamp setup", field="URDF")) from None
+    try:
+        return urdf_path, pin.buildModelFromUrdf(str(urdf_path))
+    except (RuntimeError, ValueError) as exc:
+        raise RobotModelError(f"cannot read URDF: {exc}", Location(urdf)) from None
+
+
+def _locked_off_zero(full: pin.Model, ids: list[int]) -> dict[str, float]:
+    """The 1-DoF joints outside the arm whose limits exclude 0: locked at the nearest limit
+    (the others lock at 0, the descriptor's default)."""
+    locked: dict[str, float] = {}
+    for joint_id in range(1, full.njoints):
+        joint = full.joints[joint_id]
+        if joint_id in ids or joint.nq != 1:
+            continue
+        lo = float(full.lowerPositionLimit[joint.idx_q])
+        hi = float(full.upperPositionLimit[joint.idx_q])
+        value = min(max(0.0, lo), hi) if lo <= hi else 0.0
+        if value != 0.0:
+            locked[full.names[joint_id]] = value
+    return locked
+
+
+def _draft_home(full: pin.Model, ids: list[int]) -> np.ndarray:
+    """Zero, kept a margin inside the limits, with the elbow bent off its singularity."""
+    lower = np.array([full.lowerPositionLimit[full.joints[j].idx_q] for j in ids])
+    upper = np.array([full.upperPositionLimit[full.joints[j].idx_q] for j in ids])
+    margin = np.minimum(_HOME_MARGIN, 0.25 * (upper - lower))
+    home = np.clip(np.zeros(7), lower + margin, upper - margin)
+    if abs(home[3]) < 0.3:  # a straight elbow is singular: bend it the way the limits allow
+        bend = _ELBOW_BEND if upper[3] - margin[3] >= abs(lower[3]) - margin[3] else -_ELBOW_BEND
+        home[3] = float(np.clip(bend, lower[3] + margin[3], upper[3] - margin[3]))
+    return home
+
+
+def _draft_arm(
+    fields: dict[str, object], urdf: str, folder: Path, home: np.ndarray, notes: list[str]
+) -> Arm:
+    """The arm the draft describes; a home on the aligned outer shoulder / wrist axes is
+    bent off them (fields["home"] updated)."""
     arm = Arm(descriptor_from_document(from_data(fields, urdf), folder))
     notes.append(f"arm class: {arm.arm_class.describe()}")
     bent = _off_gimbal(arm, home)
     if bent is not None:
-        home = bent
-        fields["home"] = [round(float(v), 4) for v in home]
+        fields["home"] = [round(float(v), 4) for v in bent]
         arm = Arm(descriptor_from_document(from_data(fields, urdf), folder))
         notes.append("home: joint 2 or 6 bent off the aligned outer shoulder / wrist axes")
+    return arm
+
+
+def _guess_hand_axes(
+    arm: Arm, fields: dict[str, object], hand_frame: str, notes: list[str]
+) -> None:
+    """fields["hand"] with the finger axis inferred (or guessed) and the palm axis guessed."""
     finger, palm, inferred = _hand_axes(arm)
     fields["hand"] = {
         "frame": hand_frame,
@@ -184,6 +218,12 @@ def draft_descriptor(
         + ("inferred from the wrist centre to the hand frame" if inferred else "guessed")
         + ", palm_axis guessed; check both, then remove hand.axes_guessed"
     )
+
+
+def _exclude_collision_pairs(
+    arm: Arm, fields: dict[str, object], samples: int, seed: int, notes: list[str]
+) -> None:
+    """fields["collision"]: the link pairs the sampled collision matrix disables."""
     matrix = sample_collision_matrix(arm, samples, seed)
     if matrix.disabled:
         fields["collision"] = {"exclude": [list(row) for row in matrix.disabled]}
@@ -192,8 +232,6 @@ def draft_descriptor(
         f"checked ({samples} sampled configurations, seed {seed}, contact below "
         f"{matrix.margin * 1000:.0f} mm)"
     )
-    notes.extend(arm.warnings)
-    return Draft(fields, tuple(notes))
 
 
 def _base_up(full: pin.Model, base_frame: str, locked: dict[str, float]) -> list[float] | None:
