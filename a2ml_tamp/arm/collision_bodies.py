@@ -134,10 +134,7 @@ def build_collision_model(
     except ET.ParseError as exc:
         raise RobotModelError(f"cannot read URDF {descriptor.urdf_path}: {exc}", where) from None
     links = choose_links(root, descriptor)
-    keep = links.arm | links.static
-    resolver = PackageResolver(descriptor.urdf_path, descriptor.package_dirs)
     convex = descriptor.collision.mesh == "convex"
-    meshes: list[_MeshUse] = []
     visual_only = sorted(
         str(link.get("name"))
         for link in root.findall("link")
@@ -145,6 +142,38 @@ def build_collision_model(
         and link.find("visual") is not None
         and link.find("collision") is None
     )
+    meshes = _keep_collision_meshes(root, links.arm | links.static, descriptor, convex)
+    try:
+        geometry = pin.buildGeomFromUrdfString(
+            full, ET.tostring(root, encoding="unicode"), pin.GeometryType.COLLISION
+        )
+    except (RuntimeError, ValueError) as exc:
+        raise RobotModelError(f"cannot read the URDF's collision geometry: {exc}", where) from None
+    if convex:
+        _replace_meshes_by_hulls(geometry, meshes, warnings)
+    arm_bodies = [
+        item for item in geometry.geometryObjects if full.frames[item.parentFrame].name in links.arm
+    ]
+    if not arm_bodies:
+        warnings.append(
+            "no collision geometry on the arm's links: obstacles and self-collisions are "
+            "not checked"
+        )
+    elif visual_only:
+        warnings.append(
+            f"arm link(s) {', '.join(visual_only)} have a visual but no collision geometry in "
+            "the URDF: they are checked against neither obstacles nor the body"
+        )
+    return geometry
+
+
+def _keep_collision_meshes(
+    root: ET.Element, keep: set[str] | frozenset[str], descriptor: ArmDescriptor, convex: bool
+) -> list[_MeshUse]:
+    """Strip `root` (in place) to the collision elements of the `keep` links, their meshes
+    resolved to files (a cached hull in convex mode); the meshes used, in order."""
+    resolver = PackageResolver(descriptor.urdf_path, descriptor.package_dirs)
+    meshes: list[_MeshUse] = []
     for link in root.findall("link"):
         for visual in link.findall("visual"):
             link.remove(visual)  # never read (the viewer reads the original URDF)
@@ -169,30 +198,7 @@ def build_collision_model(
             else:
                 mesh.set("filename", str(path))
             meshes.append(_MeshUse(mesh, path, scale, key))
-    try:
-        geometry = pin.buildGeomFromUrdfString(
-            full, ET.tostring(root, encoding="unicode"), pin.GeometryType.COLLISION
-        )
-    except (RuntimeError, ValueError) as exc:
-        raise RobotModelError(
-            f"cannot read the URDF's collision geometry: {exc}", Location(descriptor.source)
-        ) from None
-    if convex:
-        _replace_meshes_by_hulls(geometry, meshes, warnings)
-    arm_bodies = [
-        item for item in geometry.geometryObjects if full.frames[item.parentFrame].name in links.arm
-    ]
-    if not arm_bodies:
-        warnings.append(
-            "no collision geometry on the arm's links: obstacles and self-collisions are "
-            "not checked"
-        )
-    elif visual_only:
-        warnings.append(
-            f"arm link(s) {', '.join(visual_only)} have a visual but no collision geometry in "
-            "the URDF: they are checked against neither obstacles nor the body"
-        )
-    return geometry
+    return meshes
 
 
 def _replace_meshes_by_hulls(
