@@ -121,6 +121,18 @@ def _placement_rows(data: pin.Data) -> np.ndarray | None:
     return view
 
 
+def _hand_axes_in_7(arm: Arm) -> tuple[float, ...]:
+    """K with O_w = R_7 · K (row-major, 9 floats): the hand axes [f, p, f×p] in link 7."""
+    descriptor = arm.descriptor
+    hand = arm.model.frames[arm.model.getFrameId(descriptor.hand_frame)]
+    if hand.parentJoint != 7:
+        raise A2mlError(f"the hand frame {descriptor.hand_frame!r} must hang on joint 7")
+    finger = np.asarray(descriptor.finger_axis, dtype=float)
+    palm = np.asarray(descriptor.palm_axis, dtype=float)
+    axes = np.column_stack([finger, palm, np.cross(finger, palm)])
+    return tuple((hand.placement.rotation @ axes).reshape(-1).tolist())
+
+
 class SpaceEvaluator:
     """State, error and weighted Jacobian of `arm` in `space`, for a loop that calls `update`
     once per step. Holds its own pinocchio Data (the arm's is untouched); not thread-safe.
@@ -158,19 +170,23 @@ class SpaceEvaluator:
         self._wrist_in_4 = tuple(float(v) for v in geometry.wrist_in_link4)
         self._upper_arm_in_3 = tuple(float(v) for v in geometry.upper_arm_in_link3)
         self._elbow_axis_in_3 = tuple(float(v) for v in geometry.elbow_axis_in_link3)
-        descriptor = arm.descriptor
-        hand = arm.model.frames[arm.model.getFrameId(descriptor.hand_frame)]
-        if hand.parentJoint != 7:
-            raise A2mlError(f"the hand frame {descriptor.hand_frame!r} must hang on joint 7")
-        finger = np.asarray(descriptor.finger_axis, dtype=float)
-        palm = np.asarray(descriptor.palm_axis, dtype=float)
-        axes = np.column_stack([finger, palm, np.cross(finger, palm)])
-        # O_w = R_7 · K (K row-major, 9 floats)
-        self._hand_axes = tuple((hand.placement.rotation @ axes).reshape(-1).tolist())
+        self._hand_axes = _hand_axes_in_7(arm)
         self._ones = [1.0] * 7
         self._product = np.empty((7, 7))
         self._operator = np.zeros((7, 6))
         self._operator_flat = self._operator.reshape(-1)
+        self._compile_layout(space)
+        pin.computeJointJacobians(self._model, self._data, np.asarray(arm.home, dtype=float))
+        self._J = self._data.J  # world-frame joint Jacobian, a live view (checked below)
+        self._placements = _placement_rows(self._data)
+        # the joint-4 axis in link 4 (z_4 = R_4 · this), from the world Jacobian's column 4
+        rotation_4 = self._data.oMi[4].rotation
+        self._axis_4 = tuple((rotation_4.T @ self._J[3:6, 3]).tolist())
+        self._check_views()
+
+    def _compile_layout(self, space: str) -> None:
+        """The state's length, which Jacobian entries a space's rows use (the mask) and
+        where the operator's weighted entries go."""
         self._mask = np.zeros((7, 7))
         if space == "cpsa":
             # rows: P_w' = [I, −[W]×] J (joints 1–4); O_w' = [0, I] J; θ_sw' = a_w·P_w' − x̂·ω_s
@@ -188,13 +204,6 @@ class SpaceEvaluator:
             cols = [3, 4, 5, 3, 4, 5]
             self.state = [0.0] * 19
         self._entries = np.ravel_multi_index((np.array(rows), np.array(cols)), (7, 6))
-        pin.computeJointJacobians(self._model, self._data, np.asarray(arm.home, dtype=float))
-        self._J = self._data.J  # world-frame joint Jacobian, a live view (checked below)
-        self._placements = _placement_rows(self._data)
-        # the joint-4 axis in link 4 (z_4 = R_4 · this), from the world Jacobian's column 4
-        rotation_4 = self._data.oMi[4].rotation
-        self._axis_4 = tuple((rotation_4.T @ self._J[3:6, 3]).tolist())
-        self._check_views()
 
     def _check_views(self) -> None:
         """The Jacobian view must follow pinocchio's Data; the placements view, if any, too."""
@@ -253,6 +262,10 @@ class SpaceEvaluator:
         elbow: tuple[float, float, float, float, float],
         w: list[float],
     ) -> None:
+        """CPSA state x = (P_w, O_w, θ_sw) and W J_cs (eq. 8) from the link placements.
+
+        Long because it is one straight-line numeric kernel on floats, run every QP step:
+        split into calls, it would pay Python's call cost for each product."""
         _, c_z, c_y, _, turn = elbow
         d0, d1, d2, d3, d4, d5, d6, d7, d8, t0, t1, t2 = link3
         v0, v1, v2 = self._shoulder_in_3
