@@ -357,17 +357,18 @@ def _command_batch(args: argparse.Namespace, out: TextIO) -> int:
     )
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="a2ml-tamp",
-        description="Task-and-motion planning for 7-DoF anthropomorphic arms with A²ML.",
-    )
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+_Commands = argparse._SubParsersAction  # the parser's sub-command group
 
+
+def _add_robots_command(sub: _Commands) -> None:
+    """`robots`: the shipped robots, their joints and limits."""
     robots = sub.add_parser("robots", help="list the shipped robots, their joints and limits")
     robots.add_argument("--json", action="store_true", help="machine-readable output")
     robots.set_defaults(handler=_command_robots)
 
+
+def _add_inspect_command(sub: _Commands) -> None:
+    """`inspect`: an arm's CPSA and HAT states at q."""
     inspect = sub.add_parser("inspect", help="print an arm's CPSA and HAT states at q")
     inspect.add_argument("robot", help="a shipped robot's name or a descriptor path")
     inspect.add_argument("--q", help="7 comma-separated joint values (default: the arm's home)")
@@ -375,6 +376,9 @@ def build_parser() -> argparse.ArgumentParser:
     inspect.add_argument("--json", action="store_true", help="machine-readable output")
     inspect.set_defaults(handler=_command_inspect)
 
+
+def _add_solve_command(sub: _Commands) -> None:
+    """`solve`: a PDDL task planned into a validated joint trajectory."""
     solve = sub.add_parser("solve", help="plan a PDDL task into a validated joint trajectory")
     solve.add_argument("domain", help="a shipped domain's name or a domain.pddl file")
     solve.add_argument("problem", help="a shipped problem (domain/name) or a problem.pddl file")
@@ -396,6 +400,9 @@ def build_parser() -> argparse.ArgumentParser:
     solve.add_argument("--quiet", action="store_true", help="print nothing but errors")
     solve.set_defaults(handler=_command_solve)
 
+
+def _add_act_command(sub: _Commands) -> None:
+    """`act`: one A²ML action planned into a validated joint trajectory."""
     act = sub.add_parser("act", help="plan one A²ML action into a validated joint trajectory")
     act.add_argument("robot", help="a shipped robot's name or a descriptor path")
     act.add_argument("action", help='the action, e.g. "GC(A) = {...}; PC(A) = {...}"')
@@ -410,16 +417,25 @@ def build_parser() -> argparse.ArgumentParser:
     act.add_argument("--quiet", action="store_true", help="print nothing but errors")
     act.set_defaults(handler=_command_act)
 
+
+def _add_plot_command(sub: _Commands) -> None:
+    """`plot`: PNG plots of a plan result JSON."""
     plot = sub.add_parser("plot", help="write PNG plots of a plan result JSON")
     plot.add_argument("result", metavar="PLAN.json")
     plot.add_argument("directory", metavar="DIR")
     plot.set_defaults(handler=_command_plot)
 
+
+def _add_view_command(sub: _Commands) -> None:
+    """`view`: a self-contained HTML viewer of a plan result."""
     view = sub.add_parser("view", help="write a self-contained HTML viewer of a plan result")
     view.add_argument("result", metavar="PLAN.json")
     view.add_argument("--out", metavar="FILE.html", help="default: PLAN.html beside the result")
     view.set_defaults(handler=_command_view)
 
+
+def _add_serve_command(sub: _Commands) -> None:
+    """`serve`: the HTTP service."""
     serve = sub.add_parser("serve", help="run the HTTP service (POST /plan)")
     serve.add_argument("--host", default="127.0.0.1")
     serve.add_argument("--port", type=int, default=8000)
@@ -432,6 +448,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     serve.set_defaults(handler=_command_serve)
 
+
+def _add_setup_command(sub: _Commands) -> None:
+    """`setup`: a descriptor draft for the arm of a URDF, or `--check` of a descriptor."""
     setup = sub.add_parser(
         "setup",
         help="draft a descriptor for the arm of a URDF (or --check an existing descriptor)",
@@ -451,6 +470,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     setup.set_defaults(handler=_command_setup)
 
+
+def _add_worker_command(sub: _Commands) -> None:
+    """`worker`: a Celery planning worker for the service."""
     worker = sub.add_parser("worker", help="run a Celery planning worker for the service")
     worker.add_argument("--broker", help="redis://host:port/db (default: $A2ML_TAMP_BROKER_URL)")
     worker.add_argument("--concurrency", type=int, default=1, help="planning processes")
@@ -458,6 +480,9 @@ def build_parser() -> argparse.ArgumentParser:
     worker.add_argument("--loglevel", default="INFO")
     worker.set_defaults(handler=_command_worker)
 
+
+def _add_batch_command(sub: _Commands) -> None:
+    """`batch`: many problems planned in parallel, one result file each."""
     batch = sub.add_parser("batch", help="plan many problems in parallel, one result file each")
     batch.add_argument("problems", nargs="+", metavar="PROBLEM", help="domain/name or a file")
     batch.add_argument("--out", required=True, metavar="DIR", help="where the results go")
@@ -472,10 +497,39 @@ def build_parser() -> argparse.ArgumentParser:
     batch.add_argument("--seed", type=int, default=0)
     batch.set_defaults(handler=_command_batch)
 
+
+def _add_parse_command(sub: _Commands) -> None:
+    """`parse`: an A²ML text or file checked and printed in its normal form."""
     parse = sub.add_parser("parse", help="check an A²ML text or file; print its normal form")
     parse.add_argument("text", metavar="TEXT|FILE")
     parse.set_defaults(handler=_command_parse)
 
+
+_COMMANDS: tuple[Callable[[_Commands], None], ...] = (
+    _add_robots_command,
+    _add_inspect_command,
+    _add_solve_command,
+    _add_act_command,
+    _add_plot_command,
+    _add_view_command,
+    _add_serve_command,
+    _add_setup_command,
+    _add_worker_command,
+    _add_batch_command,
+    _add_parse_command,
+)
+"""The sub-commands in the order `--help` lists them."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The CLI's parser: one sub-command per `_add_*_command`, then the transfer commands."""
+    parser = argparse.ArgumentParser(
+        prog="a2ml-tamp",
+        description="Task-and-motion planning for 7-DoF anthropomorphic arms with A²ML.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for add_command in _COMMANDS:
+        add_command(sub)
     from a2ml_tamp.transfer.command import add_commands as add_transfer_commands
 
     add_transfer_commands(sub)
