@@ -182,6 +182,87 @@ def _stopped_result(
     )
 
 
+def _check_solver_names(planner: str, backend: str) -> None:
+    """The symbolic planner and the segment solver are names the library knows."""
+    from a2ml_tamp.motion.solver_names import BACKENDS
+    from a2ml_tamp.pddl import PLANNERS
+
+    if planner not in PLANNERS:
+        raise UnknownNameError("planner", planner, PLANNERS)
+    if backend not in BACKENDS:
+        raise UnknownNameError("backend", backend, BACKENDS)
+
+
+def _check_start(arm: Arm, scene: Scene, q: np.ndarray) -> None:
+    """The start configuration `q` is within the arm's limits and clear of the scene."""
+    violations = arm.limit_violations(q)
+    if violations:
+        name, value, lo, hi = violations[0]
+        raise InputError(
+            f"the start configuration puts {name} at {value:.4f}, outside [{lo:.4f}, {hi:.4f}]",
+            Location(scene.source, field="initial_q"),
+        )
+    world = CollisionWorld(arm, scene)
+    if world.in_collision(q):
+        distances = world.distances(q)
+        worst = int(np.argmin(distances.distance))
+        raise InputError(
+            f"the arm collides at its start configuration ({distances.pairs[worst]}, "
+            f"{distances.distance[worst] * 1000:.1f} mm)",
+            Location(scene.source, field="initial_q"),
+        )
+
+
+def _load_task(
+    domain: str | Path,
+    problem: str | Path,
+    scene: str | Path | Scene | Mapping[str, Any] | None,
+    robot: str | Path | Arm | None,
+    q_start: Any,
+) -> tuple[Any, Any, Arm, Scene, np.ndarray]:
+    """The domain, the problem, the arm, the scene in the arm's base frame and the checked
+    start configuration (`q_start`, else the scene's) of a task."""
+    domain_obj, _ = _domain(domain)
+    problem_obj, problem_path = _problem(domain_obj, problem, domain_obj.name)
+    arm, based, q_default = start_state(scene, robot, problem_path)
+    q = q_default if q_start is None else np.asarray(q_start, dtype=float)
+    _check_start(arm, based, q)
+    return domain_obj, problem_obj, arm, based, q
+
+
+def _loading_timeout(
+    arm: Arm,
+    based: Scene,
+    q: np.ndarray,
+    *,
+    timeout_s: float,
+    loading_s: float,
+    started: float,
+    planner: str,
+    backend: str,
+    domain: str,
+    problem: str,
+) -> Any:
+    """The TaskResult of a budget spent while loading the task: nothing planned."""
+    from a2ml_tamp.status import TaskStatus
+
+    return _stopped_result(
+        arm,
+        based,
+        q,
+        status=TaskStatus.TIMEOUT,
+        message=(
+            f"the time budget of {timeout_s:g} s ran out while loading the task "
+            f"({loading_s:.2f} s): nothing was planned"
+        ),
+        elapsed_s=time.perf_counter() - started,
+        planner=planner,
+        backend=backend,
+        domain=domain,
+        problem=problem,
+    )
+
+
 def solve(
     domain: str | Path,
     problem: str | Path,
@@ -203,50 +284,22 @@ def solve(
     gets what is left; returns a TaskResult whose `timings` add `loading_s` and whose
     `total_s` is the whole call. `timeout` is the former name of `timeout_s` (deprecated)."""
     started = time.perf_counter()
-    from a2ml_tamp.motion.solver_names import BACKENDS
-    from a2ml_tamp.pddl import PLANNERS, default_worker
-    from a2ml_tamp.status import TaskStatus
+    from a2ml_tamp.pddl import default_worker
     from a2ml_tamp.tamp import solve_task
 
-    if planner not in PLANNERS:
-        raise UnknownNameError("planner", planner, PLANNERS)
-    if backend not in BACKENDS:
-        raise UnknownNameError("backend", backend, BACKENDS)
+    _check_solver_names(planner, backend)
     timeout_s = checked_timeout_s(renamed_timeout(timeout_s, timeout, "timeout", "solve"))
     default_worker().start()  # the planner's imports overlap with the rest of the loading
-    domain_obj, _ = _domain(domain)
-    problem_obj, problem_path = _problem(domain_obj, problem, domain_obj.name)
-    arm, based, q_default = start_state(scene, robot, problem_path)
-    scene_obj = based
-    q = q_default if q_start is None else np.asarray(q_start, dtype=float)
-    violations = arm.limit_violations(q)
-    if violations:
-        name, value, lo, hi = violations[0]
-        raise InputError(
-            f"the start configuration puts {name} at {value:.4f}, outside [{lo:.4f}, {hi:.4f}]",
-            Location(scene_obj.source, field="initial_q"),
-        )
-    world = CollisionWorld(arm, based)
-    if world.in_collision(q):
-        distances = world.distances(q)
-        worst = int(np.argmin(distances.distance))
-        raise InputError(
-            f"the arm collides at its start configuration ({distances.pairs[worst]}, "
-            f"{distances.distance[worst] * 1000:.1f} mm)",
-            Location(scene_obj.source, field="initial_q"),
-        )
+    domain_obj, problem_obj, arm, based, q = _load_task(domain, problem, scene, robot, q_start)
     loading_s = time.perf_counter() - started
     if loading_s >= timeout_s:
-        return _stopped_result(
+        return _loading_timeout(
             arm,
             based,
             q,
-            status=TaskStatus.TIMEOUT,
-            message=(
-                f"the time budget of {timeout_s:g} s ran out while loading the task "
-                f"({loading_s:.2f} s): nothing was planned"
-            ),
-            elapsed_s=time.perf_counter() - started,
+            timeout_s=timeout_s,
+            loading_s=loading_s,
+            started=started,
             planner=planner,
             backend=backend,
             domain=domain_obj.name,
