@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -89,54 +89,90 @@ def plan_action(
     """
     timeout_s = renamed_timeout(timeout_s, time_budget, "time_budget", "plan_action")
     started = time.perf_counter()
-    deadline = started + timeout_s
-    q_start = np.asarray(q_start, dtype=float)
-    given = decomposition is not None
-    attempts = 1 if given else max(1, int(decomposition_attempts))
+    request = _Request(
+        arm=arm,
+        world=world,
+        q_start=np.asarray(q_start, dtype=float),
+        action=action,
+        goal=goal,
+        path=path,
+        backend=backend,
+        started=started,
+        deadline=started + timeout_s,
+        safety_distance=safety_distance,
+        options=solver_options or {},
+        segment_budget=segment_budget,
+    )
+    if decomposition is not None:
+        return _plan_decomposition(request, decomposition, seed)
+    return _plan_with_retries(request, seed, max(1, int(decomposition_attempts)))
+
+
+@dataclass(frozen=True)
+class _Request:
+    """What every decomposition attempt of one `plan_action` call shares: the arm, the
+    world, the start, the action as given, the solvers and their budget."""
+
+    arm: Arm
+    world: CollisionWorld
+    q_start: np.ndarray
+    action: str | Action | Segment | None
+    goal: GoalConstraint | str | None
+    path: PathConstraint | str | None
+    backend: str | Sequence[str]
+    started: float
+    deadline: float
+    safety_distance: float
+    options: dict[str, dict[str, Any]]
+    segment_budget: float
+
+
+def _plan_decomposition(request: _Request, decomposition: Decomposition, seed: int) -> ActionResult:
+    """An explicit decomposition, taken as given: one attempt."""
+    begun = time.perf_counter()
+    refused, _ = _out_of_domain(request.arm, decomposition)
+    timings = {"decomposition_s": time.perf_counter() - begun, "decompositions": 1.0}
+    if refused is not None:
+        return replace(refused, timings=timings)
+    return _refine(request, decomposition, seed=seed, timings=timings)
+
+
+def _plan_with_retries(request: _Request, seed: int, attempts: int) -> ActionResult:
+    """Decompose and refine; an optimised type (III–VII) that fails is decomposed again
+    with another seed while attempts and the time budget last (see `plan_action`)."""
     decomposing = 0.0
     result: ActionResult | None = None
     failures: list[str] = []
     for attempt in range(attempts):
         attempt_seed = seed + attempt * RESEED
         begun = time.perf_counter()
-        if not given:
-            decomposition = decomposition_of(
-                arm, world, q_start, action, goal, path, attempt_seed, safety_distance
-            )
-        assert decomposition is not None
-        refused, computed = _out_of_domain(arm, decomposition)
-        if refused is not None:
-            decomposing += time.perf_counter() - begun
-            result = replace(
-                refused,
-                timings={"decomposition_s": decomposing, "decompositions": float(attempt + 1)},
-            )
-            if not computed or given:
-                return result  # GC(A) itself asks for it: no decomposition can help
-            failures.append(f"decomposition {attempt + 1} (seed {attempt_seed}): {refused.message}")
-            continue  # a computed goal value out of its domain: decompose again
+        decomposition = decomposition_of(
+            request.arm,
+            request.world,
+            request.q_start,
+            request.action,
+            request.goal,
+            request.path,
+            attempt_seed,
+            request.safety_distance,
+        )
+        refused, computed = _out_of_domain(request.arm, decomposition)
         decomposing += time.perf_counter() - begun
         timings = {"decomposition_s": decomposing, "decompositions": float(attempt + 1)}
-        result = _refine(
-            arm,
-            world,
-            q_start,
-            decomposition,
-            backend=backend,
-            deadline=deadline,
-            seed=attempt_seed,
-            safety_distance=safety_distance,
-            options=solver_options or {},
-            segment_budget=segment_budget,
-            started=started,
-            timings=timings,
-        )
+        note = f"decomposition {attempt + 1} (seed {attempt_seed}): "
+        if refused is not None:
+            result = replace(refused, timings=timings)
+            if not computed:
+                return result  # GC(A) itself asks for it: no decomposition can help
+            failures.append(note + refused.message)
+            continue  # a computed goal value out of its domain: decompose again
+        result = _refine(request, decomposition, seed=attempt_seed, timings=timings)
         if not result.ok:
-            failures.append(f"decomposition {attempt + 1} (seed {attempt_seed}): {result.message}")
+            failures.append(note + result.message)
         if (
             result.ok
             or decomposition.type not in OPTIMISED_TYPES
-            or deadline - time.perf_counter() < MIN_RETRY_TIME
+            or request.deadline - time.perf_counter() < MIN_RETRY_TIME
         ):
             break
     assert result is not None
@@ -174,81 +210,85 @@ def _out_of_domain(arm: Arm, decomposition: Decomposition) -> tuple[ActionResult
 
 
 def _refine(
-    arm: Arm,
-    world: CollisionWorld,
-    q_start: np.ndarray,
+    request: _Request,
     decomposition: Decomposition,
     *,
-    backend: str | Sequence[str],
-    deadline: float,
     seed: int,
-    safety_distance: float,
-    options: dict[str, dict[str, Any]],
-    segment_budget: float,
-    started: float,
     timings: dict[str, float],
 ) -> ActionResult:
     """One decomposition's segments solved in turn, each from where the previous one ended,
     joined and validated (see `plan_action`); the first segment left unfinished ends it."""
+    arm, world, started = request.arm, request.world, request.started
     if not decomposition.feasible or decomposition.action is None:
         timings["total_s"] = time.perf_counter() - started
         return ActionResult(
             status=ActionStatus.GEOMETRIC_FAILURE,
             decomposition=decomposition,
             segments=(),
-            trajectory=JointTrajectory.stationary(q_start),
+            trajectory=JointTrajectory.stationary(request.q_start),
             validation=None,
             message=decomposition.reasons.get("cause", "the action cannot be decomposed"),
             cause=FailureCause(decomposition.reasons.get("kind", "unreachable")),
             timings=timings,
         )
     segments = decomposition.action.segments
-    backends = backend_names(backend, len(segments))
-    solvers = SolverCache(options)
+    backends = backend_names(request.backend, len(segments))
+    solvers = SolverCache(request.options)
     records: list[SegmentRecord] = []
     pieces: list[JointTrajectory] = []
-    q = q_start
-    clock = 0.0
+    q = request.q_start
     for index, (segment, choice) in enumerate(zip(segments, backends, strict=True)):
-        timed = segment.with_duration(segment_duration(segment, initial_state(arm, q)))
-        soft = decomposition.soft_hold(index)
-        task = SegmentTask(
-            arm=arm,
-            world=world,
-            segment=timed,
-            q_start=q,
-            index=index,
-            soft=soft,
-            soft_path=decomposition.soft_path and index == 0,
-            seed=seed,
-            safety_distance=safety_distance,
-            deadline=deadline,
-            segment_budget=segment_budget,
-        )
-        outcome = solve_segment(task, solvers.order(choice, timed, soft), solvers)
+        task = _segment_task(request, decomposition, segment, index, q, seed)
+        outcome = solve_segment(task, solvers.order(choice, task.segment, task.soft), solvers)
         result = outcome.result
         if result is None:
-            return _timeout(decomposition, records, pieces, q_start, timings, started)
-        duration = result.trajectory.duration
+            return _timeout(decomposition, records, pieces, request.q_start, timings, started)
+        t_start = records[-1].t_end if records else 0.0
         records.append(
             SegmentRecord(
                 index=index,
-                segment=timed,
-                text=to_text(timed),
+                segment=task.segment,
+                text=to_text(task.segment),
                 backend=outcome.backend,
                 result=result,
                 attempts=outcome.attempts,
-                t_start=clock,
-                t_end=clock + duration,
+                t_start=t_start,
+                t_end=t_start + result.trajectory.duration,
             )
         )
         pieces.append(result.trajectory)
-        clock += duration
         if not result.done:
             timings["total_s"] = time.perf_counter() - started
             return _segment_failed(world, decomposition, records, pieces, task, outcome, timings)
         q = result.q_final
     return _joined(arm, world, decomposition, pieces, records, started, timings)
+
+
+def _segment_task(
+    request: _Request,
+    decomposition: Decomposition,
+    segment: Segment,
+    index: int,
+    q: np.ndarray,
+    seed: int,
+) -> SegmentTask:
+    """Segment `index` to be solved from `q`, its T set from its distance D at the start
+    (eq. 9) unless the user wrote it; its soft holds and soft path from the decomposition."""
+    arm = request.arm
+    timed = segment.with_duration(segment_duration(segment, initial_state(arm, q)))
+    return SegmentTask(
+        arm=arm,
+        world=request.world,
+        segment=timed,
+        q_start=q,
+        index=index,
+        soft=decomposition.soft_hold(index),
+        soft_path=decomposition.soft_path and index == 0,
+        seed=seed,
+        safety_distance=request.safety_distance,
+        deadline=request.deadline,
+        segment_budget=request.segment_budget,
+    )
 
 
 def _segment_failed(
