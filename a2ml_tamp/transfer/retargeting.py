@@ -49,7 +49,8 @@ from a2ml_tamp.language import (
     to_text,
 )
 from a2ml_tamp.pddl import GroundAction
-from a2ml_tamp.scene import CollisionWorld, Scene, validate_trajectory
+from a2ml_tamp.scene import CollisionWorld, Pose, Scene, validate_trajectory
+from a2ml_tamp.status import TaskStatus
 from a2ml_tamp.tamp import StepRecord, TaskResult
 from a2ml_tamp.trajectory import JointTrajectory
 from a2ml_tamp.transfer.description import Description
@@ -259,33 +260,75 @@ def replay(
     based = scene if scene is not None else Scene()
     world = CollisionWorld(target, based)
     ratio = length_ratio(description.arm, target)
-    shoulders = None
-    if axes == "base":
-        series = description.series
-        shoulders = [
-            [series.O_s[fit.window.start] for fit in action] for action in description.actions
-        ]
+    shoulders = _recorded_shoulders(description) if axes == "base" else None
     task = scaled_task(description.task, ratio, shoulders)
     q_start, start_from = start_configuration(description, target, ratio, world)
-    q = q_start
-    replays: list[ActionReplay] = []
-    steps: list[StepRecord] = []
-    pieces: list[JointTrajectory] = []
-    clock = 0.0
-    problems = []
     objects = {body.name: body.pose for body in based.objects}
+    replayed = _replay_actions(task, target, world, q_start, seed, objects)
+    task_result = _transfer_result(description, target, based, world, q_start, replayed)
+    return Transfer(
+        description=description,
+        target=target,
+        ratio=ratio,
+        task=task,
+        q_start=q_start,
+        start_from=start_from,
+        replays=tuple(replayed.replays),
+        task_result=task_result,
+        problems=tuple(replayed.problems),
+    )
+
+
+def _recorded_shoulders(description: Description) -> list[list[np.ndarray]]:
+    """O_s at each fitted segment's start, per action (axes "base": the source's r, l)."""
+    series = description.series
+    return [[series.O_s[fit.window.start] for fit in action] for action in description.actions]
+
+
+@dataclass
+class _Replayed:
+    """The actions replayed so far: each one's replay, the step records and time-shifted
+    trajectories of the reproduced ones, and the problems of the others."""
+
+    replays: list[ActionReplay] = field(default_factory=list)
+    steps: list[StepRecord] = field(default_factory=list)
+    pieces: list[JointTrajectory] = field(default_factory=list)
+    problems: list[str] = field(default_factory=list)
+
+
+def _replay_actions(
+    task: Task,
+    target: Arm,
+    world: CollisionWorld,
+    q_start: np.ndarray,
+    seed: int,
+    objects: dict[str, Pose],
+) -> _Replayed:
+    """Each action planned from where the last reproduced one ended; one that cannot be
+    reproduced is reported and skipped. `objects`: the scene's poses (nothing is moved)."""
+    replayed = _Replayed()
+    q = q_start
+    clock = 0.0
     for index, action in enumerate(task.actions):
         result, backends = _replay_action(target, world, q, action, seed + index)
         problem = None if result.ok else _problem(result)
-        replays.append(ActionReplay(index, to_text(action), result, backends, problem))
+        replayed.replays.append(
+            ActionReplay(
+                index=index,
+                text=to_text(action),
+                result=result,
+                backends=backends,
+                problem=problem,
+            )
+        )
         if problem is not None:
-            problems.append(f"action {index + 1}: {problem}")
+            replayed.problems.append(f"action {index + 1}: {problem}")
             continue
         trajectory = result.trajectory.shifted(clock - result.trajectory.t_start)
-        pieces.append(trajectory)
-        steps.append(
+        replayed.pieces.append(trajectory)
+        replayed.steps.append(
             StepRecord(
-                index=len(steps),
+                index=len(replayed.steps),
                 action=GroundAction(f"transferred-action-{index + 1}"),
                 annotation=None,
                 result=result,
@@ -298,11 +341,25 @@ def replay(
         )
         clock += trajectory.duration
         q = result.q_final
+    return replayed
+
+
+def _transfer_result(
+    description: Description,
+    target: Arm,
+    based: Scene,
+    world: CollisionWorld,
+    q_start: np.ndarray,
+    replayed: _Replayed,
+) -> TaskResult:
+    """The reproduced actions joined and validated, as a plan result (`result_to_json`)."""
+    pieces = replayed.pieces
     joined = pieces[0] if pieces else JointTrajectory.stationary(q_start)
     for piece in pieces[1:]:
         joined = joined.then(piece)
     report = validate_trajectory(target, world, joined)
-    status = "solved" if not problems and report.ok else "geometric_failure"
+    problems = replayed.problems
+    solved = not problems and report.ok
     message = "; ".join(problems) if problems else ""
     if not report.ok:
         message = f"{message}; the joined trajectory fails validation: {report.first_violation}"
@@ -313,30 +370,19 @@ def replay(
         "min_clearance": report.min_clearance if np.isfinite(report.min_clearance) else None,
         "checks": report.checks,
     }
-    task_result = TaskResult(
-        status=status,
+    return TaskResult(
+        status=TaskStatus.SOLVED if solved else TaskStatus.GEOMETRIC_FAILURE,
         arm=target,
         scene=based,
         q_start=q_start,
-        steps=tuple(steps),
+        steps=tuple(replayed.steps),
         trajectory=joined,
         replans=(),
         verification=verification,
-        timings={"total_s": sum(r.result.timings.get("total_s", 0.0) for r in replays)},
+        timings={"total_s": sum(r.result.timings.get("total_s", 0.0) for r in replayed.replays)},
         message=message,
         planner="none",  # no symbolic planning: the actions are the description's
         backend="qp",
         domain="transfer",
         problem=description.recording.source,
-    )
-    return Transfer(
-        description,
-        target,
-        ratio,
-        task,
-        q_start,
-        start_from,
-        tuple(replays),
-        task_result,
-        tuple(problems),
     )
