@@ -32,7 +32,7 @@ from a2ml_tamp.outputs.likeness import (
     segment_likeness,
 )
 from a2ml_tamp.outputs.reference import segment_reference_data
-from a2ml_tamp.tamp import TaskResult
+from a2ml_tamp.tamp import Replan, TaskResult
 
 SCHEMA_PATH = Path(__file__).with_name("plan_result.schema.json")
 FORMAT_VERSION = 2
@@ -185,13 +185,13 @@ def _action(arm: Arm, step: Any, series: KinematicSeries) -> dict[str, Any]:
     return entry
 
 
-def result_to_json(result: TaskResult) -> dict[str, Any]:
-    """The plan result as JSON-ready data (plan_result.schema.json); `result` may also be one
-    action's result from `a2ml_tamp.plan_action`."""
+def _as_task_result(result: object) -> TaskResult:
+    """A TaskResult, or one action's result (`a2ml_tamp.plan_action`) as a task's."""
     as_task = getattr(result, "as_task_result", None)
     if as_task is not None:
-        result = as_task()
-    elif not isinstance(result, TaskResult):
+        task: TaskResult = as_task()
+        return task
+    if not isinstance(result, TaskResult):
         from a2ml_tamp.errors import A2mlError
 
         raise A2mlError(
@@ -199,6 +199,24 @@ def result_to_json(result: TaskResult) -> dict[str, Any]:
             f"{type(result).__name__} (wrap an ActionResult with "
             "a2ml_tamp.outputs.action_result.PlannedAction)"
         )
+    return result
+
+
+def _replan(replan: Replan) -> dict[str, Any]:
+    """One iteration of the feedback loop, as the schema's `replans` item."""
+    return {
+        "iteration": replan.iteration,
+        "failed_action": replan.failed_action,
+        "reason": replan.reason,
+        "fact_added": list(replan.facts_added),
+        "replanned_from": replan.replanned_from,
+    }
+
+
+def result_to_json(result: TaskResult) -> dict[str, Any]:
+    """The plan result as JSON-ready data (plan_result.schema.json); `result` may also be one
+    action's result from `a2ml_tamp.plan_action`."""
+    result = _as_task_result(result)
     trajectory = result.trajectory
     verification = dict(result.verification)
     verification["min_clearance"] = _finite(verification.get("min_clearance"))  # type: ignore[arg-type]
@@ -224,16 +242,7 @@ def result_to_json(result: TaskResult) -> dict[str, Any]:
             "q": trajectory.q.tolist(),
             "qd": trajectory.qd.tolist(),
         },
-        "replans": [
-            {
-                "iteration": r.iteration,
-                "failed_action": r.failed_action,
-                "reason": r.reason,
-                "fact_added": list(r.facts_added),
-                "replanned_from": r.replanned_from,
-            }
-            for r in result.replans
-        ],
+        "replans": [_replan(r) for r in result.replans],
         "symbolic_plans": [list(p) for p in result.plans],
         "verification": verification,
         "timings": {
