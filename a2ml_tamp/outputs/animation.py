@@ -186,20 +186,47 @@ def animation_payload(data: dict[str, Any], fps: float = DEFAULT_FPS) -> dict[st
     bodies, moving = _arm_bodies(arm)
     for track, body in enumerate(b for b in bodies if "pose" not in b):
         body["track"] = track
-    scene = data["scene"]
+    bodies += _scene_bodies(data["scene"], len(moving))
+    objects = [o["name"] for o in data["scene"].get("objects", [])]
+    poses, wrist = _frames(arm, trajectory, times, moving, objects, _ObjectTracks(data))
+    return {
+        "meta": _meta(data, arm, trajectory),
+        "bodies": bodies,
+        "times": [round(float(t), 6) for t in times],
+        "tracks": len(moving) + len(objects),
+        "poses": base64.b64encode(poses.astype("<f4").tobytes()).decode("ascii"),
+        "wrist": np.round(wrist, 5).reshape(-1).tolist(),
+        "actions": _actions(data),
+    }
+
+
+def _scene_bodies(scene: dict[str, Any], first_track: int) -> list[dict[str, Any]]:
+    """The scene's obstacles (a fixed pose) and objects (a track each, from `first_track`)."""
+    bodies: list[dict[str, Any]] = []
     for obstacle in scene.get("obstacles", []):
         pose = list(_pose7(_pose_of(obstacle["pose"])))
         bodies.append(
             {"name": obstacle["name"], "kind": "obstacle", "colour": OBSTACLE_COLOUR,
              "pose": pose, **_scene_shape(obstacle)}
         )  # fmt: skip
-    objects = [o["name"] for o in scene.get("objects", [])]
     for k, item in enumerate(scene.get("objects", [])):
         bodies.append(
-            {"name": item["name"], "kind": "object", "track": len(moving) + k,
+            {"name": item["name"], "kind": "object", "track": first_track + k,
              "colour": OBJECT_COLOURS[k % len(OBJECT_COLOURS)], **_scene_shape(item)}
         )  # fmt: skip
-    tracks = _ObjectTracks(data)
+    return bodies
+
+
+def _frames(
+    arm: Arm,
+    trajectory: JointTrajectory,
+    times: np.ndarray,
+    moving: list[int],
+    objects: list[str],
+    tracks: _ObjectTracks,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Per frame: the pose (x, y, z, quaternion) of every moving arm body and object, and
+    the wrist centre W."""
     geometry_data = arm.collision_model.createData()
     model_data = arm.model.createData()
     poses = np.empty((len(times), len(moving) + len(objects), 7), dtype=np.float32)
@@ -215,24 +242,21 @@ def animation_payload(data: dict[str, Any], fps: float = DEFAULT_FPS) -> dict[st
         for k, name in enumerate(objects):
             poses[f, len(moving) + k] = tracks.pose(name, float(t), hand)
         wrist[f] = arm_pose.wrist
+    return poses, wrist
+
+
+def _meta(data: dict[str, Any], arm: Arm, trajectory: JointTrajectory) -> dict[str, Any]:
+    """What the viewer's header shows: robot, status, task, duration, verification."""
     verification = data.get("verification", {})
     return {
-        "meta": {
-            "robot": data["robot"]["name"],
-            "status": data["status"],
-            "message": data.get("message", ""),
-            "domain": data.get("domain", ""),
-            "problem": data.get("problem", ""),
-            "duration": trajectory.duration,
-            "t_start": trajectory.t_start,
-            "verified": bool(verification.get("ok", False)),
-            "min_clearance": verification.get("min_clearance"),
-            "shoulder_centre": list(map(float, arm.shoulder_centre)),
-        },
-        "bodies": bodies,
-        "times": [round(float(t), 6) for t in times],
-        "tracks": len(moving) + len(objects),
-        "poses": base64.b64encode(poses.astype("<f4").tobytes()).decode("ascii"),
-        "wrist": np.round(wrist, 5).reshape(-1).tolist(),
-        "actions": _actions(data),
+        "robot": data["robot"]["name"],
+        "status": data["status"],
+        "message": data.get("message", ""),
+        "domain": data.get("domain", ""),
+        "problem": data.get("problem", ""),
+        "duration": trajectory.duration,
+        "t_start": trajectory.t_start,
+        "verified": bool(verification.get("ok", False)),
+        "min_clearance": verification.get("min_clearance"),
+        "shoulder_centre": list(map(float, arm.shoulder_centre)),
     }
