@@ -19,7 +19,7 @@ import json
 import os
 import sys
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
@@ -221,8 +221,6 @@ def run_batch(
 ) -> int:
     """`a2ml-tamp batch` (module docstring); the exit code: 0 every problem solved, 1 some
     not (their status is in the table), 2 bad input."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
-
     stream = stream or sys.stdout
     if workers is not None and broker is not None:
         raise A2mlError("give --workers (this machine) or --broker (the cluster), not both")
@@ -240,7 +238,25 @@ def run_batch(
         "max_scene_bodies": 1_000_000,
         "max_json_depth": 256,
     }
-    items = batch_items(problems, folder, domain, **options)
+    outcomes, todo = _skip_finished(batch_items(problems, folder, domain, **options))
+    runner = (
+        run_cluster(todo, broker)
+        if broker is not None
+        else run_local(todo, workers or max(1, os.cpu_count() or 1))
+    )
+    outcomes += _with_progress_bar(runner, len(todo))
+    _summary(outcomes, stream)
+    planned = [o for o in outcomes if o.status != "skipped"]
+    skipped = len(outcomes) - len(planned)
+    stream.write(f"{len(planned)} planned, {skipped} skipped (finished before), in {folder}\n")
+    solved = all(o.status == "solved" or (o.status == "skipped" and o.message == "solved")
+                 for o in outcomes)  # fmt: skip
+    return EXIT_OK if solved else EXIT_SOME_UNSOLVED
+
+
+def _skip_finished(items: Sequence[BatchItem]) -> tuple[list[Outcome], list[BatchItem]]:
+    """The `skipped` outcomes of the items whose result file is already finished, and the
+    items left to plan."""
     outcomes: list[Outcome] = []
     todo = []
     for item in items:
@@ -250,12 +266,23 @@ def run_batch(
         else:
             replans = len(known.get("replans", ()))
             total = float(known.get("timings", {}).get("total_s", 0.0))
-            outcomes.append(Outcome(item.label, "skipped", total, replans, known["status"]))
-    runner = (
-        run_cluster(todo, broker)
-        if broker is not None
-        else run_local(todo, workers or max(1, os.cpu_count() or 1))
-    )
+            outcomes.append(
+                Outcome(
+                    label=item.label,
+                    status="skipped",
+                    seconds=total,
+                    replans=replans,
+                    message=known["status"],
+                )
+            )
+    return outcomes, todo
+
+
+def _with_progress_bar(runner: Iterable[Outcome], total: int) -> list[Outcome]:
+    """The runner's outcomes as they come, a progress bar on a terminal's stderr."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+    outcomes: list[Outcome] = []
     with Progress(
         "[progress.description]{task.description}",
         BarColumn(),
@@ -264,14 +291,8 @@ def run_batch(
         transient=False,
         disable=not sys.stderr.isatty(),
     ) as bar:
-        task = bar.add_task("planning", total=len(todo))
+        task = bar.add_task("planning", total=total)
         for outcome in runner:
             outcomes.append(outcome)
             bar.advance(task)
-    _summary(outcomes, stream)
-    planned = [o for o in outcomes if o.status != "skipped"]
-    skipped = len(outcomes) - len(planned)
-    stream.write(f"{len(planned)} planned, {skipped} skipped (finished before), in {folder}\n")
-    solved = all(o.status == "solved" or (o.status == "skipped" and o.message == "solved")
-                 for o in outcomes)  # fmt: skip
-    return EXIT_OK if solved else EXIT_SOME_UNSOLVED
+    return outcomes
