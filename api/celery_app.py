@@ -22,12 +22,17 @@ import logging
 import os
 import sys
 import time
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from celery import Celery, signals
 from celery.exceptions import SoftTimeLimitExceeded
 
 from a2ml_tamp.api.settings import Settings, get_settings
+
+if TYPE_CHECKING:  # for the annotations; the functions import them where they run
+    from a2ml_tamp.api.inputs import PlanJob
+    from a2ml_tamp.api.jobs import JobRecord
+    from a2ml_tamp.api.redis_jobs import SyncJobs
 
 log = logging.getLogger("a2ml_tamp.api")
 
@@ -89,11 +94,8 @@ def plan_task(
 ) -> dict[str, Any]:
     """Run one plan job (see the module docstring); `deadline` (epoch seconds) bounds the
     queue and the plan together (POST /plan), None gives the plan its whole budget."""
-    from a2ml_tamp.api.errors import job_error_body
     from a2ml_tamp.api.inputs import PlanJob
-    from a2ml_tamp.api.planning import worker_error
     from a2ml_tamp.api.timeout_result import timeout_result
-    from a2ml_tamp.api.worker import run_job
 
     settings: Settings = task.app.conf.a2ml_settings
     store = _store(settings)
@@ -116,27 +118,51 @@ def plan_task(
         )
         result = timeout_result(job, message, time.time() - record.created_at)
     else:
-        try:
-            try:
-                answer = run_job(
-                    job.message(budget),
-                    lambda event: store.emit(job_id, event),
-                    passthrough=(SoftTimeLimitExceeded,),
-                )
-            except BaseException:  # the soft limit, or SIGTERM (revoked: billiard's SystemExit)
-                _kill_what_it_started()
-                raise
-        except SoftTimeLimitExceeded:
-            message = (
-                f"the time budget of {job.timeout_s:g} s ran out; the plan was stopped at "
-                "the deadline"
-            )
-            answer = {"ok": True, "result": timeout_result(job, message, time.time() - started)}
-        if answer["ok"]:
-            result = answer["result"]
-        else:
-            error = job_error_body(worker_error(answer.get("error") or {}))
+        result, error = _run_plan(job, budget, store, job_id, started)
     ended = record.ended(result, error)
+    _finish(store, ended, result, error, started)
+    return {"status": ended.state}
+
+
+def _run_plan(
+    job: PlanJob, budget: float, store: SyncJobs, job_id: str, started: float
+) -> tuple[dict[str, Any] | None, dict[str, Any] | None]:
+    """The plan run within `budget` seconds, its events sent to the store: (result, None),
+    or (None, the error body); the soft time limit gives a timeout result."""
+    from a2ml_tamp.api.errors import job_error_body
+    from a2ml_tamp.api.planning import worker_error
+    from a2ml_tamp.api.timeout_result import timeout_result
+    from a2ml_tamp.api.worker import run_job
+
+    try:
+        try:
+            answer = run_job(
+                job.message(budget),
+                lambda event: store.emit(job_id, event),
+                passthrough=(SoftTimeLimitExceeded,),
+            )
+        except BaseException:  # the soft limit, or SIGTERM (revoked: billiard's SystemExit)
+            _kill_what_it_started()
+            raise
+    except SoftTimeLimitExceeded:
+        message = (
+            f"the time budget of {job.timeout_s:g} s ran out; the plan was stopped at the deadline"
+        )
+        answer = {"ok": True, "result": timeout_result(job, message, time.time() - started)}
+    if answer["ok"]:
+        return answer["result"], None
+    return None, job_error_body(worker_error(answer.get("error") or {}))
+
+
+def _finish(
+    store: SyncJobs,
+    ended: JobRecord,
+    result: dict[str, Any] | None,
+    error: dict[str, Any] | None,
+    started: float,
+) -> None:
+    """The job's record and its last event stored; retried while the soft time limit
+    strikes (finishing is idempotent)."""
     event = (
         {"type": "done", "status": (result or {}).get("status")}
         if error is None
@@ -148,7 +174,6 @@ def plan_task(
             break
         except SoftTimeLimitExceeded:
             continue
-    return {"status": ended.state}
 
 
 @signals.worker_init.connect
