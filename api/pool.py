@@ -349,13 +349,7 @@ class PlanningPool:
                 self._release(worker)
             waited = worker is None or time.monotonic() - asked > 0.05
             return Expired(False, time.monotonic() - started, waited=waited), deadline
-        try:
-            line = (json.dumps(message_for(left), allow_nan=False) + "\n").encode("utf-8")
-        except BaseException as error:  # nothing was sent: the worker is as it was
-            self._release(worker)
-            if isinstance(error, Exception):
-                raise JobNotSent(f"the job cannot be written for a worker: {error!r}") from None
-            raise
+        line = self._job_line(message_for, left, worker)
         self._busy[worker.number] = deadline + self.kill_grace_s
         try:
             if on_event is not None:
@@ -386,12 +380,30 @@ class PlanningPool:
             raise
         finally:
             self._busy.pop(worker.number, None)
+        self._settle(worker, data, asked)
+        return Answer(data, time.monotonic() - started), deadline
+
+    def _job_line(
+        self, message_for: Callable[[float], dict[str, Any]], left: float, worker: _Worker
+    ) -> bytes:
+        """The job's message for `left` seconds, as the line a worker reads; when it cannot
+        be written, nothing was sent and `worker` is released as it was."""
+        try:
+            return (json.dumps(message_for(left), allow_nan=False) + "\n").encode("utf-8")
+        except BaseException as error:  # nothing was sent: the worker is as it was
+            self._release(worker)
+            if isinstance(error, Exception):
+                raise JobNotSent(f"the job cannot be written for a worker: {error!r}") from None
+            raise
+
+    def _settle(self, worker: _Worker, data: dict[str, Any], asked: float) -> None:
+        """After an answer: the worker back in the pool (replaced when it reached its memory
+        cap), the job's duration recorded for the retry estimate."""
         if (data.get("error") or {}).get("type") == "memory":
             self._replace_soon(worker)  # at its cap: a fresh process takes its place
         else:
             self._release(worker)
         self._durations.append(time.monotonic() - asked)
-        return Answer(data, time.monotonic() - started), deadline
 
     def _replace_soon(self, worker: _Worker) -> None:
         task = asyncio.get_running_loop().create_task(self._replace(worker))
