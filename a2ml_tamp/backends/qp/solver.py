@@ -297,6 +297,12 @@ class _Run:
         self.watch_pairs = len(world.pairs) > 0
 
     def execute(self, clock: float) -> SegmentResult:
+        """The control loop of eq. 7 from `clock`: one QP per step, tracking the reference
+        and then settling on the segment's end, concluded as a SegmentResult.
+
+        Long because it is the QP step loop: every buffer is hoisted into a local once and
+        each step updates them in place; split into per-step calls, it would pay Python's
+        call and attribute cost on every one of thousands of steps."""
         options, arm, recorder = self.options, self.arm, self.recorder
         kinematics, backend, world = self.kinematics, self.backend, self.world
         gain = options.gain
