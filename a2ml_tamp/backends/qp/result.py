@@ -22,7 +22,7 @@ from a2ml_tamp.backends.qp.integration import TrapezoidRecorder
 from a2ml_tamp.errors import A2mlError, OutOfLimitsError
 from a2ml_tamp.language import StateVariable
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
-from a2ml_tamp.scene.validate import stretched_for_limits
+from a2ml_tamp.scene.validate import ValidationReport, stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
 
 
@@ -65,6 +65,39 @@ def within_tolerance(
     return True
 
 
+def _validated(
+    arm: Arm,
+    world: CollisionWorld,
+    trajectory: JointTrajectory,
+    stats: dict[str, Any],
+    stretch_for_timing: bool,
+) -> tuple[JointTrajectory, ValidationReport]:
+    """The recorded motion and its validation report, stretched in time first when asked and
+    only timing faults stand in the way; the report's figures go into `stats`."""
+    clock = perf_counter()
+    report = validate_trajectory(arm, world, trajectory)
+    if stretch_for_timing:
+        stretch = stretched_for_limits(arm, world, trajectory, report)
+        if stretch is not None:  # the bells could not be followed within the limits
+            trajectory, report = stretch.trajectory, stretch.after
+            stats["stretched_by"] = stretch.factor
+            stats["stretch"] = stretch.describe()
+    stats["validation_s"] = perf_counter() - clock
+    stats["min_clearance"] = report.min_clearance
+    stats["max_velocity_ratio"] = report.max_velocity_ratio
+    stats["max_limit_violation"] = report.max_limit_violation
+    return trajectory, report
+
+
+def _residual_text(final: Mapping[str, float]) -> str:
+    """The residuals per variable for a message: P_w in mm, the angles in rad."""
+    return ", ".join(
+        f"{name} {value * (1e3 if name == StateVariable.P_W.symbol else 1.0):.3g}"
+        f"{' mm' if name == StateVariable.P_W.symbol else ' rad'}"
+        for name, value in final.items()
+    )
+
+
 def conclude(
     arm: Arm,
     world: CollisionWorld,
@@ -89,28 +122,12 @@ def conclude(
     `stretch_for_timing`, a motion whose only faults are timing ones (velocity,
     acceleration) is first stretched in time (`stretched_for_limits`; `stats["stretched_by"]`
     and the message say so)."""
-    trajectory = recorder.trajectory()
-    clock = perf_counter()
-    report = validate_trajectory(arm, world, trajectory)
-    if stretch_for_timing:
-        stretch = stretched_for_limits(arm, world, trajectory, report)
-        if stretch is not None:  # the bells could not be followed within the limits
-            trajectory, report = stretch.trajectory, stretch.after
-            stats["stretched_by"] = stretch.factor
-            stats["stretch"] = stretch.describe()
-    stats["validation_s"] = perf_counter() - clock
-    stats["min_clearance"] = report.min_clearance
-    stats["max_velocity_ratio"] = report.max_velocity_ratio
-    stats["max_limit_violation"] = report.max_limit_violation
+    trajectory, report = _validated(arm, world, recorder.trajectory(), stats, stretch_for_timing)
     excess = limit_excess(arm, trajectory)
     stats["limit_excess"] = excess
     stats["tolerances"] = {"position": position_tolerance, "angle": angle_tolerance}
     final = dict(final)
-    text = ", ".join(
-        f"{name} {value * (1e3 if name == StateVariable.P_W.symbol else 1.0):.3g}"
-        f"{' mm' if name == StateVariable.P_W.symbol else ' rad'}"
-        for name, value in final.items()
-    )
+    text = _residual_text(final)
     if not report.ok:
         stats["first_violation"] = report.first_violation.to_data()  # type: ignore[union-attr]
         beyond = ", ".join(f"{name} by {value:.4g} rad" for name, value in excess.items())
