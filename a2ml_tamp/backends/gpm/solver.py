@@ -156,6 +156,11 @@ class GpmSolver:
         clock: float,
         swivel_known: bool,
     ) -> SegmentResult:
+        """Integrate eq. 15 along the reference `states` / `velocities` (CPSA rows), then
+        settle on `end`; θ_sw is judged only when `swivel_known`.
+
+        Long because it is the GPM's step loop, like the QP's: the reference rows, gains and
+        tolerances are read into locals once and every step uses them in place."""
         world = CollisionWorld(arm) if world is None else world
         track = states.shape[0] - 1
         settle = math.ceil(self.settle_time / self.dt - 1e-9)
@@ -164,7 +169,6 @@ class GpmSolver:
         reference_states, reference_velocities = states.tolist(), velocities.tolist()
         end_state = end.tolist()
         median = 0.5 * (arm.lower + arm.upper)  # Q̄ of eq. 16
-        identity = np.eye(7)
         gain, k_null = self.gain, self.k
         position_tol = self.position_tolerance * _SETTLE_FRACTION
         angle_tol = self.angle_tolerance * _SETTLE_FRACTION
@@ -188,10 +192,7 @@ class GpmSolver:
                     break
             # X' = [P_w'; ω_w] of the reference + K e (θ_sw ignored)
             wrist_rate = np.array([v_ref[i] + gain * error[i] for i in range(6)])
-            jacobian = kinematics.jacobian[0:6]  # [J_w; J_hand]
-            inverse = np.linalg.pinv(jacobian)
-            gradient = -2.0 * (q - median)  # ∇H(Q), eq. 16
-            velocity = inverse @ wrist_rate + k_null * ((identity - inverse @ jacobian) @ gradient)
+            velocity = _gpm_velocity(kinematics.jacobian[0:6], wrist_rate, q, median, k_null)
             if not np.all(np.abs(velocity) <= divergence):  # also catches NaN
                 diverged = True
                 break
@@ -211,8 +212,22 @@ class GpmSolver:
             "diverged": diverged,
             "steps": steps,
             "samples": recorder.count,
-            "solve_s": perf_counter() - clock,
         }
+        stats["solve_s"] = perf_counter() - clock
+        return self._conclude(arm, world, recorder, final, stats, timed_out=timed_out)
+
+    def _conclude(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        recorder: TrapezoidRecorder,
+        final: dict[str, float],
+        stats: dict[str, Any],
+        *,
+        timed_out: bool,
+    ) -> SegmentResult:
+        """The integrated motion validated and judged (`conclude`): P_w and O_w against the
+        tolerances, θ_sw reported only."""
         return conclude(
             arm,
             world,
@@ -224,12 +239,21 @@ class GpmSolver:
             stats=stats,
             stalled_because=(
                 "the pseudoinverse diverged near a singularity"
-                if diverged
+                if stats["diverged"]
                 else "the wrist did not reach its goal"
             ),
             timed_out=timed_out,
             ignore=(_SWIVEL,),
         )
+
+
+def _gpm_velocity(
+    jacobian: np.ndarray, wrist_rate: np.ndarray, q: np.ndarray, median: np.ndarray, k: float
+) -> np.ndarray:
+    """Eqs. 15–16: Q' = J⁺ X' + k (I − J⁺ J) ∇H(Q), ∇H = −2 (Q − Q̄); J = [J_w; J_hand]."""
+    inverse = np.linalg.pinv(jacobian)
+    gradient = -2.0 * (q - median)  # ∇H(Q), eq. 16
+    return inverse @ wrist_rate + k * ((np.eye(7) - inverse @ jacobian) @ gradient)
 
 
 def _steps(duration: float, dt: float) -> int:
