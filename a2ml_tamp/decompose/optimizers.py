@@ -420,34 +420,18 @@ def opt2(
             hints_values[variable] = target[variable]
     parametrisation = _Parametrisation(free, initial)
     low, high = size_bounds(arm, path, initial)
-
-    ends = PathEnd(path, initial)
-
-    def unpack(x: np.ndarray) -> tuple[float, Values]:
-        size = float(np.clip(x[0], low, high)) if high > low else 0.0
-        values = {**ends.values(size), **parametrisation.unpack(x[1:])}
-        return size, values
-
-    def evaluate(x: np.ndarray) -> tuple[float, np.ndarray | None, float, Values]:
-        size, values = unpack(x)
-        q, infeasibility = search.configuration(path_space, values)
-        penalty = (
-            0.0 if low <= x[0] <= high or high <= low else (abs(x[0] - np.clip(x[0], low, high)))
-        )
-        if q is None:
-            return INFEASIBLE * (1.0 + infeasibility) + penalty, None, size, values
-        achieved = state_values(arm, q)
-        if then_reachable is not None:
-            following = {v: achieved[v] for v in complete_variables(target_space)}
-            following.update(then_reachable)
-            q_next, later = search.configuration(target_space, following)
-            if q_next is None:
-                return INFEASIBLE * (0.5 + 0.5 * later) + penalty, None, size, values
-        error = sum(
-            scaled(v, variable_error(v, achieved[v], value)) ** 2 for v, value in target.items()
-        )
-        return error + penalty, q, size, values
-
+    evaluate = _PathEndObjective(
+        arm=arm,
+        search=search,
+        target=target,
+        target_space=target_space,
+        path_space=path_space,
+        then_reachable=then_reachable,
+        ends=PathEnd(path, initial),
+        parametrisation=parametrisation,
+        low=low,
+        high=high,
+    )
     rng = np.random.default_rng(rng_seed)
     free_starts = _starts(parametrisation, [initial, hints_values], rng, max(4, starts // 4))
     sizes = np.linspace(low, high, 9) if high > low else np.array([0.0])
@@ -456,6 +440,54 @@ def opt2(
     x, _ = _search(lambda x: evaluate(x)[0], candidates, 2, 300)
     error, q, size, values = evaluate(x)
     return _outcome("Opt2", arm, free, values, size, q, error, target, search)
+
+
+@dataclass(frozen=True)
+class _PathEndObjective:
+    """Opt2's objective (eq. 14) at x = [S, free values]: the scaled squared error of the
+    path's end to the target, plus a penalty for S outside [low, high]; an end without a
+    feasible configuration (or, type VII, from which G1 is out of reach) costs INFEASIBLE."""
+
+    arm: Arm
+    search: ConfigurationSearch
+    target: Values
+    target_space: Space
+    path_space: Space
+    then_reachable: Values | None
+    ends: PathEnd
+    parametrisation: _Parametrisation
+    low: float
+    high: float
+
+    def unpack(self, x: np.ndarray) -> tuple[float, Values]:
+        """S (clipped to its bounds) and the state values at the path's end."""
+        low, high = self.low, self.high
+        size = float(np.clip(x[0], low, high)) if high > low else 0.0
+        values = {**self.ends.values(size), **self.parametrisation.unpack(x[1:])}
+        return size, values
+
+    def __call__(self, x: np.ndarray) -> tuple[float, np.ndarray | None, float, Values]:
+        """(cost, the end's configuration or None, S, the end's values)."""
+        low, high = self.low, self.high
+        size, values = self.unpack(x)
+        q, infeasibility = self.search.configuration(self.path_space, values)
+        penalty = (
+            0.0 if low <= x[0] <= high or high <= low else (abs(x[0] - np.clip(x[0], low, high)))
+        )
+        if q is None:
+            return INFEASIBLE * (1.0 + infeasibility) + penalty, None, size, values
+        achieved = state_values(self.arm, q)
+        if self.then_reachable is not None:
+            following = {v: achieved[v] for v in complete_variables(self.target_space)}
+            following.update(self.then_reachable)
+            q_next, later = self.search.configuration(self.target_space, following)
+            if q_next is None:
+                return INFEASIBLE * (0.5 + 0.5 * later) + penalty, None, size, values
+        error = sum(
+            scaled(v, variable_error(v, achieved[v], value)) ** 2
+            for v, value in self.target.items()
+        )
+        return error + penalty, q, size, values
 
 
 def nearest_completion(
