@@ -184,6 +184,28 @@ class CollisionWorld:
         self._scene = scene
         self._geometry = arm.collision_model.copy()
         self._bodies: list[_Body] = []
+        self._add_arm_bodies()
+        self._add_scene_bodies(scene)
+        self._by_name = {body.name: body for body in self._bodies}
+        self._outer = np.array(
+            [_outer_radius(item.geometry) for item in self._geometry.geometryObjects]
+        )
+        self._held: dict[str, tuple[str, Pose]] = {}
+        self._radii: np.ndarray | None = None  # motion_radii, kept until the held set changes
+        # the arm's own exclusions name URDF links (checked when the arm was loaded); links
+        # without collision geometry simply have no pair
+        self._link_exclude = {frozenset(pair) for pair in arm.collision_exclude}
+        self._exclude = self._checked_exclusions(exclude)
+        self.excluded_self_pairs: tuple[tuple[str, str, str], ...] = ()
+        """(body, body, reason) of every arm self pair not watched; reason: 'same body',
+        'adjacent', 'excluded' or 'touching at home'."""
+        self._self_pairs = self._choose_self_pairs()
+        self._build_pairs()
+
+    # ------------------------------------------------------------------ construction
+    def _add_arm_bodies(self) -> None:
+        """The arm's collision bodies, named by their link (by the geometry's own name when
+        a link has several)."""
         link_counts: dict[int, int] = {}
         for item in self._geometry.geometryObjects:
             link_counts[item.parentFrame] = link_counts.get(item.parentFrame, 0) + 1
@@ -191,6 +213,10 @@ class CollisionWorld:
             link = self._model.frames[item.parentFrame].name
             name = link if link_counts[item.parentFrame] == 1 else item.name
             self._bodies.append(_Body(index, name, "arm", int(item.parentJoint), link))
+
+    def _add_scene_bodies(self, scene: Scene) -> None:
+        """The scene's obstacles and objects, fixed in the base frame; none may take the
+        name of an arm body."""
         arm_names = {body.name for body in self._bodies}
         for body in scene.bodies:
             if body.name in arm_names:
@@ -202,16 +228,10 @@ class CollisionWorld:
                 pin.GeometryObject(body.name, 0, 0, _se3(body.pose), coal_shape(body.shape))
             )
             self._bodies.append(_Body(int(index), body.name, body.kind, 0))
-        self._by_name = {body.name: body for body in self._bodies}
-        self._outer = np.array(
-            [_outer_radius(item.geometry) for item in self._geometry.geometryObjects]
-        )
-        self._held: dict[str, tuple[str, Pose]] = {}
-        self._radii: np.ndarray | None = None  # motion_radii, kept until the held set changes
-        # the arm's own exclusions name URDF links (checked when the arm was loaded); links
-        # without collision geometry simply have no pair
-        self._link_exclude = {frozenset(pair) for pair in arm.collision_exclude}
-        self._exclude: set[frozenset[str]] = set()
+
+    def _checked_exclusions(self, exclude: Iterable[tuple[str, str]]) -> set[frozenset[str]]:
+        """The user's excluded pairs: two distinct bodies of this world each."""
+        excluded: set[frozenset[str]] = set()
         for pair in exclude:
             names = tuple(pair)
             if len(names) != 2 or names[0] == names[1]:
@@ -219,14 +239,9 @@ class CollisionWorld:
             for name in names:
                 if name not in self._by_name:
                     raise UnknownNameError("body", name, sorted(self._by_name))
-            self._exclude.add(frozenset(names))
-        self.excluded_self_pairs: tuple[tuple[str, str, str], ...] = ()
-        """(body, body, reason) of every arm self pair not watched; reason: 'same body',
-        'adjacent', 'excluded' or 'touching at home'."""
-        self._self_pairs = self._choose_self_pairs()
-        self._build_pairs()
+            excluded.add(frozenset(names))
+        return excluded
 
-    # ------------------------------------------------------------------ construction
     def _arm_bodies(self) -> list[_Body]:
         return [body for body in self._bodies if body.kind == "arm"]
 
