@@ -155,13 +155,12 @@ class PlannerWorker:
             except _WorkerDied as died:
                 self._discard()
                 return SymbolicPlanResult(
-                    PlanStatus.ERROR,
-                    (),
-                    planner,
-                    time.perf_counter() - began,
-                    (),
-                    str(died),
-                    startup,
+                    status=PlanStatus.ERROR,
+                    plan=(),
+                    planner=planner,
+                    planning_time_s=time.perf_counter() - began,
+                    message=str(died),
+                    startup_time_s=startup,
                 )
             elapsed = time.perf_counter() - began
             if answer is None:
@@ -169,7 +168,12 @@ class PlannerWorker:
                 self.start()  # the next call finds a worker importing already
                 message = f"no plan within the budget of {timeout_s:g} s"
                 return SymbolicPlanResult(
-                    PlanStatus.TIMEOUT, (), planner, elapsed, (), message, startup
+                    status=PlanStatus.TIMEOUT,
+                    plan=(),
+                    planner=planner,
+                    planning_time_s=elapsed,
+                    message=message,
+                    startup_time_s=startup,
                 )
         return self._result(answer, problem, text, planner, elapsed, startup)
 
@@ -320,7 +324,13 @@ class PlannerWorker:
         if status == "timeout" and not message:
             message = f"no plan within the budget of {answer.get('budget', 0):g} s"
         return SymbolicPlanResult(
-            PlanStatus(status), steps, planner, elapsed, compilations, message, startup
+            status=PlanStatus(status),
+            plan=steps,
+            planner=planner,
+            planning_time_s=elapsed,
+            compilations=compilations,
+            message=message,
+            startup_time_s=startup,
         )
 
 
