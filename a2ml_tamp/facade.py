@@ -346,4 +346,10 @@ def plan_action(
         )
     q = np.asarray(q_start, dtype=float)
     result = _plan_action(arm_obj, world, q, action, **options)
-    return PlannedAction(result, arm_obj, world, q, action if isinstance(action, str) else "")
+    return PlannedAction(
+        result=result,
+        arm=arm_obj,
+        world=world,
+        q_start=q,
+        action_text=action if isinstance(action, str) else "",
+    )

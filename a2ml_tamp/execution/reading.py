@@ -64,7 +64,11 @@ def decomposition_of(
         given = Action((given,))
     if isinstance(given, Action):
         return Decomposition(
-            ActionType.I, GoalConstraint(), PathConstraint(), given, notes=("explicit segments",)
+            type=ActionType.I,
+            goal=GoalConstraint(),
+            path=PathConstraint(),
+            action=given,
+            notes=("explicit segments",),
         )
     if given is not None:
         raise A2mlError(f"an action is a text, an Action or a Segment, got {type(given).__name__}")
