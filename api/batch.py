@@ -113,14 +113,15 @@ def _outcome(item: BatchItem, answer: dict[str, Any], seconds: float) -> Outcome
         result = answer["result"]
         _write(item.out, result)
         return Outcome(
-            item.label,
-            result["status"],
-            seconds,
-            len(result.get("replans", ())),
-            result.get("message", ""),
+            label=item.label,
+            status=result["status"],
+            seconds=seconds,
+            replans=len(result.get("replans", ())),
+            message=result.get("message", ""),
         )
     error = answer.get("error") or {}
-    return Outcome(item.label, "failed", seconds, 0, str(error.get("message", error)))
+    message = str(error.get("message", error))
+    return Outcome(label=item.label, status="failed", seconds=seconds, replans=0, message=message)
 
 
 def _write(path: Path, result: dict[str, Any]) -> None:
@@ -152,7 +153,10 @@ def run_local(items: Sequence[BatchItem], workers: int) -> Iterator[Outcome]:
                 try:
                     answer, seconds = future.result()
                 except Exception as error:  # a process that died (memory, a crash)
-                    yield Outcome(item.label, "failed", 0.0, 0, f"the process ended: {error}")
+                    message = f"the process ended: {error}"
+                    yield Outcome(
+                        label=item.label, status="failed", seconds=0.0, replans=0, message=message
+                    )
                     continue
                 yield _outcome(item, answer, seconds)
 

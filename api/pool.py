@@ -348,7 +348,8 @@ class PlanningPool:
             if worker is not None:
                 self._release(worker)
             waited = worker is None or time.monotonic() - asked > 0.05
-            return Expired(False, time.monotonic() - started, waited=waited), deadline
+            elapsed = time.monotonic() - started
+            return Expired(stopped=False, elapsed_s=elapsed, waited=waited), deadline
         line = self._job_line(message_for, left, worker)
         self._busy[worker.number] = deadline + self.kill_grace_s
         try:
@@ -358,7 +359,7 @@ class PlanningPool:
         except TimeoutError:
             log.warning("planning worker %d passed its deadline: stopped", worker.number)
             await self._replace(worker)
-            return Expired(True, time.monotonic() - started), deadline
+            return Expired(stopped=True, elapsed_s=time.monotonic() - started), deadline
         except WorkerCrashed as error:
             log.error("planning worker %d was lost mid-plan: %s", worker.number, error)
             await self._replace(worker)
@@ -381,7 +382,7 @@ class PlanningPool:
         finally:
             self._busy.pop(worker.number, None)
         self._settle(worker, data, asked)
-        return Answer(data, time.monotonic() - started), deadline
+        return Answer(data=data, elapsed_s=time.monotonic() - started), deadline
 
     def _job_line(
         self, message_for: Callable[[float], dict[str, Any]], left: float, worker: _Worker
