@@ -17,7 +17,7 @@ from typing import Any, TextIO
 from a2ml_tamp.budget import DEFAULT_TIMEOUT_S
 from a2ml_tamp.errors import A2mlError
 from a2ml_tamp.motion.solver_names import BACKENDS
-from a2ml_tamp.status import TaskStatus
+from a2ml_tamp.status import TaskStatus, task_status
 
 EXIT_OK = 0
 EXIT_NO_PLAN = 1
@@ -277,7 +277,7 @@ def _command_act(args: argparse.Namespace, out: TextIO) -> int:
         write_export(data, Path(args.out), args.format)
         if not args.quiet:
             out.write(f"wrote {args.out} ({args.format})\n")
-    return {"solved": EXIT_OK, "timeout": EXIT_TIMEOUT}.get(action.status, EXIT_NO_PLAN)
+    return EXIT_CODES[task_status(action.status)]
 
 
 def _command_setup(args: argparse.Namespace, out: TextIO) -> int:

@@ -29,6 +29,11 @@ class ActionStatus(StrEnum):
     TIMEOUT = "timeout"
 
 
+def task_status(action: ActionStatus) -> TaskStatus:
+    """The status of a task of one action (`plan_action` read as a task): the same word."""
+    return TaskStatus(ActionStatus(action).value)
+
+
 class FailureCause(StrEnum):
     """Why an action failed (`ActionResult.cause`)."""
 

@@ -25,6 +25,7 @@ from a2ml_tamp.api.jobs import JobEngine, JobRecord, error_of, job_record
 from a2ml_tamp.api.pool import PoolBusy
 from a2ml_tamp.api.redis_jobs import AsyncJobs, is_terminal
 from a2ml_tamp.api.settings import Settings
+from a2ml_tamp.status import TaskStatus
 
 log = logging.getLogger("a2ml_tamp.api")
 _BLOCK_MS = 1_000
@@ -117,7 +118,7 @@ class CeleryEngine(JobEngine):
         )
         result = await stopped_result(job, message, job.timeout_s)
         ended = record.ended(result, None)
-        await self.jobs.finish(ended, {"type": "done", "status": "timeout"})
+        await self.jobs.finish(ended, {"type": "done", "status": TaskStatus.TIMEOUT})
         return await self.jobs.get(record.id) or ended
 
     async def cancel(self, job_id: str) -> JobRecord | None:

@@ -16,10 +16,11 @@ from a2ml_tamp.api.inputs import PlanJob
 from a2ml_tamp.facade import unplanned_result
 from a2ml_tamp.outputs.result import result_to_json
 from a2ml_tamp.pddl import shipped_problem_file
+from a2ml_tamp.status import TaskStatus
 
 
 def stopped_result(
-    job: PlanJob, message: str, elapsed_s: float, status: str = "timeout"
+    job: PlanJob, message: str, elapsed_s: float, status: TaskStatus = TaskStatus.TIMEOUT
 ) -> dict[str, Any]:
     """The plan result JSON of `job` with `status`, stopped after `elapsed_s` seconds."""
     problem_path = (
@@ -42,4 +43,4 @@ def stopped_result(
 
 def timeout_result(job: PlanJob, message: str, elapsed_s: float) -> dict[str, Any]:
     """The plan result JSON (status "timeout") of `job`, stopped after `elapsed_s` seconds."""
-    return stopped_result(job, message, elapsed_s, "timeout")
+    return stopped_result(job, message, elapsed_s, TaskStatus.TIMEOUT)

@@ -12,6 +12,7 @@ from a2ml_tamp.arm import Arm
 from a2ml_tamp.execution.results import ActionResult
 from a2ml_tamp.pddl.atoms import GroundAction
 from a2ml_tamp.scene import CollisionWorld
+from a2ml_tamp.status import task_status
 from a2ml_tamp.tamp.loop import StepRecord, TaskResult
 
 ACTION_NAME = "a2ml-action"
@@ -65,10 +66,9 @@ class PlannedAction:
             gc_text=self.action_text or result.a2ml,
             pc_text="void",
         )
-        status = result.status if result.status in ("solved", "timeout") else "geometric_failure"
         total = float(result.timings.get("total_s", 0.0))
         return TaskResult(
-            status=status,
+            status=task_status(result.status),
             arm=self.arm,
             scene=self.world.scene,
             q_start=np.asarray(self.q_start, dtype=float),

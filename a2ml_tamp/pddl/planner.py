@@ -319,9 +319,9 @@ class PlannerWorker:
             for name, args in answer.get("plan", ())
         )
         message = answer.get("message", "")
-        if status == "unsolvable" and not message:
+        if status == PlanStatus.UNSOLVABLE and not message:
             message = f"{planner} found that no plan reaches the goal"
-        if status == "timeout" and not message:
+        if status == PlanStatus.TIMEOUT and not message:
             message = f"no plan within the budget of {answer.get('budget', 0):g} s"
         return SymbolicPlanResult(
             status=PlanStatus(status),

@@ -141,7 +141,7 @@ class Transfer:
 
     @property
     def ok(self) -> bool:
-        return self.task_result.status == "solved"
+        return self.task_result.status is TaskStatus.SOLVED
 
     def wrist_errors(self) -> dict[str, float]:
         """How far the replay is from the recording, its positions scaled by k:
