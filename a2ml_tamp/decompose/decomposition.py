@@ -85,7 +85,7 @@ from a2ml_tamp.language import (
     complete_variables,
 )
 from a2ml_tamp.motion.action_types import ActionType, Classification, classify, primitive_space
-from a2ml_tamp.motion.values import Values, goal_primitive, goal_values
+from a2ml_tamp.motion.state_values import Values, goal_primitive, goal_values
 
 DEFAULT_TOLERANCE = 1e-3  # scaled residual below which a goal counts as reached (1 mm / 1 mrad)
 

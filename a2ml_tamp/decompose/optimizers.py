@@ -45,7 +45,7 @@ from a2ml_tamp.language import (
     complete_variables,
 )
 from a2ml_tamp.language.features import path_unit
-from a2ml_tamp.motion.values import (
+from a2ml_tamp.motion.state_values import (
     Values,
     goal_values,
     moved_value,

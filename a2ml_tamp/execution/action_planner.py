@@ -39,8 +39,8 @@ from a2ml_tamp.execution.segment import RESEED, SegmentOutcome, SegmentTask, sol
 from a2ml_tamp.execution.solver_choice import SolverCache, backend_names
 from a2ml_tamp.language import Action, GoalConstraint, PathConstraint, Primitive, Segment, to_text
 from a2ml_tamp.motion.action_types import ActionType
+from a2ml_tamp.motion.state_values import goal_domain_faults
 from a2ml_tamp.motion.timing import initial_state, segment_duration
-from a2ml_tamp.motion.values import goal_domain_faults
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.status import ActionStatus, FailureCause
 from a2ml_tamp.trajectory import JointTrajectory

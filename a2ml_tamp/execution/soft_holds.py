@@ -15,7 +15,7 @@ from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.decompose.optimizers import ConfigurationSearch, nearest_completion
 from a2ml_tamp.execution.acceptance import on_target
 from a2ml_tamp.language import Kind, Primitive, Segment
-from a2ml_tamp.motion.values import goal_primitive, goal_values
+from a2ml_tamp.motion.state_values import goal_primitive, goal_values
 from a2ml_tamp.scene import CollisionWorld
 
 SOFT_HOLD_WEIGHT = 0.05  # QP weight of a soft hold: below a goal's weight even at its dip

@@ -23,7 +23,7 @@ from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.language import Kind, Segment, StateVariable, Void, progress
 from a2ml_tamp.language.features import path_unit
-from a2ml_tamp.motion.values import goal_value, moved_value, residuals, state_values
+from a2ml_tamp.motion.state_values import goal_value, moved_value, residuals, state_values
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.trajectory import JointTrajectory
 

@@ -48,7 +48,7 @@ from a2ml_tamp.pddl import (
 )
 from a2ml_tamp.scene import Pose, Scene
 from a2ml_tamp.status import ActionStatus, FailureCause, FeedbackCause, TaskStatus
-from a2ml_tamp.tamp.grounding import ground_constraints
+from a2ml_tamp.tamp.step_grounding import ground_constraints
 from a2ml_tamp.tamp.world import WorldState
 from a2ml_tamp.trajectory import JointTrajectory
 

@@ -73,7 +73,7 @@ def check_solver_name(name: str) -> str:
     raise UnknownNameError("QP solver", str(name), installed)
 
 
-class QpBackend(abc.ABC):
+class QpKernel(abc.ABC):
     """A persistent solver of the standard-form QP for `n` variables (see the module
     docstring). Not thread-safe: one per control loop.
 
@@ -99,7 +99,7 @@ class QpBackend(abc.ABC):
         C-contiguous; C (k×n), l (k,) may be None or have k = 0 rows (k ≤ max_rows)."""
 
 
-def qp_backend(name: str, n: int = 7, max_rows: int = 0, *, persistent: bool = True) -> QpBackend:
+def qp_backend(name: str, n: int = 7, max_rows: int = 0, *, persistent: bool = True) -> QpKernel:
     """A solver by qpsolvers name ('proxqp', 'daqp', 'osqp', or any other installed
     qpsolvers backend): the persistent fast path where there is one, else (or with
     `persistent` False) `qpsolvers.solve_problem`."""
@@ -119,7 +119,7 @@ def _rows(C: np.ndarray | None) -> int:
     return 0 if C is None else int(C.shape[0])
 
 
-class _Daqp(QpBackend):
+class _Daqp(QpKernel):
     """daqp.solve: the first n bounds are the box, the next k the rows' (two-sided) bounds."""
 
     name = "daqp"
@@ -158,7 +158,7 @@ class _Daqp(QpBackend):
         return x
 
 
-class _Proxqp(QpBackend):
+class _Proxqp(QpKernel):
     """One proxsuite dense QP with box constraints, updated in place and warm-started; the
     rows are padded (zero rows, infinite bounds) to a capacity that grows when needed."""
 
@@ -231,7 +231,7 @@ class _Proxqp(QpBackend):
         return self._x
 
 
-class _Osqp(QpBackend):
+class _Osqp(QpKernel):
     """OSQP on a fixed dense pattern: P's upper triangle, A = [I; C padded to max_rows],
     set up once, updated in place, warm-started, at tolerances 1e-8 (no polishing)."""
 
@@ -312,7 +312,7 @@ class _Osqp(QpBackend):
         return result.x
 
 
-class _Generic(QpBackend):
+class _Generic(QpKernel):
     """Any other qpsolvers backend, through `qpsolvers.solve_problem`."""
 
     def __init__(self, name: str, n: int, max_rows: int) -> None:

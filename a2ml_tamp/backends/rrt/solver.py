@@ -44,7 +44,7 @@ from a2ml_tamp.backends.rrt.path_timing import bell_timed, smooth_path, time_opt
 from a2ml_tamp.backends.rrt.space import ConstrainedSpace, segment_is_all_goal
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Segment, progress
-from a2ml_tamp.motion.values import goal_value, residuals, state_of, state_values
+from a2ml_tamp.motion.state_values import goal_value, residuals, state_of, state_values
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.scene.validate import stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory

@@ -44,7 +44,7 @@ from a2ml_tamp.language import (
     Void,
 )
 from a2ml_tamp.language.features import path_unit
-from a2ml_tamp.motion.values import goal_value, moved_value, state_of, state_values
+from a2ml_tamp.motion.state_values import goal_value, moved_value, state_of, state_values
 
 SIGMA_RANGE = (-0.5, 1.5)  # how far before / beyond its end the path's progress may go
 _IDENTITY = np.eye(3)

@@ -1,4 +1,4 @@
-"""Grounding: the names and functions of annotations against a scene (a2ml_tamp.tamp.grounding).
+"""Grounding a plan step: the names and functions of annotations against a scene.
 
 Every expected number is the scene's own geometry: a box of size (0.10, 0.20, 0.30) at
 (0.30, 0.0, 0.0) has its top face centre 0.15 above its centre and its −y face 0.10 to the
