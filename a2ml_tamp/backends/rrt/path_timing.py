@@ -85,7 +85,7 @@ def _distinct(points: Sequence[np.ndarray]) -> np.ndarray:
     return array[keep]
 
 
-def _failing_pieces(
+def failing_pieces(
     spline: CubicSpline,
     knots: np.ndarray,
     state_is_valid: Callable[[np.ndarray], bool],
@@ -124,7 +124,7 @@ def smooth_path(
             return CubicSpline([0.0, 1.0], points, axis=0, bc_type="natural")
         knots = _centripetal(points)
         spline = CubicSpline(knots, points, axis=0)
-        failing = _failing_pieces(spline, knots, state_is_valid, radii, resolution)
+        failing = failing_pieces(spline, knots, state_is_valid, radii, resolution)
         if not failing:
             return spline
         refined = [points[0]]
@@ -244,6 +244,24 @@ def bell_timed(
         bound = "velocity"
     elif duration == by_acceleration:
         bound = "acceleration"
+    trajectory, sigma_t = _sampled(path, duration, dt, spline(0.0), spline(1.0))
+    return BellTiming(
+        trajectory,
+        duration,
+        bound,
+        speed / duration,
+        push / duration**2,
+        share,
+        np.interp(sigma_t, s_grid, u_grid),
+    )
+
+
+def _sampled(
+    path: CubicSpline, duration: float, dt: float, start: np.ndarray, end: np.ndarray
+) -> tuple[JointTrajectory, np.ndarray]:
+    """`path` (in its progress s) timed by eq. 9's s = σ(t / T) over `duration`, sampled
+    every ≤ `dt` seconds with exact velocities, from `start` to `end` at rest; and σ at
+    each sample."""
     first = path.derivative(1)
     count = max(5, math.ceil(duration / dt) + 1)
     times = np.linspace(0.0, duration, count)
@@ -252,16 +270,28 @@ def bell_timed(
     sigma_t = np.clip(tau_t - np.sin(phase_t) / (2.0 * math.pi), 0.0, 1.0)
     positions = path(sigma_t)
     velocities = first(sigma_t) * ((1.0 - np.cos(phase_t)) / duration)[:, None]
-    positions[0], positions[-1] = spline(0.0), spline(1.0)
+    positions[0], positions[-1] = start, end
     velocities[0] = velocities[-1] = 0.0
+    return JointTrajectory(times, positions, velocities), sigma_t
+
+
+def progress_timed(
+    arm: Arm, path: CubicSpline, nominal: float, dt: float, limit_fraction: float
+) -> BellTiming:
+    """A path whose own parameter s ∈ [0, 1] is already the progress every variable should
+    follow (`corridor_path`) timed with eq. 9's s = σ(t / T) at the shortest T ≥ `nominal`
+    within `limit_fraction` of the velocity and acceleration limits (module docstring,
+    step 2, without the choice of a parameter)."""
+    by_velocity, by_acceleration, speed, push = _shortest_bell(arm, path, limit_fraction)
+    duration = max(nominal, by_velocity, by_acceleration, 4 * dt)
+    bound = "nominal"
+    if duration == by_velocity:
+        bound = "velocity"
+    elif duration == by_acceleration:
+        bound = "acceleration"
+    trajectory, sigma_t = _sampled(path, duration, dt, path(0.0), path(1.0))
     return BellTiming(
-        JointTrajectory(times, positions, velocities),
-        duration,
-        bound,
-        speed / duration,
-        push / duration**2,
-        share,
-        np.interp(sigma_t, s_grid, u_grid),
+        trajectory, duration, bound, speed / duration, push / duration**2, 1.0, sigma_t
     )
 
 

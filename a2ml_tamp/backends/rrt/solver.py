@@ -30,6 +30,7 @@ import dataclasses
 import itertools
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -39,11 +40,18 @@ from scipy.interpolate import CubicSpline, PchipInterpolator
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.backends.rrt import ompl_adapter
+from a2ml_tamp.backends.rrt.corridor_path import CORRIDOR_POINTS, Corridor, corridor_path
 from a2ml_tamp.backends.rrt.path_smoothing import linear, round_corners, shortcut
-from a2ml_tamp.backends.rrt.path_timing import bell_timed, smooth_path, time_optimal_duration
+from a2ml_tamp.backends.rrt.path_timing import (
+    BellTiming,
+    bell_timed,
+    progress_timed,
+    smooth_path,
+    time_optimal_duration,
+)
 from a2ml_tamp.backends.rrt.space import ConstrainedSpace, segment_is_all_goal
 from a2ml_tamp.errors import A2mlError, UnreachableError
-from a2ml_tamp.language import Segment, progress
+from a2ml_tamp.language import Kind, Segment, Space, StateVariable, progress
 from a2ml_tamp.motion.values import goal_value, residuals, state_of, state_values
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.scene.validate import stretched_for_limits
@@ -65,6 +73,14 @@ class _DensePath:
 def _joint_length(path: list[np.ndarray]) -> float:
     """[rad] the length of a joint-space polyline."""
     return float(sum(np.linalg.norm(b - a) for a, b in itertools.pairwise(path)))
+
+
+def _polyline(path: list[np.ndarray], count: int) -> np.ndarray:
+    """`count` configurations evenly spaced in joint arc length along a polyline."""
+    points = np.asarray(path, dtype=float)
+    length = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+    at = np.linspace(0.0, float(length[-1]), count)
+    return np.column_stack([np.interp(at, length, points[:, k]) for k in range(points.shape[1])])
 
 
 def _max_rates(trajectory: JointTrajectory) -> np.ndarray:
@@ -107,6 +123,13 @@ joint space) than the one simplified to collision-free only."""
 MARGIN_SHARE = 0.9
 """The share of the start's or goal's own clearance a path keeps where that is below the
 safety distance."""
+CORRIDOR_TRIES = ((0.0, False, False), (0.0, False, True), (0.0, True, False), (0.5, False, True))
+"""(blend, wrist_joints, own_rate) of the A²ML paths tried in turn (`corridor_path`):
+straight first (O_w by slerp), then the corridor's own orientation path at a constant rate,
+O_w straight in the wrist joints (which keep their limits), and the orientation's own path
+with half the corridor's deviation of the other variables."""
+CORRIDOR_SLOWDOWN = 2.0
+"""The A²ML path is taken when its bell is at most this factor slower than the spline's."""
 
 
 class RrtSolver:
@@ -165,6 +188,11 @@ class RrtSolver:
         q_start = np.asarray(q_start, dtype=float)
         started = time.perf_counter()
         self._deadline = started + time_budget
+        self._world = world
+        self._space: Space = segment.space
+        self._goal_variables: list[StateVariable] = [
+            b.variable for b in segment.basics if b.kind is Kind.GOAL
+        ]
         self._margin = self._path_margin = 0.0  # the checks' margin [m], the path's
         radii = world.motion_radii()
         if segment_is_all_goal(segment):
@@ -560,6 +588,19 @@ class RrtSolver:
         points = points[keep]
         if len(points) < 3 or dense.x is None:
             return None
+        corridor = self._corridor_trajectory(
+            arm,
+            world,
+            points[np.unique(np.linspace(0, len(points) - 1, CORRIDOR_POINTS).astype(int))],
+            lambda q: arm.within_limits(q) and self._clear(world, q),
+            world.motion_radii(),
+            nominal,
+            None,
+            stats,
+        )
+        if corridor is not None:
+            stats["smoothing"]["seconds"] = time.perf_counter() - began
+            return corridor
         xs = [x for x, k in zip(dense.x, keep, strict=True) if k]
         steps = np.sqrt(np.linalg.norm(np.diff(points, axis=0), axis=1))
         knots = np.concatenate([[0.0], np.cumsum(steps)])
@@ -584,6 +625,7 @@ class RrtSolver:
             trajectory, report = stretch.trajectory, stretch.after
         ok = report.ok
         stats["smoothing"] = {
+            **stats.get("smoothing", {}),
             "spline": ok,
             "through": "the tracked configurations of the constrained path",
             "duration": trajectory.duration,
@@ -617,9 +659,14 @@ class RrtSolver:
             self._margin = 0.0
             spline = smooth_path(path, valid, radii, self.resolution)
         stats["clearance_margin_kept"] = self._margin > 0.0
+        world = self._world
         if spline is None:
-            stats["smoothing"] = {"spline": False, "seconds": time.perf_counter() - began}
-            return None
+            stats["smoothing"] = {"spline": False}
+            corridor = self._corridor_trajectory(
+                arm, world, _polyline(path, CORRIDOR_POINTS), valid, radii, nominal, None, stats
+            )
+            stats["smoothing"]["seconds"] = time.perf_counter() - began
+            return corridor
         timing = bell_timed(arm, spline, nominal, self.dt, self.velocity_fraction)
         optimal = time_optimal_duration(arm, spline) if self.report_time_optimal else None
         stats["smoothing"] = {
@@ -628,9 +675,90 @@ class RrtSolver:
             "duration_bound": timing.bound,
             "wrist_share": timing.wrist_share,
             "time_optimal_duration": optimal,
-            "seconds": time.perf_counter() - began,
         }
-        return timing.trajectory
+        corridor = self._corridor_trajectory(
+            arm,
+            world,
+            spline(np.linspace(0.0, 1.0, CORRIDOR_POINTS)),
+            valid,
+            radii,
+            nominal,
+            timing,
+            stats,
+        )
+        stats["smoothing"]["seconds"] = time.perf_counter() - began
+        return timing.trajectory if corridor is None else corridor
+
+    def _corridor_trajectory(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        corridor: np.ndarray,
+        valid: Callable[[np.ndarray], bool],
+        radii: np.ndarray,
+        nominal: float,
+        spline_timing: BellTiming | None,
+        stats: dict[str, Any],
+    ) -> JointTrajectory | None:
+        """The A²ML path through the found corridor (`corridor_path`: the wrist follows it,
+        the other goal variables move straight in step with it) timed with eq. 9's bell at
+        the shortest duration within the limits, for the first of `CORRIDOR_TRIES` whose
+        path passes the state check, gives every goal variable one bell, is at most
+        `CORRIDOR_SLOWDOWN` slower than the spline's bell (`spline_timing`) and passes the
+        validator (stretched for the limits if need be); None, with the reason in
+        `stats["smoothing"]["corridor"]`, when no blend does."""
+        smoothing = stats.setdefault("smoothing", {})
+        tried = []
+        found = Corridor(arm, corridor)
+        for blend, wrist_joints, own_rate in CORRIDOR_TRIES:
+            name = (
+                f"blend {blend:g}"
+                + (", O_w in the wrist joints" if wrist_joints else "")
+                + (", orientations at their own rate" if own_rate else "")
+            )
+            path = corridor_path(
+                arm,
+                self._space,
+                self._goal_variables,
+                found,
+                valid,
+                radii,
+                self.resolution,
+                blend,
+                wrist_joints,
+                own_rate,
+            )
+            if isinstance(path, str):
+                tried.append(f"{name}: {path}")
+                continue
+            timing = progress_timed(arm, path.spline, nominal, self.dt, self.velocity_fraction)
+            if spline_timing is not None and timing.duration > (
+                CORRIDOR_SLOWDOWN * spline_timing.duration
+            ):
+                tried.append(
+                    f"{name}: {timing.duration:.2f} s against the spline's "
+                    f"{spline_timing.duration:.2f} s"
+                )
+                continue
+            trajectory = timing.trajectory
+            report = validate_trajectory(arm, world, trajectory)
+            stretch = stretched_for_limits(arm, world, trajectory, report)
+            if stretch is not None:
+                trajectory, report = stretch.trajectory, stretch.after
+            if not report.ok:
+                tried.append(f"{name}: {report.first_violation}")
+                continue
+            smoothing.update(
+                corridor=f"A²ML path, {name}",
+                duration=trajectory.duration,
+                duration_bound=timing.bound if stretch is None else "stretched",
+                goal_peaks=path.peaks,
+            )
+            if tried:
+                smoothing["corridor_tried"] = tried
+            return trajectory
+        smoothing["corridor"] = "the found path (" + "; ".join(tried) + ")"
+        return None
 
     def joint_path_trajectory(
         self, arm: Arm, world: CollisionWorld, waypoints: list[np.ndarray], duration: float = 0.0

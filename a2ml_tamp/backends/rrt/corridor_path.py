@@ -1,0 +1,267 @@
+"""The A²ML path through a sampled corridor: the wrist follows the found path, every other
+goal-directed variable of the segment moves straight from its start to its end value in
+step with the wrist's progress, so that eq. 9's one timing σ(t) gives each of them one bell.
+
+A sampling planner's path reaches the goal, but its variables progress unevenly: the hand
+turns early and waits, the swivel angle swings out and back. Timed by any one progress
+variable, such a path has one bell for that variable only. Along the corridor the path
+found (configurations q_c, at least `CORRIDOR_POINTS` of them), s ∈ [0, 1] is the wrist's
+arc-length fraction (the joints' where the wrist stands still) and the path is built in
+the segment's own space (CPSA or HAT), state by state:
+
+- P_w, and every variable the segment does not send to a goal (path-constrained or held),
+  take the corridor's value at s: the corridor's constraint holds, and the wrist, moving at
+  a constant rate in s, keeps the detour around the bodies the search found;
+- each other goal-directed variable is the eq. 9 interpolation of its start and end value
+  (slerp for O_w and O_s, the short way round for θ_sw, linear for θ_e), plus `blend` times
+  the corridor's own deviation from it (0: straight; a larger share stays closer to the
+  corridor when the straight one collides).
+
+Each state maps to joints by the arm's analytic IK, the solution nearest the previous one
+(the corridor's IK branch; a step of more than `MAX_JOINT_STEP` after `REFINEMENTS` halvings
+is a branch jump, and no path); the cubic spline q(s) through them must end at the
+corridor's end and pass the planner's own state check no coarser than `resolution` of point
+motion (`path_timing.failing_pieces`), and each goal variable's speed under the bell must
+have one peak by the likeness rule (`path_timing.wrist_peaks` on the variable's path length
+along s): the straight variables have by construction, and P_w moves at a constant rate;
+what is checked is that the IK realised them smoothly.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.interpolate import CubicSpline
+from scipy.spatial.transform import Rotation, RotationSpline, Slerp
+
+from a2ml_tamp.arm import Arm
+from a2ml_tamp.backends.rrt.path_timing import MIN_WRIST_TRAVEL, failing_pieces, wrist_peaks
+from a2ml_tamp.errors import A2mlError, UnreachableError
+from a2ml_tamp.language import Space, StateVariable
+from a2ml_tamp.motion.values import state_of, state_values
+
+CORRIDOR_POINTS = 200
+"""Configurations of the found path its corridor is read at (FK at each)."""
+PATH_POINTS = 200
+"""States of the A²ML path (the knots of its spline in s), before refinement."""
+MAX_JOINT_STEP = 0.08
+"""[rad] the largest joint change between two knots; more after `REFINEMENTS` halvings of
+the step in s is a jump between IK branches."""
+REFINEMENTS = 5
+END_TOLERANCE = 1e-4
+"""[rad] how close the path's last configuration must come to the corridor's."""
+
+Values = dict[StateVariable, object]
+
+
+@dataclass(frozen=True)
+class CorridorPath:
+    """The A²ML path q(s) (a cubic spline, s ∈ [0, 1] the eq. 9 progress), how it was
+    built (`corridor_path`'s options), and the speed peaks under the bell of each goal
+    variable (at most one: a path with more is refused)."""
+
+    spline: CubicSpline
+    blend: float
+    wrist_joints: bool
+    own_rate: bool
+    peaks: dict[str, int]
+
+    @property
+    def unimodal(self) -> bool:
+        return all(p <= 1 for p in self.peaks.values())
+
+
+class Corridor:
+    """The found path's states as functions of the wrist's arc-length fraction s (from
+    configurations of it, in order; FK at each)."""
+
+    def __init__(self, arm: Arm, q: np.ndarray) -> None:
+        q = np.asarray(q, dtype=float)
+        values = [state_values(arm, qi) for qi in q]
+        wrist = np.array([v[StateVariable.P_W] for v in values])
+        steps = np.linalg.norm(np.diff(wrist, axis=0), axis=1)
+        if float(np.sum(steps)) < MIN_WRIST_TRAVEL:
+            steps = np.linalg.norm(np.diff(q, axis=0), axis=1)
+        s = np.concatenate([[0.0], np.cumsum(steps)])
+        keep = np.concatenate([[True], np.diff(s) > 1e-12 * s[-1]])
+        if int(np.sum(keep)) < 2:
+            raise A2mlError("Corridor: the configurations do not move (fewer than two apart)")
+        self.s = s[keep] / s[-1]
+        self.q = q[keep]
+        kept = [v for v, k in zip(values, keep, strict=True) if k]
+        self.start, self.end = kept[0], kept[-1]
+        # smooth in s (C² splines: a kink of the read-off corridor would be a kink of q(s))
+        self._points = CubicSpline(self.s, [v[StateVariable.P_W] for v in kept], axis=0)
+        self._rotations = {
+            variable: RotationSpline(self.s, Rotation.from_matrix([v[variable] for v in kept]))
+            for variable in (StateVariable.O_W, StateVariable.O_S)
+        }
+        self._own = {}  # each rotation's own arc-length fraction along the corridor
+        for variable in self._rotations:
+            turned = _length(variable, kept)
+            self._own[variable] = turned / turned[-1] if turned[-1] > 1e-3 else self.s
+        swivel = np.unwrap([float(v[StateVariable.THETA_SW]) for v in kept])  # type: ignore[arg-type]
+        elbow = np.array([float(v[StateVariable.THETA_E]) for v in kept])  # type: ignore[arg-type]
+        self._angles = {
+            StateVariable.THETA_SW: CubicSpline(self.s, swivel),
+            StateVariable.THETA_E: CubicSpline(self.s, elbow),
+        }
+
+    def value(self, variable: StateVariable, s: float) -> object:
+        if variable is StateVariable.P_W:
+            return np.asarray(self._points(s))
+        if variable in self._rotations:
+            return self._rotations[variable]([s]).as_matrix()[0]
+        return float(self._angles[variable](s))
+
+    def at_own_rate(self, variable: StateVariable, s: float) -> object:
+        """The corridor's own value of a rotation where it has turned the fraction s of its
+        whole turn: the corridor's orientation path at a constant rate in s."""
+        return self.value(variable, float(np.interp(s, self._own[variable], self.s)))
+
+    def straight(self, variable: StateVariable, s: float) -> object:
+        """eq. 9's interpolation of `variable` from the corridor's start to its end value."""
+        a, b = self.start[variable], self.end[variable]
+        if variable in self._rotations:
+            ends = Rotation.from_matrix([a, b])
+            return Slerp([0.0, 1.0], ends)([s]).as_matrix()[0]
+        change = float(b) - float(a)  # type: ignore[arg-type]
+        if variable is StateVariable.THETA_SW:
+            change = math.remainder(change, 2.0 * math.pi)
+        return float(a) + s * change  # type: ignore[arg-type]
+
+    def blended(self, variable: StateVariable, s: float, blend: float) -> object:
+        straight = self.straight(variable, s)
+        if blend == 0.0:
+            return straight
+        own = self.value(variable, s)
+        if variable in self._rotations:
+            deviation = Rotation.from_matrix(np.asarray(straight).T @ np.asarray(own))
+            turn = Rotation.from_rotvec(blend * deviation.as_rotvec())
+            return np.asarray(straight) @ turn.as_matrix()
+        difference = float(own) - float(straight)  # type: ignore[arg-type]
+        if variable is StateVariable.THETA_SW:
+            difference = math.remainder(difference, 2.0 * math.pi)
+        return float(straight) + blend * difference  # type: ignore[arg-type]
+
+
+def _length(variable: StateVariable, values: Sequence[Values]) -> np.ndarray:
+    """The cumulative path length of one variable along states [m or rad]."""
+    steps = []
+    for a, b in itertools.pairwise(values):
+        x, y = a[variable], b[variable]
+        if variable is StateVariable.P_W:
+            steps.append(float(np.linalg.norm(np.asarray(y) - np.asarray(x))))
+        elif variable in (StateVariable.O_W, StateVariable.O_S):
+            relative = np.asarray(x).T @ np.asarray(y)
+            steps.append(math.acos(max(-1.0, min(1.0, 0.5 * (float(np.trace(relative)) - 1.0)))))
+        else:
+            difference = float(y) - float(x)  # type: ignore[arg-type]
+            if variable is StateVariable.THETA_SW:
+                difference = math.remainder(difference, 2.0 * math.pi)
+            steps.append(abs(difference))
+    return np.concatenate([[0.0], np.cumsum(steps)])
+
+
+def goal_peaks(
+    arm: Arm, q: np.ndarray, s: np.ndarray, variables: Sequence[StateVariable]
+) -> dict[str, int]:
+    """The speed peaks under eq. 9's bell along s of each of `variables` (configurations q
+    at s; the likeness rule's prominence), a held variable (below 1 mrad or 1 mm of travel)
+    none."""
+    values = [state_values(arm, qi) for qi in q]
+    out = {}
+    for variable in variables:
+        length = _length(variable, values)
+        out[variable.symbol] = 0 if length[-1] < 1e-3 else wrist_peaks(s, length)
+    return out
+
+
+def corridor_path(
+    arm: Arm,
+    space: Space,
+    goal_variables: Sequence[StateVariable],
+    corridor: Corridor,
+    state_is_valid: Callable[[np.ndarray], bool],
+    radii: np.ndarray,
+    resolution: float,
+    blend: float = 0.0,
+    wrist_joints: bool = False,
+    own_rate: bool = False,
+) -> CorridorPath | str:
+    """The A²ML path through `corridor` (module docstring) keeping `blend` of its goal
+    variables' deviation, or why there is none: a state has no IK within the limits, the IK
+    branch jumps, the path misses the corridor's end, a goal variable has more than one
+    peak, or a piece fails `state_is_valid`. With `wrist_joints`, a goal O_w moves straight in
+    the wrist joints (q5, q6, q7, from the corridor's first to its last) instead of by slerp,
+    and the arm's other joints realise the rest of the state (`Arm.ik_arm_joints`): within
+    the wrist's limits by construction, where a slerp may leave them. With `own_rate`, a goal
+    O_w or O_s keeps the corridor's own orientation path, at a constant rate in s (one bell,
+    closer to the found path than a slerp)."""
+    if not 0.0 <= blend < 1.0:
+        raise A2mlError(f"corridor_path: blend must be in [0, 1), got {blend!r}")
+    path = corridor
+    straight = [v for v in goal_variables if v is not StateVariable.P_W and v in space.variables]
+    wrist_joints = wrist_joints and not own_rate and StateVariable.O_W in straight
+    first, last = path.q[0, 4:7], path.q[-1, 4:7]
+
+    def configuration(s: float, seed: np.ndarray) -> np.ndarray | None:
+        values: Values = {v: path.value(v, s) for v in space.variables}
+        for variable in straight:
+            if own_rate and variable in (StateVariable.O_W, StateVariable.O_S):
+                values[variable] = path.at_own_rate(variable, s)
+            else:
+                values[variable] = path.blended(variable, s, blend)
+        try:
+            if not wrist_joints:
+                return arm.ik_nearest(state_of(space, values), seed)
+            values[StateVariable.O_W] = np.eye(3)  # ignored: the wrist joints are given
+            arm_joints = arm.ik_arm_joints(state_of(space, values), seed)
+        except (UnreachableError, A2mlError):
+            return None
+        if not arm_joints:
+            return None
+        wrist = first + s * (last - first)
+        if blend > 0.0:
+            own = np.array([np.interp(s, path.s, path.q[:, k]) for k in range(4, 7)])
+            wrist = wrist + blend * (own - wrist)
+        return np.concatenate([arm_joints[0], wrist])
+
+    knots, points = [0.0], [path.q[0]]
+
+    def reach(s_a: float, s_b: float, depth: int) -> str | None:
+        q = configuration(s_b, points[-1])
+        if q is not None and float(np.max(np.abs(q - points[-1]))) <= MAX_JOINT_STEP:
+            knots.append(s_b)
+            points.append(q)
+            return None
+        if depth >= REFINEMENTS:
+            if q is None:
+                return f"no IK within the limits at s = {s_b:.3f}"
+            return f"the IK branch jumps at s = {s_b:.3f}"
+        middle = 0.5 * (s_a + s_b)
+        return reach(s_a, middle, depth + 1) or reach(middle, s_b, depth + 1)
+
+    grid = np.linspace(0.0, 1.0, PATH_POINTS)
+    for s_a, s_b in itertools.pairwise(grid):
+        failure = reach(float(s_a), float(s_b), 0)
+        if failure is not None:
+            return failure
+    miss = float(np.max(np.abs(points[-1] - path.q[-1])))
+    if miss > END_TOLERANCE:  # another configuration of the end state
+        return f"it ends {miss:.3g} rad from the corridor's end configuration"
+    points[0], points[-1] = path.q[0], path.q[-1]
+    s = np.asarray(knots)
+    q = np.asarray(points)
+    spline = CubicSpline(s, q, axis=0)
+    peaks = goal_peaks(arm, q, s, goal_variables)
+    if any(p > 1 for p in peaks.values()):
+        return f"peaks {peaks}"
+    failing = failing_pieces(spline, s, state_is_valid, radii, resolution)
+    if failing:
+        return f"it fails the state check near s = {s[failing[0]]:.3f}"
+    return CorridorPath(spline, blend, wrist_joints, own_rate, peaks)
