@@ -1,0 +1,130 @@
+"""The A²ML path through a sampled corridor (a2ml_tamp.backends.rrt.corridor_path): the wrist
+follows the found path, the other goal variables move straight in step with it, so that
+eq. 9's one timing gives each goal variable one bell (the likeness rule, measured on the
+trajectory), within the velocity and acceleration limits (the validator, independently);
+where no such path passes the checks, the RRT keeps the found path's spline."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from a2ml_tamp import load_arm
+from a2ml_tamp.backends.base import SegmentStatus
+from a2ml_tamp.backends.registry import get_solver
+from a2ml_tamp.backends.rrt import solver as rrt
+from a2ml_tamp.backends.rrt.corridor_path import Corridor, CorridorPath, corridor_path
+from a2ml_tamp.backends.rrt.path_timing import bell_timed, progress_timed, smooth_path
+from a2ml_tamp.language import Space, StateVariable, parse
+from a2ml_tamp.outputs.likeness import segment_likeness
+from a2ml_tamp.scene import CollisionWorld, Scene, scene_from_data, validate_trajectory
+
+GOALS = [StateVariable.P_W, StateVariable.O_W, StateVariable.THETA_SW]
+SYMBOLS = [v.symbol for v in GOALS]
+
+
+@pytest.fixture(scope="module")
+def arm():
+    return load_arm("coman_right_arm")
+
+
+def _goal_segment(arm, q_goal, T=2.0):
+    g = arm.cpsa(q_goal)
+    text = (
+        f"Pw Ow theta_sw^g(Pw={g.P_w.tolist()}, Ow=(f={g.f.tolist()}, p={g.p.tolist()}), "
+        f"theta_sw={g.theta_sw!r}, T={T})"
+    )
+    return parse(text, start="segment")
+
+
+def _wobbly_corridor(arm):
+    """A free-space joint path from home whose hand turns out and back and whose elbow
+    swings out and back on the way: its goal variables do not progress in step."""
+    q0 = np.array(arm.home)
+    q1 = q0 + np.array([-0.5, -0.3, 0.2, -0.4, 0.2, 0.1, -0.2])
+    bump = np.array([0.0, 0.0, 0.5, 0.0, 0.6, 0.0, 0.5])
+    u = np.linspace(0.0, 1.0, 200)[:, None]
+    return q0 + u * (q1 - q0) + np.sin(np.pi * u) * bump
+
+
+def _peaks(arm, trajectory):
+    variables = segment_likeness(arm, trajectory, SYMBOLS)["variables"]
+    return {k: v["peaks"] for k, v in variables.items()}
+
+
+def test_a_wobbly_path_gets_one_bell_per_goal_variable_within_the_limits(arm):
+    world = CollisionWorld(arm, Scene())
+    radii = world.motion_radii()
+    q = _wobbly_corridor(arm)
+    assert all(arm.within_limits(x) for x in q)
+    # timed along its own spline, the path's goal variables have several bells
+    spline = smooth_path([*q[::20], q[-1]], lambda x: True, radii, 0.005)
+    before = _peaks(arm, bell_timed(arm, spline, 2.0, 0.01, 0.9).trajectory)
+    assert max(before.values()) > 1, before
+
+    path = corridor_path(arm, Space.CPSA, GOALS, Corridor(arm, q), arm.within_limits, radii, 0.005)
+    assert isinstance(path, CorridorPath), path
+    assert path.peaks == {"Ow": 1, "Pw": 1, "theta_sw": 1}
+    timing = progress_timed(arm, path.spline, 0.5, 0.01, 0.9)
+    trajectory = timing.trajectory
+    np.testing.assert_allclose(trajectory.q[[0, -1]], q[[0, -1]], atol=1e-12)
+    assert _peaks(arm, trajectory) == {"Pw": 1, "Ow": 1, "theta_sw": 1}
+    report = validate_trajectory(arm, world, trajectory)
+    assert report.ok, report
+    assert report.max_acceleration_ratio <= 1.0 and report.max_velocity_ratio <= 1.0
+    assert timing.bound in ("velocity", "acceleration")  # the nominal 0.5 s is too short
+
+
+def test_a_path_that_fails_the_state_check_is_refused_with_its_reason(arm):
+    radii = CollisionWorld(arm, Scene()).motion_radii()
+    corridor = Corridor(arm, _wobbly_corridor(arm))
+    refused = corridor_path(arm, Space.CPSA, GOALS, corridor, lambda x: False, radii, 0.005)
+    assert isinstance(refused, str) and "fails the state check" in refused
+    with pytest.raises(Exception, match="blend"):
+        corridor_path(arm, Space.CPSA, GOALS, corridor, lambda x: True, radii, 0.005, 1.0)
+
+
+def _bar_world(arm):
+    bar = {
+        "name": "bar",
+        "shape": "cylinder",
+        "radius": 0.005,
+        "length": 1.0,
+        "pose": {"xyz": [0.25, -0.16, 0.1], "rpy": [1.5708, 0, 0]},
+    }
+    return CollisionWorld(arm, scene_from_data({"obstacles": [bar]}))
+
+
+def _around_the_bar(arm, world):
+    q0 = arm.home.copy()
+    q_goal = q0.copy()
+    q_goal[0], q_goal[1] = -1.2, -0.6
+    result = get_solver("rrt").solve(
+        arm, world, _goal_segment(arm, q_goal), q0, time_budget=10.0, seed=0
+    )
+    assert result.status is SegmentStatus.REACHED, result.message
+    np.testing.assert_allclose(result.q_final, q_goal, atol=1e-9)
+    return result
+
+
+def test_an_rrt_segment_around_a_bar_has_one_bell_per_goal_variable(arm):
+    world = _bar_world(arm)
+    result = _around_the_bar(arm, world)
+    assert result.stats["smoothing"]["corridor"].startswith("A²ML path"), result.stats
+    assert _peaks(arm, result.trajectory) == {"Pw": 1, "Ow": 1, "theta_sw": 1}
+    report = validate_trajectory(arm, world, result.trajectory)
+    assert report.ok and report.min_clearance > 0.0
+    assert report.max_acceleration_ratio <= 1.0 and report.max_velocity_ratio <= 1.0
+
+
+def test_without_an_a2ml_path_the_rrt_keeps_the_found_paths_spline(arm, monkeypatch):
+    monkeypatch.setattr(rrt, "corridor_path", lambda *args: "refused by the test")
+    world = _bar_world(arm)
+    result = _around_the_bar(arm, world)
+    smoothing = result.stats["smoothing"]
+    assert smoothing["spline"] is True
+    assert (
+        smoothing["corridor"].startswith("the found path (") and "refused" in smoothing["corridor"]
+    )
+    report = validate_trajectory(arm, world, result.trajectory)
+    assert report.ok and report.max_acceleration_ratio <= 1.0
