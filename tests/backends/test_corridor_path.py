@@ -128,3 +128,89 @@ def test_without_an_a2ml_path_the_rrt_keeps_the_found_paths_spline(arm, monkeypa
     )
     report = validate_trajectory(arm, world, result.trajectory)
     assert report.ok and report.max_acceleration_ratio <= 1.0
+
+
+def test_the_corridor_values_at_many_progresses_are_the_interpolations_one_at_a_time(arm):
+    """The corridor evaluates a whole grid of s at once: each value is the one of its own
+    definition — a rotation's straight value the slerp of its ends, the blended one the
+    straight turned by `blend` of the corridor's deviation, θ_sw the short way round."""
+    from scipy.spatial.transform import Rotation, Slerp
+
+    corridor = Corridor(arm, _wobbly_corridor(arm))
+    s = np.linspace(0.0, 1.0, 7)
+    ends = Rotation.from_matrix(
+        [corridor.start[StateVariable.O_W], corridor.end[StateVariable.O_W]]
+    )
+    slerp = Slerp([0.0, 1.0], ends)(s).as_matrix()
+    straight = corridor.straight(StateVariable.O_W, s)
+    np.testing.assert_allclose(straight, slerp, atol=1e-9)
+    own = corridor.value(StateVariable.O_W, s)
+    assert own.shape == (7, 3, 3)
+    np.testing.assert_allclose(corridor.blended(StateVariable.O_W, s, 0.0), straight)
+    half = corridor.blended(StateVariable.O_W, s, 0.5)
+    for j in range(len(s)):
+        deviation = Rotation.from_matrix(straight[j].T @ own[j]).as_rotvec()
+        expected = straight[j] @ Rotation.from_rotvec(0.5 * deviation).as_matrix()
+        np.testing.assert_allclose(half[j], expected, atol=1e-9)
+        # half way in angle: the blended frame is as far from the straight as from the own
+        a = Rotation.from_matrix(straight[j].T @ half[j]).magnitude()
+        b = Rotation.from_matrix(half[j].T @ own[j]).magnitude()
+        assert a == pytest.approx(b, abs=1e-9)
+    swivel = corridor.straight(StateVariable.THETA_SW, s)
+    a, b = (
+        float(corridor.start[StateVariable.THETA_SW]),
+        float(corridor.end[StateVariable.THETA_SW]),
+    )
+    change = np.remainder(b - a + np.pi, 2.0 * np.pi) - np.pi
+    np.testing.assert_allclose(swivel, a + s * change, atol=1e-12)
+    assert abs(swivel[-1] - swivel[0]) <= np.pi
+    blended = corridor.blended(StateVariable.THETA_SW, s, 0.5)
+    own_swivel = corridor.value(StateVariable.THETA_SW, s)
+    difference = np.remainder(own_swivel - swivel + np.pi, 2.0 * np.pi) - np.pi
+    np.testing.assert_allclose(blended, swivel + 0.5 * difference, atol=1e-12)
+
+
+def test_a_path_the_duration_test_refuses_is_never_state_checked(arm):
+    radii = CollisionWorld(arm, Scene()).motion_radii()
+    corridor = Corridor(arm, _wobbly_corridor(arm))
+    checked = []
+
+    def valid(q):
+        checked.append(q)
+        return True
+
+    seen = []
+
+    def refuse(spline):
+        seen.append(spline)
+        return "too slow (the test)"
+
+    refused = corridor_path(arm, Space.CPSA, GOALS, corridor, valid, radii, 0.005, refuse=refuse)
+    assert refused == "too slow (the test)"
+    assert len(seen) == 1 and not checked
+    # let through, the same path is state-checked and returned, its spline the one tested
+    path = corridor_path(
+        arm, Space.CPSA, GOALS, corridor, valid, radii, 0.005, refuse=lambda s: seen.append(s)
+    )
+    assert isinstance(path, CorridorPath) and path.spline is seen[-1] and checked
+
+
+def test_the_rrt_validates_each_returned_trajectory_once(arm, monkeypatch):
+    """The A²ML path's trajectory is validated when it is chosen; the solver's own last
+    validation reuses that report (the same trajectory) instead of validating it again."""
+    counts: dict[int, int] = {}
+    kept = []
+
+    def counting(arm_, world_, trajectory, **kwargs):
+        kept.append(trajectory)  # no id is reused while the test runs
+        counts[id(trajectory)] = counts.get(id(trajectory), 0) + 1
+        return validate_trajectory(arm_, world_, trajectory, **kwargs)
+
+    monkeypatch.setattr(rrt, "validate_trajectory", counting)
+    world = _bar_world(arm)
+    result = _around_the_bar(arm, world)
+    assert result.stats["smoothing"]["corridor"].startswith("A²ML path"), result.stats
+    assert counts[id(result.trajectory)] == 1
+    assert (
+        result.stats["validation"] == validate_trajectory(arm, world, result.trajectory).to_data()
+    )

@@ -36,7 +36,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.interpolate import CubicSpline
-from scipy.spatial.transform import Rotation, RotationSpline, Slerp
+from scipy.spatial.transform import Rotation, RotationSpline
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.rrt.path_timing import MIN_WRIST_TRAVEL, failing_pieces, wrist_peaks
@@ -111,42 +111,46 @@ class Corridor:
             StateVariable.THETA_E: CubicSpline(self.s, elbow),
         }
 
-    def value(self, variable: StateVariable, s: float) -> object:
+    def value(self, variable: StateVariable, s: np.ndarray) -> np.ndarray:
+        """The corridor's values of `variable` at the progresses s (n,): (n, 3) points,
+        (n, 3, 3) rotations or (n,) angles."""
         if variable is StateVariable.P_W:
             return np.asarray(self._points(s))
         if variable in self._rotations:
-            return self._rotations[variable]([s]).as_matrix()[0]
-        return float(self._angles[variable](s))
+            return self._rotations[variable](s).as_matrix()
+        return np.asarray(self._angles[variable](s))
 
-    def at_own_rate(self, variable: StateVariable, s: float) -> object:
-        """The corridor's own value of a rotation where it has turned the fraction s of its
-        whole turn: the corridor's orientation path at a constant rate in s."""
-        return self.value(variable, float(np.interp(s, self._own[variable], self.s)))
+    def at_own_rate(self, variable: StateVariable, s: np.ndarray) -> np.ndarray:
+        """The corridor's own values of a rotation where it has turned the fractions s of
+        its whole turn: the corridor's orientation path at a constant rate in s."""
+        return self.value(variable, np.interp(s, self._own[variable], self.s))
 
-    def straight(self, variable: StateVariable, s: float) -> object:
-        """eq. 9's interpolation of `variable` from the corridor's start to its end value."""
+    def straight(self, variable: StateVariable, s: np.ndarray) -> np.ndarray:
+        """eq. 9's interpolation of `variable` from the corridor's start to its end value
+        (rotations by slerp: a constant angular velocity; θ_sw the short way round)."""
         a, b = self.start[variable], self.end[variable]
         if variable in self._rotations:
-            ends = Rotation.from_matrix([a, b])
-            return Slerp([0.0, 1.0], ends)([s]).as_matrix()[0]
+            turn = Rotation.from_matrix(np.asarray(b) @ np.asarray(a).T).as_rotvec()
+            return Rotation.from_rotvec(np.outer(s, turn)).as_matrix() @ np.asarray(a)
         change = float(b) - float(a)  # type: ignore[arg-type]
         if variable is StateVariable.THETA_SW:
             change = math.remainder(change, 2.0 * math.pi)
         return float(a) + s * change  # type: ignore[arg-type]
 
-    def blended(self, variable: StateVariable, s: float, blend: float) -> object:
+    def blended(self, variable: StateVariable, s: np.ndarray, blend: float) -> np.ndarray:
+        """The straight values plus `blend` of the corridor's deviation from them."""
         straight = self.straight(variable, s)
         if blend == 0.0:
             return straight
         own = self.value(variable, s)
         if variable in self._rotations:
-            deviation = Rotation.from_matrix(np.asarray(straight).T @ np.asarray(own))
-            turn = Rotation.from_rotvec(blend * deviation.as_rotvec())
-            return np.asarray(straight) @ turn.as_matrix()
-        difference = float(own) - float(straight)  # type: ignore[arg-type]
+            deviation = Rotation.from_matrix(np.einsum("nji,njk->nik", straight, own))
+            turn = Rotation.from_rotvec(blend * deviation.as_rotvec()).as_matrix()
+            return np.einsum("nij,njk->nik", straight, turn)
+        difference = own - straight
         if variable is StateVariable.THETA_SW:
-            difference = math.remainder(difference, 2.0 * math.pi)
-        return float(straight) + blend * difference  # type: ignore[arg-type]
+            difference = np.remainder(difference + math.pi, 2.0 * math.pi) - math.pi
+        return straight + blend * difference
 
 
 def _length(variable: StateVariable, values: Sequence[Values]) -> np.ndarray:
@@ -192,6 +196,7 @@ def corridor_path(
     blend: float = 0.0,
     wrist_joints: bool = False,
     own_rate: bool = False,
+    refuse: Callable[[CubicSpline], str | None] | None = None,
 ) -> CorridorPath | str:
     """The A²ML path through `corridor` (module docstring) keeping `blend` of its goal
     variables' deviation, or why there is none: a state has no IK within the limits, the IK
@@ -201,7 +206,8 @@ def corridor_path(
     and the arm's other joints realise the rest of the state (`Arm.ik_arm_joints`): within
     the wrist's limits by construction, where a slerp may leave them. With `own_rate`, a goal
     O_w or O_s keeps the corridor's own orientation path, at a constant rate in s (one bell,
-    closer to the found path than a slerp)."""
+    closer to the found path than a slerp). `refuse`, a cheaper test of the spline q(s) run
+    before the state check (a bound on its duration), gives a reason to refuse it or None."""
     if not 0.0 <= blend < 1.0:
         raise A2mlError(f"corridor_path: blend must be in [0, 1), got {blend!r}")
     path = corridor
@@ -209,13 +215,25 @@ def corridor_path(
     wrist_joints = wrist_joints and not own_rate and StateVariable.O_W in straight
     first, last = path.q[0, 4:7], path.q[-1, 4:7]
 
-    def configuration(s: float, seed: np.ndarray) -> np.ndarray | None:
-        values: Values = {v: path.value(v, s) for v in space.variables}
-        for variable in straight:
-            if own_rate and variable in (StateVariable.O_W, StateVariable.O_S):
-                values[variable] = path.at_own_rate(variable, s)
+    def targets(s: np.ndarray) -> list[Values]:
+        columns = {}
+        for variable in space.variables:
+            if variable not in straight:
+                columns[variable] = path.value(variable, s)
+            elif own_rate and variable in (StateVariable.O_W, StateVariable.O_S):
+                columns[variable] = path.at_own_rate(variable, s)
             else:
-                values[variable] = path.blended(variable, s, blend)
+                columns[variable] = path.blended(variable, s, blend)
+        return [{v: column[j] for v, column in columns.items()} for j in range(len(s))]
+
+    grid = np.linspace(0.0, 1.0, PATH_POINTS)
+    on_grid = dict(zip(grid.tolist(), targets(grid), strict=True))
+
+    def configuration(s: float, seed: np.ndarray) -> np.ndarray | None:
+        values = on_grid.get(s)
+        if values is None:
+            values = targets(np.array([s]))[0]
+        values = dict(values)
         try:
             if not wrist_joints:
                 return arm.ik_nearest(state_of(space, values), seed)
@@ -246,7 +264,6 @@ def corridor_path(
         middle = 0.5 * (s_a + s_b)
         return reach(s_a, middle, depth + 1) or reach(middle, s_b, depth + 1)
 
-    grid = np.linspace(0.0, 1.0, PATH_POINTS)
     for s_a, s_b in itertools.pairwise(grid):
         failure = reach(float(s_a), float(s_b), 0)
         if failure is not None:
@@ -261,6 +278,9 @@ def corridor_path(
     peaks = goal_peaks(arm, q, s, goal_variables)
     if any(p > 1 for p in peaks.values()):
         return f"peaks {peaks}"
+    refusal = None if refuse is None else refuse(spline)
+    if refusal is not None:
+        return refusal
     failing = failing_pieces(spline, s, state_is_valid, radii, resolution)
     if failing:
         return f"it fails the state check near s = {s[failing[0]]:.3f}"

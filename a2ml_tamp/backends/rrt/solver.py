@@ -54,7 +54,7 @@ from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Kind, Segment, Space, StateVariable, progress
 from a2ml_tamp.motion.values import goal_value, residuals, state_of, state_values
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
-from a2ml_tamp.scene.validate import stretched_for_limits
+from a2ml_tamp.scene.validate import ValidationReport, stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
 
 _MAX_DEPTH = 24
@@ -189,6 +189,7 @@ class RrtSolver:
         started = time.perf_counter()
         self._deadline = started + time_budget
         self._world = world
+        self._validated: tuple[JointTrajectory, ValidationReport] | None = None
         self._space: Space = segment.space
         self._goal_variables: list[StateVariable] = [
             b.variable for b in segment.basics if b.kind is Kind.GOAL
@@ -263,7 +264,7 @@ class RrtSolver:
             checked = len(dense.q)
         else:
             checked = len(trajectory)
-        report = validate_trajectory(arm, world, trajectory)
+        report = self._report(arm, world, trajectory)
         stretch = stretched_for_limits(arm, world, trajectory, report)
         if stretch is not None:  # a timing fault only: the same path, slower
             trajectory, report = stretch.trajectory, stretch.after
@@ -279,7 +280,7 @@ class RrtSolver:
             )
             tight = self._smooth_trajectory(arm, tight_path, problem, radii, nominal, stats)
             if tight is not None:
-                trajectory, report = tight, validate_trajectory(arm, world, tight)
+                trajectory, report = tight, self._report(arm, world, tight)
                 stretch = stretched_for_limits(arm, world, trajectory, report)
                 if stretch is not None:
                     trajectory, report = stretch.trajectory, stretch.after
@@ -567,6 +568,16 @@ class RrtSolver:
         validator's own, joint-space bound.)"""
         return self._step_keys(space, qa, space.key_points(qa), qb) is not None
 
+    def _report(
+        self, arm: Arm, world: CollisionWorld, trajectory: JointTrajectory
+    ) -> ValidationReport:
+        """The validator's report on `trajectory`: the one smoothing made already if it is
+        that very trajectory (the A²ML path's, the constrained spline's), else a new one."""
+        known = self._validated
+        if known is not None and known[0] is trajectory:
+            return known[1]
+        return validate_trajectory(arm, world, trajectory)
+
     # -- post-processing ---------------------------------------------------------------
     def _bell_on_dense(
         self,
@@ -624,6 +635,8 @@ class RrtSolver:
         if stretch is not None:  # the spline's bell a little beyond a limit somewhere
             trajectory, report = stretch.trajectory, stretch.after
         ok = report.ok
+        if ok:
+            self._validated = (trajectory, report)
         stats["smoothing"] = {
             **stats.get("smoothing", {}),
             "spline": ok,
@@ -710,6 +723,19 @@ class RrtSolver:
         smoothing = stats.setdefault("smoothing", {})
         tried = []
         found = Corridor(arm, corridor)
+        timed: list[tuple[CubicSpline, BellTiming]] = []  # the last try's spline, its bell
+
+        def too_slow(spline: CubicSpline) -> str | None:
+            """The duration test `corridor_path` runs before its state check: the bell is
+            timed once here and kept for the try that passes."""
+            timing = progress_timed(arm, spline, nominal, self.dt, self.velocity_fraction)
+            timed[:] = [(spline, timing)]
+            if spline_timing is None or (
+                timing.duration <= CORRIDOR_SLOWDOWN * spline_timing.duration
+            ):
+                return None
+            return f"{timing.duration:.2f} s against the spline's {spline_timing.duration:.2f} s"
+
         for blend, wrist_joints, own_rate in CORRIDOR_TRIES:
             name = (
                 f"blend {blend:g}"
@@ -727,19 +753,15 @@ class RrtSolver:
                 blend,
                 wrist_joints,
                 own_rate,
+                too_slow,
             )
             if isinstance(path, str):
                 tried.append(f"{name}: {path}")
                 continue
-            timing = progress_timed(arm, path.spline, nominal, self.dt, self.velocity_fraction)
-            if spline_timing is not None and timing.duration > (
-                CORRIDOR_SLOWDOWN * spline_timing.duration
-            ):
-                tried.append(
-                    f"{name}: {timing.duration:.2f} s against the spline's "
-                    f"{spline_timing.duration:.2f} s"
-                )
-                continue
+            if timed and timed[0][0] is path.spline:
+                timing = timed[0][1]
+            else:
+                timing = progress_timed(arm, path.spline, nominal, self.dt, self.velocity_fraction)
             trajectory = timing.trajectory
             report = validate_trajectory(arm, world, trajectory)
             stretch = stretched_for_limits(arm, world, trajectory, report)
@@ -748,6 +770,7 @@ class RrtSolver:
             if not report.ok:
                 tried.append(f"{name}: {report.first_violation}")
                 continue
+            self._validated = (trajectory, report)
             smoothing.update(
                 corridor=f"A²ML path, {name}",
                 duration=trajectory.duration,
