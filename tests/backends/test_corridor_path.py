@@ -214,3 +214,29 @@ def test_the_rrt_validates_each_returned_trajectory_once(arm, monkeypatch):
     assert (
         result.stats["validation"] == validate_trajectory(arm, world, result.trajectory).to_data()
     )
+
+
+def test_the_a2ml_path_ends_where_the_found_paths_spline_ends_bit_for_bit(arm, monkeypatch):
+    """The next segment starts where this one ends: the A²ML path's trajectory starts at the
+    segment's start and ends at the very configuration the spline's would (a last-bit
+    difference there changes every later segment's search)."""
+    world = _bar_world(arm)
+    chosen = _around_the_bar(arm, world)
+    assert chosen.stats["smoothing"]["corridor"].startswith("A²ML path"), chosen.stats
+    monkeypatch.setattr(rrt, "corridor_path", lambda *args: "refused by the test")
+    spline = _around_the_bar(arm, world)
+    assert np.array_equal(chosen.trajectory.q[0], arm.home)
+    assert np.array_equal(chosen.trajectory.q[-1], spline.trajectory.q[-1])
+    assert np.array_equal(chosen.q_final, spline.q_final)
+
+
+def test_a_corridor_keeps_its_last_configuration_when_the_path_ends_at_rest(arm):
+    """Configurations that do not move are dropped; of the last few, the path's own last
+    one stays (bit for bit: the segment ends there), not the first of them."""
+    q = _wobbly_corridor(arm)
+    last = q[-1] + 1e-14  # a hair from the one before: far below the 1e-12 share of travel
+    corridor = Corridor(arm, np.vstack([q, last]))
+    assert not np.array_equal(last, q[-1])
+    assert np.array_equal(corridor.q[0], q[0]) and np.array_equal(corridor.q[-1], last)
+    assert len(corridor.q) == len(q)
+    assert corridor.s[-1] == 1.0 and np.all(np.diff(corridor.s) > 0.0)

@@ -90,8 +90,12 @@ class Corridor:
         keep = np.concatenate([[True], np.diff(s) > 1e-12 * s[-1]])
         if int(np.sum(keep)) < 2:
             raise A2mlError("Corridor: the configurations do not move (fewer than two apart)")
+        if not keep[-1]:  # the path's own last configuration, not one just before it
+            keep[int(np.flatnonzero(keep)[-1])], keep[-1] = False, True
+            if int(np.sum(keep)) < 2:
+                raise A2mlError("Corridor: the configurations do not move (fewer than two apart)")
         self.s = s[keep] / s[-1]
-        self.q = q[keep]
+        self.q = q[keep]  # its first and last the found path's own, bit for bit
         kept = [v for v, k in zip(values, keep, strict=True) if k]
         self.start, self.end = kept[0], kept[-1]
         # smooth in s (C² splines: a kink of the read-off corridor would be a kink of q(s))

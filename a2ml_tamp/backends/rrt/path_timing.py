@@ -276,12 +276,19 @@ def _sampled(
 
 
 def progress_timed(
-    arm: Arm, path: CubicSpline, nominal: float, dt: float, limit_fraction: float
+    arm: Arm,
+    path: CubicSpline,
+    nominal: float,
+    dt: float,
+    limit_fraction: float,
+    ends: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> BellTiming:
     """A path whose own parameter s ∈ [0, 1] is already the progress every variable should
     follow (`corridor_path`) timed with eq. 9's s = σ(t / T) at the shortest T ≥ `nominal`
     within `limit_fraction` of the velocity and acceleration limits (module docstring,
-    step 2, without the choice of a parameter)."""
+    step 2, without the choice of a parameter). `ends`: the exact first and last samples
+    (the path's knots; a cubic spline evaluated at its last knot may differ from it in the
+    last bit), else path(0) and path(1)."""
     by_velocity, by_acceleration, speed, push = _shortest_bell(arm, path, limit_fraction)
     duration = max(nominal, by_velocity, by_acceleration, 4 * dt)
     bound = "nominal"
@@ -289,7 +296,8 @@ def progress_timed(
         bound = "velocity"
     elif duration == by_acceleration:
         bound = "acceleration"
-    trajectory, sigma_t = _sampled(path, duration, dt, path(0.0), path(1.0))
+    start, end = (path(0.0), path(1.0)) if ends is None else ends
+    trajectory, sigma_t = _sampled(path, duration, dt, start, end)
     return BellTiming(
         trajectory, duration, bound, speed / duration, push / duration**2, 1.0, sigma_t
     )

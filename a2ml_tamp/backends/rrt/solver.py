@@ -724,11 +724,15 @@ class RrtSolver:
         tried = []
         found = Corridor(arm, corridor)
         timed: list[tuple[CubicSpline, BellTiming]] = []  # the last try's spline, its bell
+        ends = (found.q[0], found.q[-1])  # the found path's: the next segment starts there
+
+        def bell(spline: CubicSpline) -> BellTiming:
+            return progress_timed(arm, spline, nominal, self.dt, self.velocity_fraction, ends)
 
         def too_slow(spline: CubicSpline) -> str | None:
             """The duration test `corridor_path` runs before its state check: the bell is
             timed once here and kept for the try that passes."""
-            timing = progress_timed(arm, spline, nominal, self.dt, self.velocity_fraction)
+            timing = bell(spline)
             timed[:] = [(spline, timing)]
             if spline_timing is None or (
                 timing.duration <= CORRIDOR_SLOWDOWN * spline_timing.duration
@@ -758,10 +762,7 @@ class RrtSolver:
             if isinstance(path, str):
                 tried.append(f"{name}: {path}")
                 continue
-            if timed and timed[0][0] is path.spline:
-                timing = timed[0][1]
-            else:
-                timing = progress_timed(arm, path.spline, nominal, self.dt, self.velocity_fraction)
+            timing = timed[0][1] if timed and timed[0][0] is path.spline else bell(path.spline)
             trajectory = timing.trajectory
             report = validate_trajectory(arm, world, trajectory)
             stretch = stretched_for_limits(arm, world, trajectory, report)
