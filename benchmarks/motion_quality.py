@@ -26,6 +26,9 @@ Per (problem, robot), one solve (seed 0) with the problem's own scene and the ro
 
 The "before" figures (this script on the tree before acceleration limits, smoothing and the
 thrashing checks) are kept in benchmarks/motion_quality_before.json; the suite prints both.
+The rows before the RRT's A²ML corridor path (goal variables moved in step, one bell each)
+are kept in benchmarks/motion_quality_before_corridor.json; the suite compares their
+goal-variable peaks by solver and the pairs solved.
 """
 
 from __future__ import annotations
@@ -59,6 +62,8 @@ PROBLEMS = (
 )
 BEFORE = Path(__file__).resolve().parent / "motion_quality_before.json"
 AFTER = Path(__file__).resolve().parent / "motion_quality_after.json"
+BEFORE_CORRIDOR = Path(__file__).resolve().parent / "motion_quality_before_corridor.json"
+"""This script's rows on the tree before the RRT's A²ML corridor path (commit 285b782)."""
 THRASH_FACTOR, THRASH_SLACK = 5.0, 1.0  # the issue's measure: > 5 × straight + 1 rad
 TIMEOUT_S = 120.0
 
@@ -259,10 +264,30 @@ def suite_of(rows: dict[str, Any]) -> harness.SuiteResult:
         f"without the held floor {_by_backend(rows, 'wrist_peaks_unfloored')}"
         + (f"; before {_by_backend(json.loads(BEFORE.read_text()))}." if BEFORE.is_file() else ".")
     )
+    corridor = json.loads(BEFORE_CORRIDOR.read_text()) if BEFORE_CORRIDOR.is_file() else None
     suite.notes.append(
         f"**Segments with a multi-peaked goal variable, by solver:** now "
-        f"{_by_backend(rows, 'variable_peaks')}."
+        f"{_by_backend(rows, 'variable_peaks')}"
+        + (
+            f"; before the RRT's A²ML corridor path (the same script on commit 285b782) "
+            f"{_by_backend(corridor, 'variable_peaks')}."
+            if corridor is not None
+            else "."
+        )
     )
+    if corridor is not None:
+        lost = [
+            key.replace("_right_arm", "")
+            for key in rows
+            if key in corridor
+            and corridor[key]["status"] == "solved"
+            and rows[key]["status"] != "solved"
+        ]
+        suite.notes.append(
+            "**Solved before the corridor path, not now:** "
+            + (", ".join(lost) if lost else "none")
+            + "."
+        )
     if BEFORE.is_file():
         before = json.loads(BEFORE.read_text())
         lost = [
