@@ -240,3 +240,50 @@ def test_a_corridor_keeps_its_last_configuration_when_the_path_ends_at_rest(arm)
     assert np.array_equal(corridor.q[0], q[0]) and np.array_equal(corridor.q[-1], last)
     assert len(corridor.q) == len(q)
     assert corridor.s[-1] == 1.0 and np.all(np.diff(corridor.s) > 0.0)
+
+
+def test_a_corridor_path_past_its_deadline_is_refused(arm):
+    import time
+
+    radii = CollisionWorld(arm, Scene()).motion_radii()
+    corridor = Corridor(arm, _wobbly_corridor(arm))
+    late = corridor_path(
+        arm,
+        Space.CPSA,
+        GOALS,
+        corridor,
+        arm.within_limits,
+        radii,
+        0.005,
+        deadline=time.perf_counter() - 1.0,
+    )
+    assert late == "the time budget ran out at s = 0.000"
+
+
+def test_the_rrt_tries_no_more_a2ml_paths_once_the_segments_budget_is_spent(arm, monkeypatch):
+    """The A²ML path is a refinement: past the segment's time budget the RRT stops trying
+    and keeps the spline's trajectory (ready, validated) with the reason."""
+    import time
+
+    calls = []
+
+    def slow(*args):
+        calls.append(args)
+        deadline = args[-1]
+        while time.perf_counter() <= deadline:
+            time.sleep(0.01)
+        return "refused by the test, late"
+
+    monkeypatch.setattr(rrt, "corridor_path", slow)
+    world = _bar_world(arm)
+    q_goal = arm.home.copy()
+    q_goal[0], q_goal[1] = -1.2, -0.6
+    result = get_solver("rrt").solve(
+        arm, world, _goal_segment(arm, q_goal), arm.home.copy(), time_budget=3.0, seed=0
+    )
+    assert result.status is SegmentStatus.REACHED, result.message
+    assert len(calls) == 1
+    corridor = result.stats["smoothing"]["corridor"]
+    assert "refused by the test, late" in corridor and "time budget is spent" in corridor
+    assert result.stats["smoothing"]["spline"] is True
+    assert validate_trajectory(arm, world, result.trajectory).ok

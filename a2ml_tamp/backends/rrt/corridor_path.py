@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -201,6 +202,7 @@ def corridor_path(
     wrist_joints: bool = False,
     own_rate: bool = False,
     refuse: Callable[[CubicSpline], str | None] | None = None,
+    deadline: float | None = None,
 ) -> CorridorPath | str:
     """The A²ML path through `corridor` (module docstring) keeping `blend` of its goal
     variables' deviation, or why there is none: a state has no IK within the limits, the IK
@@ -211,7 +213,9 @@ def corridor_path(
     the wrist's limits by construction, where a slerp may leave them. With `own_rate`, a goal
     O_w or O_s keeps the corridor's own orientation path, at a constant rate in s (one bell,
     closer to the found path than a slerp). `refuse`, a cheaper test of the spline q(s) run
-    before the state check (a bound on its duration), gives a reason to refuse it or None."""
+    before the state check (a bound on its duration), gives a reason to refuse it or None.
+    Past `deadline` (time.perf_counter()), looked at every step of the grid in s, there is
+    no path: the time is the segment's."""
     if not 0.0 <= blend < 1.0:
         raise A2mlError(f"corridor_path: blend must be in [0, 1), got {blend!r}")
     path = corridor
@@ -269,6 +273,8 @@ def corridor_path(
         return reach(s_a, middle, depth + 1) or reach(middle, s_b, depth + 1)
 
     for s_a, s_b in itertools.pairwise(grid):
+        if deadline is not None and time.perf_counter() > deadline:
+            return f"the time budget ran out at s = {s_a:.3f}"
         failure = reach(float(s_a), float(s_b), 0)
         if failure is not None:
             return failure

@@ -719,9 +719,13 @@ class RrtSolver:
         path passes the state check, gives every goal variable one bell, is at most
         `CORRIDOR_SLOWDOWN` slower than the spline's bell (`spline_timing`) and passes the
         validator (stretched for the limits if need be); None, with the reason in
-        `stats["smoothing"]["corridor"]`, when no blend does."""
+        `stats["smoothing"]["corridor"]`, when no blend does or the segment's time budget
+        runs out first (the spline's result is then kept: it is ready)."""
         smoothing = stats.setdefault("smoothing", {})
-        tried = []
+        tried: list[str] = []
+        if time.perf_counter() > self._deadline:
+            smoothing["corridor"] = "the found path (the segment's time budget is spent)"
+            return None
         found = Corridor(arm, corridor)
         timed: list[tuple[CubicSpline, BellTiming]] = []  # the last try's spline, its bell
         ends = (found.q[0], found.q[-1])  # the found path's: the next segment starts there
@@ -741,6 +745,9 @@ class RrtSolver:
             return f"{timing.duration:.2f} s against the spline's {spline_timing.duration:.2f} s"
 
         for blend, wrist_joints, own_rate in CORRIDOR_TRIES:
+            if time.perf_counter() > self._deadline:
+                tried.append("the segment's time budget is spent")
+                break
             name = (
                 f"blend {blend:g}"
                 + (", O_w in the wrist joints" if wrist_joints else "")
@@ -758,6 +765,7 @@ class RrtSolver:
                 wrist_joints,
                 own_rate,
                 too_slow,
+                self._deadline,
             )
             if isinstance(path, str):
                 tried.append(f"{name}: {path}")
