@@ -287,3 +287,35 @@ def test_the_rrt_tries_no_more_a2ml_paths_once_the_segments_budget_is_spent(arm,
     assert "refused by the test, late" in corridor and "time budget is spent" in corridor
     assert result.stats["smoothing"]["spline"] is True
     assert validate_trajectory(arm, world, result.trajectory).ok
+
+
+def test_tries_that_build_the_same_path_are_run_once(arm, monkeypatch):
+    from a2ml_tamp.backends.rrt.corridor_path import acting_options
+
+    P_W, O_S, SW = StateVariable.P_W, StateVariable.O_S, StateVariable.THETA_SW
+    # without a goal orientation, neither the orientation's own rate nor the wrist joints act
+    assert acting_options(Space.CPSA, [P_W, SW], 0.0, False, True) == (0.0, False, False)
+    assert acting_options(Space.CPSA, [P_W, SW], 0.0, True, False) == (0.0, False, False)
+    assert acting_options(Space.CPSA, [P_W, SW], 0.5, False, True) == (0.5, False, False)
+    # with one, they do; the own rate takes precedence over the wrist joints
+    assert acting_options(Space.CPSA, GOALS, 0.0, False, True) == (0.0, False, True)
+    assert acting_options(Space.CPSA, GOALS, 0.0, True, False) == (0.0, True, False)
+    assert acting_options(Space.CPSA, GOALS, 0.0, True, True) == (0.0, False, True)
+    assert acting_options(Space.HAT, [O_S], 0.0, True, False) == (0.0, False, False)
+    # only P_w to a goal: nothing to blend
+    assert acting_options(Space.CPSA, [P_W], 0.5, False, False) == (0.0, False, False)
+
+    calls = []
+
+    def refuse(*args):
+        calls.append(args[7:10])
+        return "refused by the test"
+
+    monkeypatch.setattr(rrt, "corridor_path", refuse)
+    monkeypatch.setattr(
+        rrt, "CORRIDOR_TRIES", ((0.0, False, True), (0.0, True, True), (0.0, True, False))
+    )
+    result = _around_the_bar(arm, _bar_world(arm))
+    assert calls == [(0.0, False, True), (0.0, True, False)]
+    corridor = result.stats["smoothing"]["corridor"]
+    assert "the same path as blend 0, orientations at their own rate" in corridor

@@ -190,6 +190,23 @@ def goal_peaks(
     return out
 
 
+def acting_options(
+    space: Space,
+    goal_variables: Sequence[StateVariable],
+    blend: float,
+    wrist_joints: bool,
+    own_rate: bool,
+) -> tuple[float, bool, bool]:
+    """`corridor_path`'s (blend, wrist_joints, own_rate) as they act on a segment: own_rate
+    only with a goal O_w or O_s, wrist_joints only with a goal O_w and not own_rate, blend
+    only with a goal variable besides P_w. Two tries with the same acting options build the
+    same path."""
+    straight = [v for v in goal_variables if v is not StateVariable.P_W and v in space.variables]
+    own_rate = own_rate and any(v in straight for v in (StateVariable.O_W, StateVariable.O_S))
+    wrist_joints = wrist_joints and not own_rate and StateVariable.O_W in straight
+    return (blend if straight else 0.0), wrist_joints, own_rate
+
+
 def corridor_path(
     arm: Arm,
     space: Space,
@@ -220,7 +237,9 @@ def corridor_path(
         raise A2mlError(f"corridor_path: blend must be in [0, 1), got {blend!r}")
     path = corridor
     straight = [v for v in goal_variables if v is not StateVariable.P_W and v in space.variables]
-    wrist_joints = wrist_joints and not own_rate and StateVariable.O_W in straight
+    blend, wrist_joints, own_rate = acting_options(
+        space, goal_variables, blend, wrist_joints, own_rate
+    )
     first, last = path.q[0, 4:7], path.q[-1, 4:7]
 
     def targets(s: np.ndarray) -> list[Values]:

@@ -40,7 +40,12 @@ from scipy.interpolate import CubicSpline, PchipInterpolator
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.backends.rrt import ompl_adapter
-from a2ml_tamp.backends.rrt.corridor_path import CORRIDOR_POINTS, Corridor, corridor_path
+from a2ml_tamp.backends.rrt.corridor_path import (
+    CORRIDOR_POINTS,
+    Corridor,
+    acting_options,
+    corridor_path,
+)
 from a2ml_tamp.backends.rrt.path_smoothing import linear, round_corners, shortcut
 from a2ml_tamp.backends.rrt.path_timing import (
     BellTiming,
@@ -744,6 +749,7 @@ class RrtSolver:
                 return None
             return f"{timing.duration:.2f} s against the spline's {spline_timing.duration:.2f} s"
 
+        built: dict[tuple[float, bool, bool], str] = {}  # acting options → first try's name
         for blend, wrist_joints, own_rate in CORRIDOR_TRIES:
             if time.perf_counter() > self._deadline:
                 tried.append("the segment's time budget is spent")
@@ -753,6 +759,13 @@ class RrtSolver:
                 + (", O_w in the wrist joints" if wrist_joints else "")
                 + (", orientations at their own rate" if own_rate else "")
             )
+            acting = acting_options(
+                self._space, self._goal_variables, blend, wrist_joints, own_rate
+            )
+            if acting in built:  # e.g. no goal orientation: the same path as a try before
+                tried.append(f"{name}: the same path as {built[acting]}")
+                continue
+            built[acting] = name
             path = corridor_path(
                 arm,
                 self._space,
