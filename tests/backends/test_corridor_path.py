@@ -319,3 +319,24 @@ def test_tries_that_build_the_same_path_are_run_once(arm, monkeypatch):
     assert calls == [(0.0, False, True), (0.0, True, False)]
     corridor = result.stats["smoothing"]["corridor"]
     assert "the same path as blend 0, orientations at their own rate" in corridor
+
+
+def test_a_spline_whose_bell_is_one_per_goal_variable_is_kept_without_a_corridor(arm, monkeypatch):
+    """In free space the found path is a straight joint motion: its spline's bell gives
+    every goal variable one peak already (by the rule an A²ML path must pass, and by the
+    likeness rule on the trajectory), and no A²ML path is built."""
+    calls = []
+    monkeypatch.setattr(rrt, "corridor_path", lambda *args: calls.append(args) or "unused")
+    world = CollisionWorld(arm, Scene())
+    q0 = arm.home.copy()
+    q_goal = q0 + np.array([-0.3, -0.2, 0.1, -0.2, 0.1, 0.05, -0.1])
+    result = get_solver("rrt").solve(
+        arm, world, _goal_segment(arm, q_goal), q0, time_budget=10.0, seed=0
+    )
+    assert result.status is SegmentStatus.REACHED, result.message
+    smoothing = result.stats["smoothing"]
+    assert smoothing["corridor"].startswith("not needed"), smoothing
+    assert all(p <= 1 for p in smoothing["goal_peaks"].values()), smoothing
+    assert not calls
+    assert max(_peaks(arm, result.trajectory).values()) == 1
+    assert validate_trajectory(arm, world, result.trajectory).ok

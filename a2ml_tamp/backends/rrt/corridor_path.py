@@ -44,6 +44,7 @@ from a2ml_tamp.backends.rrt.path_timing import MIN_WRIST_TRAVEL, failing_pieces,
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Space, StateVariable
 from a2ml_tamp.motion.values import state_of, state_values
+from a2ml_tamp.trajectory import JointTrajectory
 
 CORRIDOR_POINTS = 200
 """Configurations of the found path its corridor is read at (FK at each)."""
@@ -188,6 +189,18 @@ def goal_peaks(
         length = _length(variable, values)
         out[variable.symbol] = 0 if length[-1] < 1e-3 else wrist_peaks(s, length)
     return out
+
+
+def bell_goal_peaks(
+    arm: Arm, trajectory: JointTrajectory, variables: Sequence[StateVariable]
+) -> dict[str, int]:
+    """`goal_peaks` of a trajectory timed by eq. 9's bell over its whole duration (the
+    spline's `bell_timed` result): its samples at their progress σ(t / T), so that the
+    spline's bell is judged by the very rule an A²ML path must pass."""
+    t = np.asarray(trajectory.t, dtype=float)
+    tau = (t - t[0]) / (t[-1] - t[0])
+    sigma = np.clip(tau - np.sin(2.0 * math.pi * tau) / (2.0 * math.pi), 0.0, 1.0)
+    return goal_peaks(arm, np.asarray(trajectory.q), sigma, variables)
 
 
 def acting_options(

@@ -44,6 +44,7 @@ from a2ml_tamp.backends.rrt.corridor_path import (
     CORRIDOR_POINTS,
     Corridor,
     acting_options,
+    bell_goal_peaks,
     corridor_path,
 )
 from a2ml_tamp.backends.rrt.path_smoothing import linear, round_corners, shortcut
@@ -694,6 +695,15 @@ class RrtSolver:
             "wrist_share": timing.wrist_share,
             "time_optimal_duration": optimal,
         }
+        peaks = bell_goal_peaks(arm, timing.trajectory, self._goal_variables)
+        if all(p <= 1 for p in peaks.values()):  # human-like already: nothing to mend
+            stats["smoothing"]["corridor"] = (
+                "not needed: the spline's bell is one per goal variable"
+            )
+            stats["smoothing"]["goal_peaks"] = peaks
+            stats["smoothing"]["seconds"] = time.perf_counter() - began
+            return timing.trajectory
+        stats["smoothing"]["spline_goal_peaks"] = peaks
         corridor = self._corridor_trajectory(
             arm,
             world,
