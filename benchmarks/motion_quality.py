@@ -255,7 +255,7 @@ def suite_of(rows: dict[str, Any]) -> harness.SuiteResult:
     if BEFORE.is_file():
         before = json.loads(BEFORE.read_text())
         suite.tables.append(
-            table("Before issue 13 (the same script on the tree before it)", before)
+            table("Before the acceleration limits (this script on the tree before them)", before)
         )
         suite.notes.append(f"**Before:** {totals(before)}.")
     suite.notes.append(f"**Now:** {totals(rows)}.")
