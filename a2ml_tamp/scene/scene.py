@@ -177,6 +177,7 @@ class Scene:
     frame: str = "base"
     initial_q_by_robot: tuple[tuple[str, tuple[float, ...]], ...] = ()
     scale_by_robot: tuple[tuple[str, float], ...] = ()
+    offset_by_robot: tuple[tuple[str, Vector3], ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "obstacles", tuple(self.obstacles))
@@ -221,6 +222,19 @@ class Scene:
         if scales and self.frame != "shoulder":
             raise InputError("a per-robot scale needs frame: shoulder (it scales about S)")
         object.__setattr__(self, "scale_by_robot", scales)
+        offsets = []
+        for robot_name, value in self.offset_by_robot:
+            shift = np.asarray(value, dtype=float)
+            if shift.shape != (3,) or not np.all(np.isfinite(shift)):
+                raise InputError(
+                    f"the offset for {robot_name} must be 3 finite numbers [m], got {value!r}"
+                )
+            offsets.append((str(robot_name), (float(shift[0]), float(shift[1]), float(shift[2]))))
+        if offsets and self.frame != "shoulder":
+            raise InputError(
+                "a per-robot offset needs frame: shoulder (it moves the layout from S)"
+            )
+        object.__setattr__(self, "offset_by_robot", tuple(offsets))
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -267,16 +281,27 @@ class Scene:
                 return factor
         return 1.0
 
+    def offset_for(self, robot: str | None) -> Vector3:
+        """The layout's placement [dx, dy, dz] for `robot` (base-frame axes, metres; default
+        none): added to every position after the scale."""
+        for name, shift in self.offset_by_robot:
+            if name == robot:
+                return shift
+        return (0.0, 0.0, 0.0)
+
     def in_base_frame(self, shoulder_centre: np.ndarray, robot: str | None = None) -> Scene:
         """The scene with positions in the arm's base frame. A scene written with
         `frame: shoulder` has its positions relative to the arm's shoulder centre S (axes
         of the base frame), so one file places a table in front of any arm's shoulder;
         its `scale` for `robot` (default 1) scales the whole layout about S — positions,
-        shapes and named poses — to fit a bigger or smaller arm. (A held object's pose is
+        shapes and named poses — to fit a bigger or smaller arm, and its `offset` for
+        `robot` (default none) then moves every obstacle, object and named pose by
+        [dx, dy, dz] from S, to place the layout where that arm works (a cobot's workspace
+        is around and above its shoulder, a humanoid's below it). (A held object's pose is
         its placement in the hand frame: scaled, not moved.)"""
         if self.frame == "base":
             return self
-        offset = np.asarray(shoulder_centre, dtype=float)
+        offset = np.asarray(shoulder_centre, dtype=float) + np.asarray(self.offset_for(robot))
         k = self.scale_for(robot)
 
         def moved(pose: Pose) -> Pose:
@@ -301,6 +326,7 @@ class Scene:
             ),
             frame="base",
             scale_by_robot=(),
+            offset_by_robot=(),
         )
 
     def without_object(self, name: str) -> Scene:
@@ -338,6 +364,8 @@ class Scene:
             data["frame"] = self.frame
         if self.scale_by_robot:
             data["scale"] = dict(self.scale_by_robot)
+        if self.offset_by_robot:
+            data["offset"] = {r: list(shift) for r, shift in self.offset_by_robot}
         data["obstacles"] = [o.to_data() for o in self.obstacles]
         data["objects"] = [o.to_data() for o in self.objects]
         if self.held:
@@ -348,7 +376,17 @@ class Scene:
 
 # ---------------------------------------------------------------------- reading
 _SCENE_FIELDS = frozenset(
-    {"robot", "initial_q", "obstacles", "objects", "named_poses", "held", "frame", "scale"}
+    {
+        "robot",
+        "initial_q",
+        "obstacles",
+        "objects",
+        "named_poses",
+        "held",
+        "frame",
+        "scale",
+        "offset",
+    }
 )
 FRAMES = ("base", "shoulder")
 _BODY_FIELDS = frozenset({"name", "shape", "pose"})
@@ -396,6 +434,16 @@ def scene_from_document(document: ConfigDocument) -> Scene:
         per_robot = fields.child("scale")
         for name in list(per_robot.keys()):
             scales.append((name, per_robot.number(name, exclusive_minimum=0.0)))
+    offsets: list[tuple[str, Vector3]] = []
+    if fields.has("offset"):
+        if frame != "shoulder":
+            raise fields.error(
+                "offset", "a per-robot offset needs frame: shoulder (it moves the layout from S)"
+            )
+        per_robot = fields.child("offset")
+        for name in list(per_robot.keys()):
+            shift = per_robot.vector(name, 3)
+            offsets.append((name, (float(shift[0]), float(shift[1]), float(shift[2]))))
     seen: dict[str, FieldPath] = {}
     obstacles = tuple(
         Obstacle(name, shape, pose)
@@ -428,6 +476,7 @@ def scene_from_document(document: ConfigDocument) -> Scene:
         frame,
         tuple(by_robot),
         tuple(scales),
+        tuple(offsets),
     )
 
 

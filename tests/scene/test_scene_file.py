@@ -292,3 +292,67 @@ def test_held_object_must_exist():
     with pytest.raises(InputError) as info:
         scene_from_text("objects: []\nheld: [ghost]\n", "s.yaml")
     assert info.value.location.line == 2 and "ghost" in str(info.value)
+
+
+_OFFSET_SCENE = """
+frame: shoulder
+scale: {centauro_right_arm: 2.0}
+offset:
+  centauro_right_arm: [0.1, -0.2, 0.3]
+  nobody_arm: [5, 5, 5]
+obstacles:
+  - {name: table, shape: box, size: [0.3, 0.6, 0.04], pose: {xyz: [0.4, 0, -0.2]}}
+objects:
+  - {name: cup, shape: sphere, radius: 0.03, pose: {xyz: [0.0, 0, 0.05]}}
+  - {name: box, shape: box, size: [0.1, 0.2, 0.3], pose: {xyz: [0.5, 0, 0]}}
+held: [cup]
+named_poses:
+  over: {position: [0.1, 0.0, 0.0], f: [1, 0, 0], p: [0, 1, 0]}
+"""
+
+
+def test_offset_moves_bodies_and_named_poses_after_the_scale_not_the_held_object():
+    import numpy as np
+
+    from a2ml_tamp.scene import scene_from_text
+
+    scene = scene_from_text(_OFFSET_SCENE, "s.yaml")
+    assert scene.offset_for("centauro_right_arm") == (0.1, -0.2, 0.3)
+    assert scene.offset_for("coman_right_arm") == (0.0, 0.0, 0.0)  # none given: not moved
+    s = np.array([1.0, 2.0, 3.0])
+    based = scene.in_base_frame(s, "centauro_right_arm")
+    # S + offset + 2 x the shoulder-frame position
+    np.testing.assert_allclose(based.body("table").pose.position, [1.9, 1.8, 2.9])
+    np.testing.assert_allclose(based.object("box").pose.position, [2.1, 1.8, 3.3])
+    np.testing.assert_allclose(based.named_pose("over").position, [1.3, 1.8, 3.3])
+    np.testing.assert_allclose(based.object("cup").pose.position, [0.0, 0.0, 0.1])  # hand frame
+    assert based.offset_by_robot == () and based.frame == "base"
+    plain = scene.in_base_frame(s, "coman_right_arm")
+    np.testing.assert_allclose(plain.body("table").pose.position, [1.4, 2.0, 2.8])
+    # an unknown robot's entry is kept and ignored, as scale's are
+    assert dict(scene.offset_by_robot)["nobody_arm"] == (5.0, 5.0, 5.0)
+    assert scene_from_text(__import__("yaml").safe_dump(scene.to_data()), "t") == scene
+    assert scene.to_data()["offset"]["centauro_right_arm"] == [0.1, -0.2, 0.3]
+
+
+def test_bad_offsets_are_refused_naming_the_field():
+    import pytest
+
+    from a2ml_tamp.errors import InputError
+    from a2ml_tamp.scene import Scene, scene_from_text
+
+    body = "obstacles: []\n"
+    for text, where in (
+        ("frame: shoulder\noffset: {panda_arm: [0.1, 0.2]}\n", "offset.panda_arm"),
+        ("frame: shoulder\noffset: {panda_arm: [0.1, .nan, 0]}\n", "offset.panda_arm"),
+        ("frame: shoulder\noffset: {panda_arm: [0.1, x, 0]}\n", "offset.panda_arm"),
+        ("frame: shoulder\noffset: {panda_arm: 0.3}\n", "offset.panda_arm"),
+        ("offset: {panda_arm: [0, 0, 0.3]}\n", "offset"),
+    ):
+        with pytest.raises(InputError) as info:
+            scene_from_text(text + body, "s.yaml")
+        assert where in str(info.value), str(info.value)
+    with pytest.raises(InputError, match="offset for panda_arm"):
+        Scene(frame="shoulder", offset_by_robot=(("panda_arm", (0.0, float("inf"), 0.0)),))
+    with pytest.raises(InputError, match="needs frame: shoulder"):
+        Scene(offset_by_robot=(("panda_arm", (0.0, 0.0, 0.1)),))
