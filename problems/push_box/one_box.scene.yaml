@@ -13,6 +13,12 @@ scale:
   # PAL TALOS's right arm (robots extra; l_u + l_f 0.539 m, 1.43 x COMAN's): 1.6, so that its
   # 24 cm gripper goes under the table's edge at trash_drop (14 mm clear; 10 mm at 1.45)
   talos_right_arm: 1.6
+  # the Franka Panda (robots extra; l_u + l_f 0.719 m, 1.91 x COMAN's)
+  panda_arm: 1.9
+offset:
+  # the Panda: the layout 0.4 m higher after the scale (a cobot works around and above its
+  # shoulder): the table's top 0.08 m above S, the can's top 0.07 m above its base's plane
+  panda_arm: [0.0, 0.0, 0.4]
 initial_q:
   # the human arm: COMAN's start wrist state (P_w x 1.5, O_w, θ_sw), by IK; 0.44 rad inside
   # every joint limit
@@ -26,6 +32,9 @@ initial_q:
   # TALOS: COMAN's start wrist state (P_w x 1.6, O_w, θ_sw), by IK; 0.55 rad inside every
   # joint limit, 15 mm clear
   talos_right_arm: [0.03, -1.39, -0.19, -1.576, 0.184, 0.187, 0.0]
+  # the Panda: COMAN's start wrist state (P_w x 1.9 + the offset, O_w), by IK, θ_sw 30 deg
+  # higher; 0.22 rad inside every joint limit (panda_joint6), 22 mm clear
+  panda_arm: [1.307, -0.951, -1.154, -1.491, 2.421, 3.533, -0.195]
 obstacles:
   - name: table            # top face 0.17 m below S; front edge 0.20 m ahead of S
     shape: box

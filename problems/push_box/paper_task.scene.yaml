@@ -10,6 +10,12 @@ scale:
   centauro_right_arm: 1.5
   # example-robot-data's human model (robots extra; l_u + l_f 0.563 m, 1.50 x COMAN's)
   human_model_right_arm: 1.5
+  # the Franka Panda (robots extra; l_u + l_f 0.719 m, 1.91 x COMAN's)
+  panda_arm: 1.9
+offset:
+  # the Panda: the layout 0.4 m higher after the scale (a cobot works around and above its
+  # shoulder): the table's top 0.08 m above S, the can's top 0.07 m above its base's plane
+  panda_arm: [0.0, 0.0, 0.4]
 initial_q:
   # the human arm: COMAN's start wrist state (P_w x 1.5, O_w, θ_sw), by IK; 0.44 rad inside
   # every joint limit
@@ -23,6 +29,9 @@ initial_q:
   # the human model: COMAN's start wrist state (P_w x 1.5, O_w, θ_sw), by IK; 0.78 rad inside
   # every joint limit (its URDF has no collision geometry: only the objects are checked)
   human_model_right_arm: [-0.219, 1.371, -0.4, 1.651, 1.754, 0.187, -0.001]
+  # the Panda: COMAN's start wrist state (P_w x 1.9 + the offset, O_w), by IK, θ_sw 30 deg
+  # higher; 0.22 rad inside every joint limit (panda_joint6), 22 mm clear
+  panda_arm: [1.307, -0.951, -1.154, -1.491, 2.421, 3.533, -0.195]
 obstacles:
   - name: table            # top face 0.17 m below S; front edge 0.20 m ahead of S
     shape: box

@@ -1,7 +1,9 @@
 """The shipped problems on the real robots of the robots extra, from the scenes' own `scale:`
 and `initial_q:` entries: example-robot-data's human model (strictly anthropomorphic: its
 axes meet) runs the flagship, TALOS (near-anthropomorphic: shoulder axis 1 misses S by
-137 mm) a push and a wave. Each start is COMAN's start wrist state scaled, found by IK,
+137 mm) a push and a wave, the Franka Panda (a cobot: wrist axis 7 misses W by 88 mm) the
+pushes and the waves with the layout raised by its `offset:` (its workspace is around and
+above its shoulder). Each start is COMAN's start wrist state scaled, found by IK,
 inside the limits with margin and collision-free (checked here, fast); the solves take
 seconds each (marked slow)."""
 
@@ -27,6 +29,11 @@ ENTRIES = {
     ("talos_right_arm", "push_box/one_box"): (0.55, 0.0),
     ("talos_right_arm", "push_box/boxes_swapped"): (0.55, 0.0),
     ("talos_right_arm", "wave_and_point/one_visitor"): (0.686, np.radians(30.0)),
+    ("panda_arm", "push_box/one_box"): (0.22, np.radians(30.0)),
+    ("panda_arm", "push_box/paper_task"): (0.22, np.radians(30.0)),
+    ("panda_arm", "push_box/boxes_swapped"): (0.22, np.radians(30.0)),
+    ("panda_arm", "wave_and_point/one_visitor"): (0.398, np.radians(90.0)),
+    ("panda_arm", "wave_and_point/two_visitors"): (0.398, np.radians(90.0)),
 }
 
 
@@ -46,7 +53,8 @@ def test_a_start_is_comans_wrist_state_scaled_inside_the_limits_and_clear(robot,
     got = arm.cpsa(q)
     k = scene.scale_for(robot)
     assert k != 1.0
-    np.testing.assert_allclose(got.P_w, k * wanted.P_w, atol=2e-3)  # q rounded to 1 mrad
+    offset = np.asarray(scene.offset_for(robot))  # the layout's placement, after the scale
+    np.testing.assert_allclose(got.P_w, k * wanted.P_w + offset, atol=2e-3)  # q to 1 mrad
     np.testing.assert_allclose(got.O_w, wanted.O_w, atol=5e-3)
     turn = (got.theta_sw - wanted.theta_sw - theta_offset + np.pi) % (2 * np.pi) - np.pi
     assert abs(turn) < 5e-3
@@ -93,3 +101,32 @@ def test_a_push_solves_on_talos() -> None:
     assert verification["max_acceleration_ratio"] <= 1.0 + 1e-9
     moving = [step for step in result.steps if step.result is not None]
     assert moving and all(step.result.validation.ok for step in moving)
+
+
+PANDA_SOLVES = [
+    ("push_box", "push_box/one_box"),
+    ("push_box", "push_box/paper_task"),
+    ("push_box", "push_box/boxes_swapped"),
+    ("wave_and_point", "wave_and_point/one_visitor"),
+    ("wave_and_point", "wave_and_point/two_visitors"),
+]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("domain", "problem"), PANDA_SOLVES, ids=lambda v: str(v))
+def test_the_panda_solves_from_its_raised_layout(domain, problem) -> None:
+    """Each Panda pair at scale 1.9 with the layout raised (push_box 0.4 m, wave_and_point
+    0.35 m): solved and validated, within the limits, clear, within the acceleration limits."""
+    result = solve(domain, problem, robot="panda_arm", timeout_s=120)
+    assert result.arm.arm_class.kind == "near"
+    assert result.status == "solved", result.message
+    verification = result.verification
+    assert verification["ok"] is True
+    assert verification["max_limit_violation"] < 1e-9
+    assert verification["min_clearance"] > 0.0
+    assert verification["max_acceleration_ratio"] <= 1.0 + 1e-9
+    np.testing.assert_allclose(result.trajectory.q[0], result.q_start)
+    moving = [step for step in result.steps if step.result is not None]
+    assert moving and all(step.result.validation.ok for step in moving)
+    if domain == "push_box":
+        assert [str(step.action) for step in result.steps][-1] == "(push box-a)"
