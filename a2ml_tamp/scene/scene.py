@@ -425,25 +425,8 @@ def scene_from_document(document: ConfigDocument) -> Scene:
     frame = fields.string("frame", "base")
     if frame not in FRAMES:
         raise fields.error("frame", f"must be one of {', '.join(FRAMES)}, got {frame!r}")
-    scales: list[tuple[str, float]] = []
-    if fields.has("scale"):
-        if frame != "shoulder":
-            raise fields.error(
-                "scale", "a per-robot scale needs frame: shoulder (it scales about S)"
-            )
-        per_robot = fields.child("scale")
-        for name in list(per_robot.keys()):
-            scales.append((name, per_robot.number(name, exclusive_minimum=0.0)))
-    offsets: list[tuple[str, Vector3]] = []
-    if fields.has("offset"):
-        if frame != "shoulder":
-            raise fields.error(
-                "offset", "a per-robot offset needs frame: shoulder (it moves the layout from S)"
-            )
-        per_robot = fields.child("offset")
-        for name in list(per_robot.keys()):
-            shift = per_robot.vector(name, 3)
-            offsets.append((name, (float(shift[0]), float(shift[1]), float(shift[2]))))
+    scales = _read_scales(fields, frame)
+    offsets = _read_offsets(fields, frame)
     seen: dict[str, FieldPath] = {}
     obstacles = tuple(
         Obstacle(name, shape, pose)
@@ -478,6 +461,35 @@ def scene_from_document(document: ConfigDocument) -> Scene:
         tuple(scales),
         tuple(offsets),
     )
+
+
+def _read_scales(fields: FieldReader, frame: str) -> list[tuple[str, float]]:
+    """`scale:` {robot: factor > 0}, which needs frame: shoulder."""
+    scales: list[tuple[str, float]] = []
+    if fields.has("scale"):
+        if frame != "shoulder":
+            raise fields.error(
+                "scale", "a per-robot scale needs frame: shoulder (it scales about S)"
+            )
+        per_robot = fields.child("scale")
+        for name in list(per_robot.keys()):
+            scales.append((name, per_robot.number(name, exclusive_minimum=0.0)))
+    return scales
+
+
+def _read_offsets(fields: FieldReader, frame: str) -> list[tuple[str, Vector3]]:
+    """`offset:` {robot: [dx, dy, dz]} (3 finite numbers), which needs frame: shoulder."""
+    offsets: list[tuple[str, Vector3]] = []
+    if fields.has("offset"):
+        if frame != "shoulder":
+            raise fields.error(
+                "offset", "a per-robot offset needs frame: shoulder (it moves the layout from S)"
+            )
+        per_robot = fields.child("offset")
+        for name in list(per_robot.keys()):
+            shift = per_robot.vector(name, 3)
+            offsets.append((name, (float(shift[0]), float(shift[1]), float(shift[2]))))
+    return offsets
 
 
 def _claim_name(
