@@ -32,9 +32,9 @@ initial_q:
   # TALOS: COMAN's start wrist state (P_w x 1.6, O_w, θ_sw), by IK; 0.55 rad inside every
   # joint limit, 15 mm clear
   talos_right_arm: [0.03, -1.39, -0.19, -1.576, 0.184, 0.187, 0.0]
-  # the Panda: COMAN's start wrist state (P_w x 1.9 + the offset, O_w), by IK, θ_sw 30 deg
-  # higher; 0.22 rad inside every joint limit (panda_joint6), 22 mm clear
-  panda_arm: [1.307, -0.951, -1.154, -1.491, 2.421, 3.533, -0.195]
+  # the Panda: COMAN's start wrist state (P_w x 1.9 + the offset, O_w), by IK, θ_sw 75 deg
+  # higher; 1.09 rad inside every joint limit, 22 mm clear
+  panda_arm: [1.11, -0.396, -1.544, -1.491, 1.011, 2.667, 1.753]
 obstacles:
   - name: table            # top face 0.17 m below S; front edge 0.20 m ahead of S
     shape: box

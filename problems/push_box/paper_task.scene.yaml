@@ -29,9 +29,9 @@ initial_q:
   # the human model: COMAN's start wrist state (P_w x 1.5, O_w, θ_sw), by IK; 0.78 rad inside
   # every joint limit (its URDF has no collision geometry: only the objects are checked)
   human_model_right_arm: [-0.219, 1.371, -0.4, 1.651, 1.754, 0.187, -0.001]
-  # the Panda: COMAN's start wrist state (P_w x 1.9 + the offset, O_w), by IK, θ_sw 30 deg
-  # higher; 0.22 rad inside every joint limit (panda_joint6), 22 mm clear
-  panda_arm: [1.307, -0.951, -1.154, -1.491, 2.421, 3.533, -0.195]
+  # the Panda: COMAN's start wrist state (P_w x 1.9 + the offset, O_w), by IK, θ_sw 75 deg
+  # higher; 1.09 rad inside every joint limit, 22 mm clear
+  panda_arm: [1.11, -0.396, -1.544, -1.491, 1.011, 2.667, 1.753]
 obstacles:
   - name: table            # top face 0.17 m below S; front edge 0.20 m ahead of S
     shape: box

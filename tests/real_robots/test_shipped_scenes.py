@@ -29,9 +29,9 @@ ENTRIES = {
     ("talos_right_arm", "push_box/one_box"): (0.55, 0.0),
     ("talos_right_arm", "push_box/boxes_swapped"): (0.55, 0.0),
     ("talos_right_arm", "wave_and_point/one_visitor"): (0.686, np.radians(30.0)),
-    ("panda_arm", "push_box/one_box"): (0.22, np.radians(30.0)),
-    ("panda_arm", "push_box/paper_task"): (0.22, np.radians(30.0)),
-    ("panda_arm", "push_box/boxes_swapped"): (0.22, np.radians(30.0)),
+    ("panda_arm", "push_box/one_box"): (1.086, np.radians(75.0)),
+    ("panda_arm", "push_box/paper_task"): (1.086, np.radians(75.0)),
+    ("panda_arm", "push_box/boxes_swapped"): (1.086, np.radians(75.0)),
     ("panda_arm", "wave_and_point/one_visitor"): (0.398, np.radians(90.0)),
     ("panda_arm", "wave_and_point/two_visitors"): (0.398, np.radians(90.0)),
 }
