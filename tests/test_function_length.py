@@ -19,8 +19,6 @@ ALLOWED: dict[tuple[str, str], str] = {
     # leave this list then. Nothing outside a2ml_tamp/backends/rrt/ may be added here.
     ("a2ml_tamp/backends/rrt/solver.py", "RrtSolver.solve"): "RRT rework pending",
     ("a2ml_tamp/backends/rrt/solver.py", "RrtSolver._track"): "RRT rework pending",
-    ("a2ml_tamp/backends/rrt/ompl_adapter.py", "plan"): "RRT rework pending",
-    ("a2ml_tamp/backends/rrt/path_timing.py", "bell_timed"): "RRT rework pending",
 }
 """(file, qualified name) → why it may stay long without a reason in its docstring."""
 

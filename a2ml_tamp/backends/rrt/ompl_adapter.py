@@ -187,6 +187,105 @@ class _Codec:
             offset += component.size
 
 
+class _Run:
+    """One planning run's OMPL objects, kept alive together until the run ends: the
+    space, the setup with the problem's checks installed (counted), the start and goals."""
+
+    def __init__(self, problem: SamplingProblem, seed: int) -> None:
+        self.problem = problem
+        self.counters = _Counters()
+        self.codec = _Codec(problem.components)
+        ou.RNG.setSeed(int(seed) % (2**31 - 1) + 1)
+        self.space = _build_space(problem.components, problem.weights)
+        self.setup = og.SimpleSetup(self.space)
+        self.information = self.setup.getSpaceInformation()
+        self._install_checks()
+
+    def _install_checks(self) -> None:
+        """The problem's state check, and its motion check if it has one, as OMPL's."""
+        problem, counters, codec = self.problem, self.counters, self.codec
+
+        def state_valid(state: ob.State) -> bool:
+            counters.states += 1
+            ok = bool(problem.is_valid(codec.read(state)))
+            if not ok:
+                counters.invalid_states += 1
+            return ok
+
+        class _Motion(ob.MotionValidator):
+            def checkMotion(self, s1: ob.State, s2: ob.State, *rest: object) -> bool:
+                counters.motions += 1
+                check = problem.motion_is_valid
+                assert check is not None  # installed only when the problem has its check
+                ok = bool(check(codec.read(s1), codec.read(s2)))
+                if not ok:
+                    counters.invalid_motions += 1
+                return ok
+
+        self._state_valid = state_valid
+        self.setup.setStateValidityChecker(state_valid)
+        if problem.motion_is_valid is not None:
+            self._motion = _Motion(self.information)
+            self.information.setMotionValidator(self._motion)
+
+    def set_ends(self, goals: list[np.ndarray]) -> None:
+        """The problem's start, and `goals` as one goal of several states."""
+        self._start_state = self.space.allocState()
+        self.codec.write(np.asarray(self.problem.start, dtype=float), self._start_state)
+        self.setup.setStartState(self._start_state)
+        goal_states = ob.GoalStates(self.information)
+        self._goal_buffers = []
+        for goal in goals:
+            buffer = self.space.allocState()
+            self.codec.write(goal, buffer)
+            goal_states.addState(buffer)
+            self._goal_buffers.append(buffer)
+        self.setup.setGoal(goal_states)
+
+    def set_planner(self, planner: str) -> None:
+        """The named planner (with the problem's range, if it takes one), set up."""
+        self._planner = PLANNERS[planner](self.information)
+        if self.problem.planner_range is not None and hasattr(self._planner, "setRange"):
+            self._planner.setRange(float(self.problem.planner_range))
+        self.setup.setPlanner(self._planner)
+        self.setup.setup()
+
+    def states(self, path: og.PathGeometric) -> list[np.ndarray]:
+        """A path's states as flat vectors."""
+        return [self.codec.read(path.getState(i)) for i in range(path.getStateCount())]
+
+    def simplify(self, result: SamplingResult, time_budget: float) -> None:
+        """The found path shortcut for about as long as the search took (at least 0.1 s),
+        never more than the budget has left; with `before_simplifying`, the search's path
+        simplified a second time with the stricter checks (`result.path`), the first
+        simplification kept as `result.tight_path`."""
+        remaining = float(time_budget) - result.planning_time
+        allowance = min(remaining, max(0.1, result.planning_time))
+        if allowance <= 0.0:
+            return
+        setup = self.setup
+        started = time.perf_counter()
+        strict = self.problem.before_simplifying
+        found = og.PathGeometric(setup.getSolutionPath()) if strict is not None else None
+        setup.simplifySolution(allowance)
+        spent = time.perf_counter() - started
+        second = min(allowance, float(time_budget) - result.planning_time - spent)
+        if strict is not None and found is not None and second > 0.0:
+            result.tight_path = self.states(setup.getSolutionPath())
+            strict()
+            setup.getPathSimplifier().simplify(found, second)
+            result.path = self.states(found)
+        result.simplification_time = time.perf_counter() - started
+
+    def count(self, result: SamplingResult) -> None:
+        """The checks' counters into `result`."""
+        counters = self.counters
+        result.states_checked = counters.states
+        result.invalid_states = counters.invalid_states
+        result.motions_checked = counters.motions
+        result.invalid_motions = counters.invalid_motions
+
+
 def plan(
     problem: SamplingProblem,
     *,
@@ -202,35 +301,7 @@ def plan(
     """
     if planner not in PLANNERS:
         raise UnknownNameError("sampling planner", planner, planner_names())
-    counters = _Counters()
-    codec = _Codec(problem.components)
-    ou.RNG.setSeed(int(seed) % (2**31 - 1) + 1)
-    space = _build_space(problem.components, problem.weights)
-    setup = og.SimpleSetup(space)
-    information = setup.getSpaceInformation()
-
-    def state_valid(state: ob.State) -> bool:
-        counters.states += 1
-        ok = bool(problem.is_valid(codec.read(state)))
-        if not ok:
-            counters.invalid_states += 1
-        return ok
-
-    class _Motion(ob.MotionValidator):
-        def checkMotion(self, s1: ob.State, s2: ob.State, *rest: object) -> bool:
-            counters.motions += 1
-            check = problem.motion_is_valid
-            assert check is not None  # installed only when the problem has its check
-            ok = bool(check(codec.read(s1), codec.read(s2)))
-            if not ok:
-                counters.invalid_motions += 1
-            return ok
-
-    setup.setStateValidityChecker(state_valid)
-    if problem.motion_is_valid is not None:
-        motion = _Motion(information)
-        information.setMotionValidator(motion)
-
+    run = _Run(problem, seed)
     result = SamplingResult(status="not_found", planner=planner)
     if not problem.is_valid(np.asarray(problem.start, dtype=float)):
         result.status = "invalid_start"
@@ -239,56 +310,21 @@ def plan(
     if not goals:
         result.status = "invalid_goal"
         return result
-    start_state = space.allocState()
-    codec.write(np.asarray(problem.start, dtype=float), start_state)
-    setup.setStartState(start_state)
-    goal_states = ob.GoalStates(information)
-    goal_buffers = []
-    for goal in goals:
-        buffer = space.allocState()
-        codec.write(goal, buffer)
-        goal_states.addState(buffer)
-        goal_buffers.append(buffer)
-    setup.setGoal(goal_states)
-    instance = PLANNERS[planner](information)
-    if problem.planner_range is not None and hasattr(instance, "setRange"):
-        instance.setRange(float(problem.planner_range))
-    setup.setPlanner(instance)
-    setup.setup()
+    run.set_ends(goals)
+    run.set_planner(planner)
+    setup = run.setup
     started = time.perf_counter()
     # the budget covers search and simplification: search first, simplify with what is left
     status = setup.solve(float(time_budget) * (0.8 if simplify else 1.0))
     result.planning_time = time.perf_counter() - started
     status_text = str(status)
     if setup.haveExactSolutionPath() and status_text == "Exact solution":
-        # shortcutting is worth about as long as the search took (at least 0.1 s), and
-        # never more than the budget has left
-        remaining = float(time_budget) - result.planning_time
-        allowance = min(remaining, max(0.1, result.planning_time))
-        if simplify and allowance > 0.0:
-            started = time.perf_counter()
-            strict = problem.before_simplifying
-            found = og.PathGeometric(setup.getSolutionPath()) if strict is not None else None
-            setup.simplifySolution(allowance)
-            spent = time.perf_counter() - started
-            second = min(allowance, float(time_budget) - result.planning_time - spent)
-            if strict is not None and found is not None and second > 0.0:
-                tight = setup.getSolutionPath()
-                result.tight_path = [
-                    codec.read(tight.getState(i)) for i in range(tight.getStateCount())
-                ]
-                strict()
-                setup.getPathSimplifier().simplify(found, second)
-                result.path = [codec.read(found.getState(i)) for i in range(found.getStateCount())]
-            result.simplification_time = time.perf_counter() - started
+        if simplify:
+            run.simplify(result, time_budget)
         if not result.path:
-            path = setup.getSolutionPath()
-            result.path = [codec.read(path.getState(i)) for i in range(path.getStateCount())]
+            result.path = run.states(setup.getSolutionPath())
         result.status = "exact"
     elif status_text == "Approximate solution":
         result.status = "approximate"
-    result.states_checked = counters.states
-    result.invalid_states = counters.invalid_states
-    result.motions_checked = counters.motions
-    result.invalid_motions = counters.invalid_motions
+    run.count(result)
     return result
