@@ -220,6 +220,92 @@ def acting_options(
     return (blend if straight else 0.0), wrist_joints, own_rate
 
 
+class _PathBuilder:
+    """The states of the A²ML path on its grid in s and their joints, knot by knot
+    (`corridor_path` with its acting options)."""
+
+    def __init__(
+        self,
+        arm: Arm,
+        space: Space,
+        straight: Sequence[StateVariable],
+        corridor: Corridor,
+        blend: float,
+        wrist_joints: bool,
+        own_rate: bool,
+    ) -> None:
+        self.arm, self.space, self.straight, self.corridor = arm, space, straight, corridor
+        self.blend, self.wrist_joints, self.own_rate = blend, wrist_joints, own_rate
+        self.first, self.last = corridor.q[0, 4:7], corridor.q[-1, 4:7]
+        self.grid = np.linspace(0.0, 1.0, PATH_POINTS)
+        self.on_grid = dict(zip(self.grid.tolist(), self.targets(self.grid), strict=True))
+        self.knots: list[float] = [0.0]
+        self.points: list[np.ndarray] = [corridor.q[0]]
+
+    def targets(self, s: np.ndarray) -> list[Values]:
+        """The path's states at the progresses s: the corridor's values, a goal rotation at
+        its own rate, or the straight values with `blend` of the corridor's deviation."""
+        path = self.corridor
+        columns = {}
+        for variable in self.space.variables:
+            if variable not in self.straight:
+                columns[variable] = path.value(variable, s)
+            elif self.own_rate and variable in (StateVariable.O_W, StateVariable.O_S):
+                columns[variable] = path.at_own_rate(variable, s)
+            else:
+                columns[variable] = path.blended(variable, s, self.blend)
+        return [{v: column[j] for v, column in columns.items()} for j in range(len(s))]
+
+    def configuration(self, s: float, seed: np.ndarray) -> np.ndarray | None:
+        """The joints of the state at s nearest `seed` (with `wrist_joints`, the arm's other
+        joints for the wrist joints moved straight), or None without IK."""
+        values = self.on_grid.get(s)
+        if values is None:
+            values = self.targets(np.array([s]))[0]
+        values = dict(values)
+        try:
+            if not self.wrist_joints:
+                return self.arm.ik_nearest(state_of(self.space, values), seed)
+            values[StateVariable.O_W] = np.eye(3)  # ignored: the wrist joints are given
+            arm_joints = self.arm.ik_arm_joints(state_of(self.space, values), seed)
+        except (UnreachableError, A2mlError):
+            return None
+        if not arm_joints:
+            return None
+        first, last, path = self.first, self.last, self.corridor
+        wrist = first + s * (last - first)
+        if self.blend > 0.0:
+            own = np.array([np.interp(s, path.s, path.q[:, k]) for k in range(4, 7)])
+            wrist = wrist + self.blend * (own - wrist)
+        return np.concatenate([arm_joints[0], wrist])
+
+    def reach(self, s_a: float, s_b: float, depth: int) -> str | None:
+        """The knot at s_b (halving the step up to `REFINEMENTS` times while the joints
+        jump more than `MAX_JOINT_STEP`), or why there is none."""
+        points = self.points
+        q = self.configuration(s_b, points[-1])
+        if q is not None and float(np.max(np.abs(q - points[-1]))) <= MAX_JOINT_STEP:
+            self.knots.append(s_b)
+            points.append(q)
+            return None
+        if depth >= REFINEMENTS:
+            if q is None:
+                return f"no IK within the limits at s = {s_b:.3f}"
+            return f"the IK branch jumps at s = {s_b:.3f}"
+        middle = 0.5 * (s_a + s_b)
+        return self.reach(s_a, middle, depth + 1) or self.reach(middle, s_b, depth + 1)
+
+    def walk(self, deadline: float | None) -> str | None:
+        """Every knot of the grid in s, or why not (past `deadline`, no IK, a jump)."""
+        for s_a, s_b in itertools.pairwise(self.grid):
+            if deadline is not None and time.perf_counter() > deadline:
+                return f"the time budget ran out at s = {s_a:.3f}"
+            failure = self.reach(float(s_a), float(s_b), 0)
+            if failure is not None:
+                return failure
+        return None
+
+
 def corridor_path(
     arm: Arm,
     space: Space,
@@ -248,73 +334,20 @@ def corridor_path(
     no path: the time is the segment's."""
     if not 0.0 <= blend < 1.0:
         raise A2mlError(f"corridor_path: blend must be in [0, 1), got {blend!r}")
-    path = corridor
     straight = [v for v in goal_variables if v is not StateVariable.P_W and v in space.variables]
     blend, wrist_joints, own_rate = acting_options(
         space, goal_variables, blend, wrist_joints, own_rate
     )
-    first, last = path.q[0, 4:7], path.q[-1, 4:7]
-
-    def targets(s: np.ndarray) -> list[Values]:
-        columns = {}
-        for variable in space.variables:
-            if variable not in straight:
-                columns[variable] = path.value(variable, s)
-            elif own_rate and variable in (StateVariable.O_W, StateVariable.O_S):
-                columns[variable] = path.at_own_rate(variable, s)
-            else:
-                columns[variable] = path.blended(variable, s, blend)
-        return [{v: column[j] for v, column in columns.items()} for j in range(len(s))]
-
-    grid = np.linspace(0.0, 1.0, PATH_POINTS)
-    on_grid = dict(zip(grid.tolist(), targets(grid), strict=True))
-
-    def configuration(s: float, seed: np.ndarray) -> np.ndarray | None:
-        values = on_grid.get(s)
-        if values is None:
-            values = targets(np.array([s]))[0]
-        values = dict(values)
-        try:
-            if not wrist_joints:
-                return arm.ik_nearest(state_of(space, values), seed)
-            values[StateVariable.O_W] = np.eye(3)  # ignored: the wrist joints are given
-            arm_joints = arm.ik_arm_joints(state_of(space, values), seed)
-        except (UnreachableError, A2mlError):
-            return None
-        if not arm_joints:
-            return None
-        wrist = first + s * (last - first)
-        if blend > 0.0:
-            own = np.array([np.interp(s, path.s, path.q[:, k]) for k in range(4, 7)])
-            wrist = wrist + blend * (own - wrist)
-        return np.concatenate([arm_joints[0], wrist])
-
-    knots, points = [0.0], [path.q[0]]
-
-    def reach(s_a: float, s_b: float, depth: int) -> str | None:
-        q = configuration(s_b, points[-1])
-        if q is not None and float(np.max(np.abs(q - points[-1]))) <= MAX_JOINT_STEP:
-            knots.append(s_b)
-            points.append(q)
-            return None
-        if depth >= REFINEMENTS:
-            if q is None:
-                return f"no IK within the limits at s = {s_b:.3f}"
-            return f"the IK branch jumps at s = {s_b:.3f}"
-        middle = 0.5 * (s_a + s_b)
-        return reach(s_a, middle, depth + 1) or reach(middle, s_b, depth + 1)
-
-    for s_a, s_b in itertools.pairwise(grid):
-        if deadline is not None and time.perf_counter() > deadline:
-            return f"the time budget ran out at s = {s_a:.3f}"
-        failure = reach(float(s_a), float(s_b), 0)
-        if failure is not None:
-            return failure
-    miss = float(np.max(np.abs(points[-1] - path.q[-1])))
+    builder = _PathBuilder(arm, space, straight, corridor, blend, wrist_joints, own_rate)
+    failure = builder.walk(deadline)
+    if failure is not None:
+        return failure
+    points = builder.points
+    miss = float(np.max(np.abs(points[-1] - corridor.q[-1])))
     if miss > END_TOLERANCE:  # another configuration of the end state
         return f"it ends {miss:.3g} rad from the corridor's end configuration"
-    points[0], points[-1] = path.q[0], path.q[-1]
-    s = np.asarray(knots)
+    points[0], points[-1] = corridor.q[0], corridor.q[-1]
+    s = np.asarray(builder.knots)
     q = np.asarray(points)
     spline = CubicSpline(s, q, axis=0)
     peaks = goal_peaks(arm, q, s, goal_variables)
