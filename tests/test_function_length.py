@@ -18,7 +18,6 @@ ALLOWED: dict[tuple[str, str], str] = {
     # The RRT backend is being reworked on its own: its long functions are split there and
     # leave this list then. Nothing outside a2ml_tamp/backends/rrt/ may be added here.
     ("a2ml_tamp/backends/rrt/solver.py", "RrtSolver.solve"): "RRT rework pending",
-    ("a2ml_tamp/backends/rrt/solver.py", "RrtSolver._track"): "RRT rework pending",
 }
 """(file, qualified name) → why it may stay long without a reason in its docstring."""
 

@@ -138,6 +138,87 @@ CORRIDOR_SLOWDOWN = 2.0
 """The A²ML path is taken when its bell is at most this factor slower than the spline's."""
 
 
+def _try_name(blend: float, wrist_joints: bool, own_rate: bool) -> str:
+    """How a try of `CORRIDOR_TRIES` is named in the stats."""
+    return (
+        f"blend {blend:g}"
+        + (", O_w in the wrist joints" if wrist_joints else "")
+        + (", orientations at their own rate" if own_rate else "")
+    )
+
+
+class _CorridorBells:
+    """eq. 9's bell on an A²ML path's spline (`progress_timed`, ending at the found path's
+    own `ends`), and the duration test `corridor_path` runs before its state check: the
+    bell timed there is kept for the try that passes (matched by the spline's identity)."""
+
+    def __init__(
+        self,
+        arm: Arm,
+        nominal: float,
+        dt: float,
+        velocity_fraction: float,
+        ends: tuple[np.ndarray, np.ndarray],
+        spline_timing: BellTiming | None,
+    ) -> None:
+        self.arm, self.nominal, self.dt, self.velocity_fraction = (
+            arm,
+            nominal,
+            dt,
+            velocity_fraction,
+        )
+        self.ends, self.spline_timing = ends, spline_timing
+        self._last: tuple[CubicSpline, BellTiming] | None = None  # the last test's spline, bell
+
+    def bell(self, spline: CubicSpline) -> BellTiming:
+        return progress_timed(
+            self.arm, spline, self.nominal, self.dt, self.velocity_fraction, self.ends
+        )
+
+    def too_slow(self, spline: CubicSpline) -> str | None:
+        """Why the bell on `spline` is more than `CORRIDOR_SLOWDOWN` slower than the
+        spline's (`spline_timing`), or None."""
+        timing = self.bell(spline)
+        self._last = (spline, timing)
+        spline_timing = self.spline_timing
+        if spline_timing is None or (timing.duration <= CORRIDOR_SLOWDOWN * spline_timing.duration):
+            return None
+        return f"{timing.duration:.2f} s against the spline's {spline_timing.duration:.2f} s"
+
+    def of(self, spline: CubicSpline) -> BellTiming:
+        """The bell on `spline`: the duration test's if it tested this very spline."""
+        last = self._last
+        return last[1] if last is not None and last[0] is spline else self.bell(spline)
+
+
+@dataclass(frozen=True)
+class _CorridorChoice:
+    """An A²ML path's validated trajectory, what bounds its duration, its goal peaks."""
+
+    trajectory: JointTrajectory
+    bound: str
+    peaks: dict[str, int]
+
+
+def _onto_constraint(
+    space: ConstrainedSpace, xs: list[np.ndarray], knots: np.ndarray, timing: BellTiming
+) -> np.ndarray:
+    """The bell-timed spline's positions with each inner sample back onto the constraint:
+    its x between the tracked states (at its spline parameter between their knots), the IK
+    solution nearest the spline's configuration (as `RrtSolver._sample` does), where that
+    is within 0.05 rad of it."""
+    positions = np.array(timing.trajectory.q)
+    index = np.clip(np.searchsorted(knots, timing.parameter, side="right") - 1, 0, len(xs) - 2)
+    for j in range(1, len(positions) - 1):
+        k = int(index[j])
+        fraction = (timing.parameter[j] - knots[k]) / (knots[k + 1] - knots[k])
+        x = space.interpolate(xs[k], xs[k + 1], float(min(max(fraction, 0.0), 1.0)))
+        q = space.configuration(x, positions[j])
+        if q is not None and float(np.max(np.abs(q - positions[j]))) < 0.05:
+            positions[j] = q
+    return positions
+
+
 class RrtSolver:
     """Sampling-based segment solver (see the module docstring)."""
 
@@ -508,8 +589,33 @@ class RrtSolver:
             q1 = space.configuration(x1)
             if q1 is None:
                 return None
+        walked = self._walk(space, world, x1, x2, q1)
+        if walked is None:
+            return None
+        points, qa = walked
+        known = reached.get(key2)
+        if known is not None and float(np.max(np.abs(known - qa))) > 1e-6:
+            return None  # x2 was reached in another configuration (another IK branch)
+        if world is not None:  # record the configurations this motion gives its states
+            if known is None:
+                reached[key2] = qa
+            if first_seen:
+                reached[key1] = q1
+        return points
+
+    def _walk(
+        self,
+        space: ConstrainedSpace,
+        world: CollisionWorld | None,
+        x1: np.ndarray,
+        x2: np.ndarray,
+        q1: np.ndarray,
+    ) -> tuple[list[tuple[np.ndarray, np.ndarray]], np.ndarray] | None:
+        """The steps of `_track` from (x1, q1) to x2 — each halves until the point motion is
+        within the resolution, then grows again — and the configuration it arrives in;
+        None near a singularity, at a jump between IK branches, on a collision (with a
+        `world`) or once the segment's time budget is spent."""
         points: list[tuple[np.ndarray, np.ndarray]] = []
-        # walk from x1: each step halves until the point motion is within the resolution
         qa = q1
         keys_a = space.key_points(qa)
         fraction, step = 0.0, 1.0
@@ -542,15 +648,7 @@ class RrtSolver:
             depth += 1
             if depth >= _MAX_DEPTH:
                 return None
-        known = reached.get(key2)
-        if known is not None and float(np.max(np.abs(known - qa))) > 1e-6:
-            return None  # x2 was reached in another configuration (another IK branch)
-        if world is not None:  # record the configurations this motion gives its states
-            if known is None:
-                reached[key2] = qa
-            if first_seen:
-                reached[key1] = q1
-        return points
+        return points, qa
 
     def _step_keys(
         self,
@@ -595,8 +693,9 @@ class RrtSolver:
         stats: dict[str, Any],
     ) -> JointTrajectory | None:
         """A constrained path (its tracked configurations, no point more than `resolution`
-        apart, each on the constraint) timed with one bell within the velocity and
-        acceleration limits on the cubic spline through them (`path_timing.bell_timed`);
+        apart, each on the constraint) as the A²ML path through it if one passes
+        (`_corridor_trajectory`), else timed with one bell within the velocity and
+        acceleration limits on the cubic spline through them (`_constrained_spline`);
         None unless the result passes the validator (the caller then times the
         configurations as before)."""
         began = time.perf_counter()
@@ -619,22 +718,30 @@ class RrtSolver:
             stats["smoothing"]["seconds"] = time.perf_counter() - began
             return corridor
         xs = [x for x, k in zip(dense.x, keep, strict=True) if k]
+        return self._constrained_spline(arm, world, points, xs, space, nominal, stats, began)
+
+    def _constrained_spline(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        points: np.ndarray,
+        xs: list[np.ndarray],
+        space: ConstrainedSpace,
+        nominal: float,
+        stats: dict[str, Any],
+        began: float,
+    ) -> JointTrajectory | None:
+        """The tracked configurations `points` (at the constrained coordinates `xs`) timed
+        with one bell on the cubic spline through them (`path_timing.bell_timed`, knots at
+        the square roots of the joint steps), each inner sample put back onto the
+        constraint (`_onto_constraint`); None unless it passes the validator (stretched
+        for the limits if need be)."""
         steps = np.sqrt(np.linalg.norm(np.diff(points, axis=0), axis=1))
         knots = np.concatenate([[0.0], np.cumsum(steps)])
         knots /= knots[-1]
         spline = CubicSpline(knots, points, axis=0)
         timing = bell_timed(arm, spline, nominal, self.dt, self.velocity_fraction)
-        # each inner sample back onto the constraint: its x between the tracked states, the
-        # IK solution nearest the spline's configuration (as `_sample` does)
-        positions = np.array(timing.trajectory.q)
-        index = np.clip(np.searchsorted(knots, timing.parameter, side="right") - 1, 0, len(xs) - 2)
-        for j in range(1, len(positions) - 1):
-            k = int(index[j])
-            fraction = (timing.parameter[j] - knots[k]) / (knots[k + 1] - knots[k])
-            x = space.interpolate(xs[k], xs[k + 1], float(min(max(fraction, 0.0), 1.0)))
-            q = space.configuration(x, positions[j])
-            if q is not None and float(np.max(np.abs(q - positions[j]))) < 0.05:
-                positions[j] = q
+        positions = _onto_constraint(space, xs, knots, timing)
         trajectory = JointTrajectory(timing.trajectory.t, positions, timing.trajectory.qd)
         report = validate_trajectory(arm, world, trajectory)
         stretch = stretched_for_limits(arm, world, trajectory, report)
@@ -664,20 +771,16 @@ class RrtSolver:
         stats: dict[str, Any],
     ) -> JointTrajectory | None:
         """A joint-space path (OMPL-simplified) as a smooth spline timed with one bell within
-        the velocity and acceleration limits (`path_timing`); None when no spline through
-        the path passes the state check (the polyline is then timed as before)."""
+        the velocity and acceleration limits (`path_timing`), or the A²ML path through it
+        where that bell is not one per goal variable and an A²ML path passes; None when no
+        spline through the path passes the state check and no A²ML path through the
+        polyline does (the polyline is then timed as before)."""
         began = time.perf_counter()
 
         def valid(q: np.ndarray) -> bool:
             return arm.within_limits(q) and bool(problem.is_valid(q))
 
-        spline = smooth_path(path, valid, radii, self.resolution)
-        if spline is None and self._margin > 0.0:
-            # the search's own path comes closer than the margin somewhere (a narrow
-            # passage): a spline through it is held to collision-free only
-            self._margin = 0.0
-            spline = smooth_path(path, valid, radii, self.resolution)
-        stats["clearance_margin_kept"] = self._margin > 0.0
+        spline = self._joint_spline(path, valid, radii, stats)
         world = self._world
         if spline is None:
             stats["smoothing"] = {"spline": False}
@@ -686,15 +789,7 @@ class RrtSolver:
             )
             stats["smoothing"]["seconds"] = time.perf_counter() - began
             return corridor
-        timing = bell_timed(arm, spline, nominal, self.dt, self.velocity_fraction)
-        optimal = time_optimal_duration(arm, spline) if self.report_time_optimal else None
-        stats["smoothing"] = {
-            "spline": True,
-            "duration": timing.duration,
-            "duration_bound": timing.bound,
-            "wrist_share": timing.wrist_share,
-            "time_optimal_duration": optimal,
-        }
+        timing = self._spline_bell(arm, spline, nominal, stats)
         peaks = bell_goal_peaks(arm, timing.trajectory, self._goal_variables)
         if all(p <= 1 for p in peaks.values()):  # human-like already: nothing to mend
             stats["smoothing"]["corridor"] = (
@@ -716,6 +811,41 @@ class RrtSolver:
         )
         stats["smoothing"]["seconds"] = time.perf_counter() - began
         return timing.trajectory if corridor is None else corridor
+
+    def _joint_spline(
+        self,
+        path: list[np.ndarray],
+        valid: Callable[[np.ndarray], bool],
+        radii: np.ndarray,
+        stats: dict[str, Any],
+    ) -> CubicSpline | None:
+        """The smooth spline through a joint-space path whose every piece passes `valid`
+        (`path_timing.smooth_path`), with the clearance margin if one does, else
+        collision-free only; None if none does."""
+        spline = smooth_path(path, valid, radii, self.resolution)
+        if spline is None and self._margin > 0.0:
+            # the search's own path comes closer than the margin somewhere (a narrow
+            # passage): a spline through it is held to collision-free only
+            self._margin = 0.0
+            spline = smooth_path(path, valid, radii, self.resolution)
+        stats["clearance_margin_kept"] = self._margin > 0.0
+        return spline
+
+    def _spline_bell(
+        self, arm: Arm, spline: CubicSpline, nominal: float, stats: dict[str, Any]
+    ) -> BellTiming:
+        """eq. 9's bell on a joint-space spline at the shortest duration within the limits
+        (`path_timing.bell_timed`), described in `stats["smoothing"]`."""
+        timing = bell_timed(arm, spline, nominal, self.dt, self.velocity_fraction)
+        optimal = time_optimal_duration(arm, spline) if self.report_time_optimal else None
+        stats["smoothing"] = {
+            "spline": True,
+            "duration": timing.duration,
+            "duration_bound": timing.bound,
+            "wrist_share": timing.wrist_share,
+            "time_optimal_duration": optimal,
+        }
+        return timing
 
     def _corridor_trajectory(
         self,
@@ -742,33 +872,14 @@ class RrtSolver:
             smoothing["corridor"] = "the found path (the segment's time budget is spent)"
             return None
         found = Corridor(arm, corridor)
-        timed: list[tuple[CubicSpline, BellTiming]] = []  # the last try's spline, its bell
         ends = (found.q[0], found.q[-1])  # the found path's: the next segment starts there
-
-        def bell(spline: CubicSpline) -> BellTiming:
-            return progress_timed(arm, spline, nominal, self.dt, self.velocity_fraction, ends)
-
-        def too_slow(spline: CubicSpline) -> str | None:
-            """The duration test `corridor_path` runs before its state check: the bell is
-            timed once here and kept for the try that passes."""
-            timing = bell(spline)
-            timed[:] = [(spline, timing)]
-            if spline_timing is None or (
-                timing.duration <= CORRIDOR_SLOWDOWN * spline_timing.duration
-            ):
-                return None
-            return f"{timing.duration:.2f} s against the spline's {spline_timing.duration:.2f} s"
-
+        bells = _CorridorBells(arm, nominal, self.dt, self.velocity_fraction, ends, spline_timing)
         built: dict[tuple[float, bool, bool], str] = {}  # acting options → first try's name
         for blend, wrist_joints, own_rate in CORRIDOR_TRIES:
             if time.perf_counter() > self._deadline:
                 tried.append("the segment's time budget is spent")
                 break
-            name = (
-                f"blend {blend:g}"
-                + (", O_w in the wrist joints" if wrist_joints else "")
-                + (", orientations at their own rate" if own_rate else "")
-            )
+            name = _try_name(blend, wrist_joints, own_rate)
             acting = acting_options(
                 self._space, self._goal_variables, blend, wrist_joints, own_rate
             )
@@ -776,44 +887,65 @@ class RrtSolver:
                 tried.append(f"{name}: the same path as {built[acting]}")
                 continue
             built[acting] = name
-            path = corridor_path(
-                arm,
-                self._space,
-                self._goal_variables,
-                found,
-                valid,
-                radii,
-                self.resolution,
-                blend,
-                wrist_joints,
-                own_rate,
-                too_slow,
-                self._deadline,
+            chosen = self._corridor_try(
+                arm, world, found, valid, radii, (blend, wrist_joints, own_rate), bells
             )
-            if isinstance(path, str):
-                tried.append(f"{name}: {path}")
+            if isinstance(chosen, str):
+                tried.append(f"{name}: {chosen}")
                 continue
-            timing = timed[0][1] if timed and timed[0][0] is path.spline else bell(path.spline)
-            trajectory = timing.trajectory
-            report = validate_trajectory(arm, world, trajectory)
-            stretch = stretched_for_limits(arm, world, trajectory, report)
-            if stretch is not None:
-                trajectory, report = stretch.trajectory, stretch.after
-            if not report.ok:
-                tried.append(f"{name}: {report.first_violation}")
-                continue
-            self._validated = (trajectory, report)
             smoothing.update(
                 corridor=f"A²ML path, {name}",
-                duration=trajectory.duration,
-                duration_bound=timing.bound if stretch is None else "stretched",
-                goal_peaks=path.peaks,
+                duration=chosen.trajectory.duration,
+                duration_bound=chosen.bound,
+                goal_peaks=chosen.peaks,
             )
             if tried:
                 smoothing["corridor_tried"] = tried
-            return trajectory
+            return chosen.trajectory
         smoothing["corridor"] = "the found path (" + "; ".join(tried) + ")"
         return None
+
+    def _corridor_try(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        found: Corridor,
+        valid: Callable[[np.ndarray], bool],
+        radii: np.ndarray,
+        options: tuple[float, bool, bool],
+        bells: _CorridorBells,
+    ) -> _CorridorChoice | str:
+        """One try of `_corridor_trajectory`: the A²ML path with the (blend, wrist_joints,
+        own_rate) `options`, its bell, validated (stretched for the limits if need be) and
+        kept as validated; or why it is refused."""
+        blend, wrist_joints, own_rate = options
+        path = corridor_path(
+            arm,
+            self._space,
+            self._goal_variables,
+            found,
+            valid,
+            radii,
+            self.resolution,
+            blend,
+            wrist_joints,
+            own_rate,
+            bells.too_slow,
+            self._deadline,
+        )
+        if isinstance(path, str):
+            return path
+        timing = bells.of(path.spline)
+        trajectory = timing.trajectory
+        report = validate_trajectory(arm, world, trajectory)
+        stretch = stretched_for_limits(arm, world, trajectory, report)
+        if stretch is not None:
+            trajectory, report = stretch.trajectory, stretch.after
+        if not report.ok:
+            return str(report.first_violation)
+        self._validated = (trajectory, report)
+        bound = timing.bound if stretch is None else "stretched"
+        return _CorridorChoice(trajectory, bound, path.peaks)
 
     def joint_path_trajectory(
         self, arm: Arm, world: CollisionWorld, waypoints: list[np.ndarray], duration: float = 0.0
