@@ -15,9 +15,8 @@ MAX_LINES = 60
 REASON = "Long because"
 
 ALLOWED: dict[tuple[str, str], str] = {
-    # The RRT backend is being reworked on its own: its long functions are split there and
-    # leave this list then. Nothing outside a2ml_tamp/backends/rrt/ may be added here.
-    ("a2ml_tamp/backends/rrt/solver.py", "RrtSolver.solve"): "RRT rework pending",
+    # Empty: every long function is split or gives its reason in its docstring. Only a
+    # function of a2ml_tamp/backends/rrt/ may ever be listed here, for a rework under way.
 }
 """(file, qualified name) → why it may stay long without a reason in its docstring."""
 

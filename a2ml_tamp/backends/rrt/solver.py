@@ -270,25 +270,16 @@ class RrtSolver:
         time_budget: float,
         seed: int = 0,
     ) -> SegmentResult:
+        """One complete segment from `q_start` within `time_budget` [s] (the module
+        docstring): its problem in joint or constrained space, the search, the trajectory
+        made of the path found, validated; a failure is a result with its reason."""
         if not segment.is_complete():
             raise A2mlError("the RRT solves complete segments: fill every parameter first")
         q_start = np.asarray(q_start, dtype=float)
         started = time.perf_counter()
-        self._deadline = started + time_budget
-        self._world = world
-        self._validated: tuple[JointTrajectory, ValidationReport] | None = None
-        self._space: Space = segment.space
-        self._goal_variables: list[StateVariable] = [
-            b.variable for b in segment.basics if b.kind is Kind.GOAL
-        ]
-        self._margin = self._path_margin = 0.0  # the checks' margin [m], the path's
+        self._begin(world, segment, started + time_budget)
         radii = world.motion_radii()
-        if segment_is_all_goal(segment):
-            problem, goal_info = self._joint_problem(arm, world, segment, q_start, radii)
-            space = None
-        else:
-            space = ConstrainedSpace(arm, segment, q_start)
-            problem, goal_info = self._constrained_problem(arm, world, space, radii)
+        space, problem, goal_info = self._problem(arm, world, segment, q_start, radii)
         mode = "joint space" if space is None else f"constrained {segment.space.name} space"
         stats: dict[str, Any] = {"mode": mode, "planner": self.planner, **goal_info}
         if problem is None:
@@ -300,13 +291,66 @@ class RrtSolver:
                 stats=stats,
             )
         budget = max(0.05, time_budget - (time.perf_counter() - started))
+        result = self._search(problem, space, seed, budget, started + time_budget, stats)
+        if not result.found:
+            return self._not_found(result, q_start, budget, time_budget, started, stats)
+        nominal = float(segment.duration)  # type: ignore[arg-type]
+        trajectory, report, checked = self._path_trajectory(
+            arm, world, result, problem, space, radii, q_start, nominal, stats
+        )
+        stats["validation"] = report.to_data()
+        stats["solve_time"] = time.perf_counter() - started
+        return self._outcome(arm, segment, space, trajectory, report, mode, checked, stats)
+
+    def _begin(self, world: CollisionWorld, segment: Segment, deadline: float) -> None:
+        """The state one solve keeps: its deadline [perf_counter], world, segment's space
+        and goal variables, no validated trajectory yet, no clearance margin yet."""
+        self._deadline = deadline
+        self._world = world
+        self._validated: tuple[JointTrajectory, ValidationReport] | None = None
+        self._space: Space = segment.space
+        self._goal_variables: list[StateVariable] = [
+            b.variable for b in segment.basics if b.kind is Kind.GOAL
+        ]
+        self._margin = self._path_margin = 0.0  # the checks' margin [m], the path's
+
+    def _problem(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        segment: Segment,
+        q_start: np.ndarray,
+        radii: np.ndarray,
+    ) -> tuple[ConstrainedSpace | None, ompl_adapter.SamplingProblem | None, dict[str, Any]]:
+        """The segment's sampling problem — in joint space for an all-goal segment, else in
+        its constrained space (returned too, None for joint space) — or None, and what is
+        known of its goal configurations."""
+        if segment_is_all_goal(segment):
+            problem, goal_info = self._joint_problem(arm, world, segment, q_start, radii)
+            return None, problem, goal_info
+        space = ConstrainedSpace(arm, segment, q_start)
+        problem, goal_info = self._constrained_problem(arm, world, space, radii)
+        return space, problem, goal_info
+
+    def _search(
+        self,
+        problem: ompl_adapter.SamplingProblem,
+        space: ConstrainedSpace | None,
+        seed: int,
+        budget: float,
+        deadline: float,
+        stats: dict[str, Any],
+    ) -> ompl_adapter.SamplingResult:
+        """The search within `budget` [s] (`_plan_nearest_goal_first`), its path with the
+        clearance margin unless that is longer (`_keep_margin_unless_longer`), a
+        constrained path shortcut and its corners rounded by `deadline`; its counters in
+        `stats`."""
         result = self._plan_nearest_goal_first(problem, seed, budget, space is None, stats)
         if result.found and result.tight_path is not None:
             self._keep_margin_unless_longer(result, stats)
         check = problem.motion_is_valid  # a constrained space's problem always has it
         if result.found and self.simplify and space is not None and check is not None:
             shortcut_started = time.perf_counter()
-            deadline = started + time_budget
             result.path = round_corners(
                 shortcut(result.path, check, deadline),
                 check,
@@ -324,39 +368,53 @@ class RrtSolver:
             waypoints=len(result.path),
             path_length=_joint_length(result.path),
         )
-        if not result.found:
-            status = SegmentStatus.NOT_FOUND
-            if result.status == "invalid_start":
-                message = "the start configuration is invalid (in collision or off the constraint)"
-            else:
-                message = (
-                    f"search exhausted: no path within {budget:.2f} s "
-                    f"({result.states_checked} states checked, {result.invalid_states} invalid)"
-                )
-                if time.perf_counter() - started >= time_budget:
-                    status = SegmentStatus.TIMEOUT
-            return SegmentResult(
-                status, self.name, JointTrajectory.stationary(q_start), message=message, stats=stats
-            )
-        nominal = float(segment.duration)  # type: ignore[arg-type]
-        trajectory = None
-        if space is None:
-            trajectory = self._smooth_trajectory(arm, result.path, problem, radii, nominal, stats)
-        if trajectory is None:
-            dense = self._dense(result.path, space, radii, q_start)
-            if space is not None:
-                trajectory = self._bell_on_dense(arm, world, dense, space, nominal, stats)
-            if trajectory is None:
-                trajectory = self._time_parameterise(arm, dense, space, nominal)
-            checked = len(dense.q)
+        return result
+
+    def _not_found(
+        self,
+        result: ompl_adapter.SamplingResult,
+        q_start: np.ndarray,
+        budget: float,
+        time_budget: float,
+        started: float,
+        stats: dict[str, Any],
+    ) -> SegmentResult:
+        """The result of a search that found no path: an invalid start, an exhausted
+        search, or a timeout once the segment's `time_budget` [s] since `started` is spent."""
+        status = SegmentStatus.NOT_FOUND
+        if result.status == "invalid_start":
+            message = "the start configuration is invalid (in collision or off the constraint)"
         else:
-            checked = len(trajectory)
-        report = self._report(arm, world, trajectory)
-        stretch = stretched_for_limits(arm, world, trajectory, report)
-        if stretch is not None:  # a timing fault only: the same path, slower
-            trajectory, report = stretch.trajectory, stretch.after
-            stats["stretched_by"] = stretch.factor
-            stats["stretch"] = stretch.describe()
+            message = (
+                f"search exhausted: no path within {budget:.2f} s "
+                f"({result.states_checked} states checked, {result.invalid_states} invalid)"
+            )
+            if time.perf_counter() - started >= time_budget:
+                status = SegmentStatus.TIMEOUT
+        return SegmentResult(
+            status, self.name, JointTrajectory.stationary(q_start), message=message, stats=stats
+        )
+
+    def _path_trajectory(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        result: ompl_adapter.SamplingResult,
+        problem: ompl_adapter.SamplingProblem,
+        space: ConstrainedSpace | None,
+        radii: np.ndarray,
+        q_start: np.ndarray,
+        nominal: float,
+        stats: dict[str, Any],
+    ) -> tuple[JointTrajectory, ValidationReport, int]:
+        """The found path's trajectory (`_timed_path`), its validator's report (stretched
+        for the limits if need be: `_checked`) and how many configurations it was made of;
+        a joint-space trajectory that fails, made again from the path simplified to
+        collision-free only (`tight_path`)."""
+        trajectory, checked = self._timed_path(
+            arm, world, result.path, problem, space, radii, q_start, nominal, stats
+        )
+        trajectory, report = self._checked(arm, world, trajectory, stats)
         tight_path = result.tight_path
         if not report.ok and space is None and tight_path and tight_path is not result.path:
             # the margin's path bends hard around a body (its spline's accelerations peak
@@ -367,15 +425,64 @@ class RrtSolver:
             )
             tight = self._smooth_trajectory(arm, tight_path, problem, radii, nominal, stats)
             if tight is not None:
-                trajectory, report = tight, self._report(arm, world, tight)
-                stretch = stretched_for_limits(arm, world, trajectory, report)
-                if stretch is not None:
-                    trajectory, report = stretch.trajectory, stretch.after
-                    stats["stretched_by"] = stretch.factor
-                    stats["stretch"] = stretch.describe()
+                trajectory, report = self._checked(arm, world, tight, stats)
                 checked = len(trajectory)
-        stats["validation"] = report.to_data()
-        stats["solve_time"] = time.perf_counter() - started
+        return trajectory, report, checked
+
+    def _timed_path(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        path: list[np.ndarray],
+        problem: ompl_adapter.SamplingProblem,
+        space: ConstrainedSpace | None,
+        radii: np.ndarray,
+        q_start: np.ndarray,
+        nominal: float,
+        stats: dict[str, Any],
+    ) -> tuple[JointTrajectory, int]:
+        """The path as a trajectory, and how many configurations it was made of: a joint
+        path's smooth spline (`_smooth_trajectory`), a constrained path's bell on its
+        dense configurations (`_bell_on_dense`), else the dense path timed with eq. 9's
+        profile along its length (`_time_parameterise`)."""
+        trajectory = None
+        if space is None:
+            trajectory = self._smooth_trajectory(arm, path, problem, radii, nominal, stats)
+        if trajectory is not None:
+            return trajectory, len(trajectory)
+        dense = self._dense(path, space, radii, q_start)
+        if space is not None:
+            trajectory = self._bell_on_dense(arm, world, dense, space, nominal, stats)
+        if trajectory is None:
+            trajectory = self._time_parameterise(arm, dense, space, nominal)
+        return trajectory, len(dense.q)
+
+    def _checked(
+        self, arm: Arm, world: CollisionWorld, trajectory: JointTrajectory, stats: dict[str, Any]
+    ) -> tuple[JointTrajectory, ValidationReport]:
+        """The trajectory and its validator's report (`_report`), stretched in time if
+        it fails on a timing limit only (the same path, slower; the stretch in `stats`)."""
+        report = self._report(arm, world, trajectory)
+        stretch = stretched_for_limits(arm, world, trajectory, report)
+        if stretch is not None:  # a timing fault only: the same path, slower
+            trajectory, report = stretch.trajectory, stretch.after
+            stats["stretched_by"] = stretch.factor
+            stats["stretch"] = stretch.describe()
+        return trajectory, report
+
+    def _outcome(
+        self,
+        arm: Arm,
+        segment: Segment,
+        space: ConstrainedSpace | None,
+        trajectory: JointTrajectory,
+        report: ValidationReport,
+        mode: str,
+        checked: int,
+        stats: dict[str, Any],
+    ) -> SegmentResult:
+        """The segment's result for a validated trajectory: reached if it passed, unsafe
+        with the first violation if not; the goal residuals at its end either way."""
         residuals = self._residuals(arm, segment, space, trajectory.q[-1])
         if not report.ok:
             return SegmentResult(
