@@ -58,6 +58,10 @@ _RESULT_DOUBLES = 10  # min_distance, normal (3), nearest point on o1 (3), on o2
 GJK_TOLERANCE = 1e-10
 """coal's GJK/EPA tolerance [m] for distances (its default, 1e-6, lets curved shapes' distances
 jitter by ~1e-6 between nearby configurations, which spoils their derivatives)."""
+HULL_EPA_TOLERANCE = 1e-6
+"""coal's EPA tolerance [m] for the penetration depths of worlds with hulls (its default). At
+GJK's 1e-10, EPA runs out of iterations on some hull pairs and answers −DBL_MAX (6 of 500
+random COMAN-hull configurations among 10 obstacles); primitives keep GJK_TOLERANCE."""
 
 _LEVI_CIVITA = np.zeros((3, 3, 3))
 for _i, _j, _k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
@@ -318,6 +322,7 @@ class CollisionWorld:
             request.epa_tolerance = GJK_TOLERANCE
             if warm:  # hulls: start GJK from the pair's last separating direction
                 request.gjk_initial_guess = coal.GJKInitialGuess.CachedGuess
+                request.epa_tolerance = HULL_EPA_TOLERANCE
         # ḋ = wᵀ J ⊙ (mask_A − mask_B): the joints that move A but not B (module docstring)
         columns = np.arange(1, 8)
         self._joint_masks = np.array(
