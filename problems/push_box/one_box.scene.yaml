@@ -35,6 +35,8 @@ initial_q:
   # the Panda: COMAN's start wrist state (P_w x 1.9 + the offset, O_w), by IK, θ_sw 75 deg
   # higher; 1.09 rad inside every joint limit, 22 mm clear
   panda_arm: [1.11, -0.396, -1.544, -1.491, 1.011, 2.667, 1.753]
+  # Unitree G1's right arm (near-anthropomorphic; scale 1): paper_task's start, the same layout
+  g1_right_arm: [-0.076, -1.39, -0.105, -0.114, -0.184, 0.114, 0.196]
 obstacles:
   - name: table            # top face 0.17 m below S; front edge 0.20 m ahead of S
     shape: box

@@ -130,3 +130,21 @@ def test_the_panda_solves_from_its_raised_layout(domain, problem) -> None:
     assert moving and all(step.result.validation.ok for step in moving)
     if domain == "push_box":
         assert [str(step.action) for step in result.steps][-1] == "(push box-a)"
+
+
+G1_SOLVES = [
+    ("push_box", "push_box/paper_task"),
+    ("push_box", "push_box/one_box"),
+    ("wave_and_point", "wave_and_point/one_visitor"),
+]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("domain", "problem"), G1_SOLVES, ids=lambda v: str(v))
+def test_the_g1_solves_the_layout_at_coman_scale(domain, problem) -> None:
+    """Unitree G1's right arm (axes that miss by up to 23 mm; scale 1): solved, validated."""
+    result = solve(domain, problem, robot="g1_right_arm", timeout_s=120)
+    assert result.arm.arm_class.kind == "near"
+    assert result.status == "solved", result.message
+    assert result.verification["ok"] is True
+    assert result.verification["max_acceleration_ratio"] <= 1.0 + 1e-9
