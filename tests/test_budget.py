@@ -56,6 +56,7 @@ def test_the_budget_counts_the_loading_too() -> None:
     validate(result_to_json(result))
 
 
+@pytest.mark.slow  # a full solve
 def test_a_solve_reports_its_loading_within_its_total() -> None:
     result = facade.solve("wave_and_point", "wave_and_point/one_visitor", timeout_s=60)
     assert 0.0 < result.timings["loading_s"] < result.timings["total_s"]

@@ -260,6 +260,7 @@ def test_a_corridor_path_past_its_deadline_is_refused(arm):
     assert late == "the time budget ran out at s = 0.000"
 
 
+@pytest.mark.slow  # an RRT run to its deadline
 def test_the_rrt_tries_no_more_a2ml_paths_once_the_segments_budget_is_spent(arm, monkeypatch):
     """The A²ML path is a refinement: past the segment's time budget the RRT stops trying
     and keeps the spline's trajectory (ready, validated) with the reason."""

@@ -129,6 +129,7 @@ EQUALITY_DOMAIN = """(define (domain rooms)
 """
 
 
+@pytest.mark.slow  # three compilations and two planners
 def test_what_pyperplan_lacks_is_compiled_away_and_mapped_back(worker) -> None:
     domain = load_domain(EQUALITY_DOMAIN)
     text = """(define (problem p) (:domain rooms) (:objects r1 r2 r3 - room)

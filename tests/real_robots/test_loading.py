@@ -318,6 +318,7 @@ def test_a_locked_joint_outside_its_limits_and_guessed_axes_are_warnings(tmp_pat
     assert not any("guessed" in w for w in arm.warnings)
 
 
+@pytest.mark.slow  # a whole-body robot's every pair
 def test_culled_queries_equal_all_pairs_on_the_whole_body(tmp_path):
     arm = load_arm("romeo_right_arm")
     import xml.etree.ElementTree as ET
