@@ -101,22 +101,13 @@ def test_a_budget_that_runs_out_mid_action_is_a_timeout_not_a_lesson() -> None:
     assert "time budget" in result.message
 
 
-def test_a_push_blocked_by_the_table_is_refuted_and_tried_again_elsewhere(tmp_path) -> None:
-    """one_box on G1 (not its layout): the first push's goal configuration hits the table, a
-    static obstacle the push's failure rule (?other) cannot name. The rule teaches nothing;
-    the push is refuted where it failed (it used to end the task, and before that to escape
-    as an error of the domain's rule), and the plan from there withdraws the hand,
-    approaches A again and pushes it from where the second approach ends."""
-    from a2ml_tamp.resources import shipped_dir
-
-    folder = shipped_dir("problems") / "push_box"
-    scene = (folder / "one_box.scene.yaml").read_text()
-    start = "  centauro_right_arm: [-0.993, -2.267, 1.475, -1.365, -1.112, -0.354, 0.641]\n"
-    assert start in scene
-    g1 = "  g1_right_arm: [-0.076, -1.39, -0.105, -0.114, -0.184, 0.114, 0.196]\n"
-    (tmp_path / "one_box.scene.yaml").write_text(scene.replace(start, start + g1))
-    (tmp_path / "one_box.pddl").write_text((folder / "one_box.pddl").read_text())
-    result = solve("push_box", str(tmp_path / "one_box.pddl"), robot="g1_right_arm", timeout_s=120)
+def test_a_push_blocked_by_the_table_is_refuted_and_tried_again_elsewhere() -> None:
+    """one_box on G1 (paper_task's start, scale 1): the first push's goal configuration hits
+    the table, a static obstacle the push's failure rule (?other) cannot name. The rule
+    teaches nothing; the push is refuted where it failed (it used to end the task, and before
+    that to escape as an error of the domain's rule), and the plan from there withdraws the
+    hand, approaches A again and pushes it from where the second approach ends."""
+    result = solve("push_box", "push_box/one_box", robot="g1_right_arm", timeout_s=120)
     first = result.replans[0]
     assert first.failed_action == "(push box-a)" and "blocked by table" in first.reason
     assert first.facts_added == ("(a2ml-refuted-push box-a)",)
