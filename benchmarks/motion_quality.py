@@ -76,7 +76,7 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
     """One solve's figures (module docstring)."""
     from a2ml_tamp.facade import solve
     from a2ml_tamp.language import Kind
-    from a2ml_tamp.outputs.kinematics import kinematic_series
+    from a2ml_tamp.motion.kinematic_series import kinematic_series
     from a2ml_tamp.outputs.likeness import (
         PEAK_PROMINENCE,
         count_prominent_peaks,

@@ -13,7 +13,6 @@ stops. The re-timed part replaces the motion only when it validates (limits, col
 
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 
 import numpy as np
@@ -21,8 +20,10 @@ from scipy.interpolate import CubicSpline
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
-from a2ml_tamp.language import Kind, Segment, StateVariable, Void, progress
+from a2ml_tamp.backends.rrt.path_timing import progress_timed
+from a2ml_tamp.language import Kind, Segment, StateVariable, Void
 from a2ml_tamp.language.features import path_unit
+from a2ml_tamp.motion.kinematic_series import kinematic_series
 from a2ml_tamp.motion.state_values import goal_value, moved_value, residuals, state_values
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.trajectory import JointTrajectory
@@ -33,27 +34,6 @@ PEAK_RATIO = 0.95
 """The re-timed part's highest velocity and acceleration, a fraction of the limits."""
 MIN_TRAVEL = 1e-3
 """[rad] a part shorter than this in joint space is not worth a segment: the motion stays."""
-
-
-def speeds(arm: Arm, trajectory: JointTrajectory, variables: set[StateVariable]) -> np.ndarray:
-    """(k, n) speeds of `variables` and of the wrist along `trajectory` [m/s or rad/s]:
-    J_cs Q' (P_w', O_w', θ_sw') and J_tr Q' (O_s', θ_e') per sample (eq. 8, app. B)."""
-    rows: dict[StateVariable, list[float]] = {v: [] for v in variables | {StateVariable.P_W}}
-    for q, qd in zip(trajectory.q, trajectory.qd, strict=True):
-        differential = arm.differential(q)
-        assert differential.J_cs is not None
-        cpsa = differential.J_cs @ qd
-        hat = differential.J_tr @ qd
-        parts = {
-            StateVariable.P_W: cpsa[0:3],
-            StateVariable.O_W: cpsa[3:6],
-            StateVariable.THETA_SW: cpsa[6:7],
-            StateVariable.O_S: hat[0:3],
-            StateVariable.THETA_E: hat[3:4],
-        }
-        for variable, row in rows.items():
-            row.append(float(np.linalg.norm(parts[variable])))
-    return np.array(list(rows.values()))
 
 
 def first_dip(speed: np.ndarray, prominence: float = DIP_PROMINENCE) -> int | None:
@@ -76,25 +56,13 @@ def first_dip(speed: np.ndarray, prominence: float = DIP_PROMINENCE) -> int | No
 
 def bell_timed(arm: Arm, q: np.ndarray, at_least: float, dt: float) -> JointTrajectory:
     """The joint path through the samples `q` (m, 7), parametrised by its arc length and
-    timed by eq. 9's profile, rest to rest (module docstring)."""
+    timed by eq. 9's profile, rest to rest, at the shortest duration ≥ `at_least` within
+    `PEAK_RATIO` of the limits (the RRT's `progress_timed`), from q[0] to q[-1] exactly."""
     steps = np.linalg.norm(np.diff(q, axis=0), axis=1)
     keep = np.concatenate([[True], steps > 1e-12])
     s = np.concatenate([[0.0], np.cumsum(steps)])[keep]
     path = CubicSpline(s / s[-1], q[keep])
-    # at T = 1, on a grid of τ = t/T: σ' = 1 − cos 2πτ, σ'' = 2π sin 2πτ (eq. 9)
-    tau = np.linspace(0.0, 1.0, 401)
-    sigma, rate = progress(tau, 1.0)
-    first, second = path(sigma, 1), path(sigma, 2)
-    turn = 2.0 * math.pi * np.sin(2.0 * math.pi * tau)
-    velocity = np.abs(first * rate[:, None]) / np.asarray(arm.velocity_limit)
-    acceleration = np.abs(second * rate[:, None] ** 2 + first * turn[:, None])
-    acceleration /= np.asarray(arm.acceleration_limit)
-    duration = max(
-        at_least, float(velocity.max()) / PEAK_RATIO, math.sqrt(acceleration.max() / PEAK_RATIO)
-    )
-    t = np.linspace(0.0, duration, max(3, math.ceil(duration / dt) + 1))
-    sigma_t, rate_t = progress(t, duration)
-    return JointTrajectory(t, path(sigma_t), path(sigma_t, 1) * rate_t[:, None])
+    return progress_timed(arm, path, at_least, dt, PEAK_RATIO, ends=(q[0], q[-1])).trajectory
 
 
 def followed_in_one_bell(
@@ -111,7 +79,9 @@ def followed_in_one_bell(
         for b in segment.basics
         if b.kind is Kind.GOAL or not isinstance(b.feature, Void)  # not the holds
     }
-    dips = [k for k in map(first_dip, speeds(arm, trajectory, tracked)) if k is not None]
+    series = kinematic_series(arm, trajectory)  # the wrist's speed counts too
+    symbols = {v.symbol for v in tracked} | {StateVariable.P_W.symbol}
+    dips = [k for k in (first_dip(series.speed(v)) for v in symbols) if k is not None]
     if not dips:
         return result
     cut = min(dips)

@@ -38,7 +38,7 @@ import numpy as np
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.errors import A2mlError
-from a2ml_tamp.outputs.kinematics import KinematicSeries, kinematic_series
+from a2ml_tamp.motion.kinematic_series import KinematicSeries, kinematic_series
 from a2ml_tamp.trajectory import JointTrajectory
 
 PEAK_PROMINENCE = 0.05

@@ -35,7 +35,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from a2ml_tamp.outputs.kinematics import KinematicSeries, kinematic_series
+from a2ml_tamp.motion.kinematic_series import KinematicSeries, kinematic_series
 from a2ml_tamp.outputs.reference import bell_speed
 from a2ml_tamp.outputs.result_arm import arm_of_result
 from a2ml_tamp.trajectory import JointTrajectory, hermite_accelerations

@@ -24,7 +24,7 @@ import numpy as np
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.language import Kind
-from a2ml_tamp.outputs.kinematics import KinematicSeries, kinematic_series
+from a2ml_tamp.motion.kinematic_series import KinematicSeries, kinematic_series
 from a2ml_tamp.outputs.likeness import (
     DEFINITIONS,
     likeness_of_series,
