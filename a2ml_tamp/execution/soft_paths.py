@@ -5,7 +5,7 @@ brakes and restarts as the constraints take hold and let go: several speed peaks
 variable, where eq. 9 gives each variable of a segment one bell. The segment keeps the part
 of that motion before the first prominent dip of the speed of any variable it tracks (the
 wrist, the path's variable, each goal variable: the likeness rule, a dip and the rise after
-it both ≥ `DIP_PROMINENCE` of the speed's maximum) and re-times that part along its
+it both ≥ `PEAK_PROMINENCE` of the speed's maximum) and re-times that part along its
 joint-space arc length with eq. 9's profile, rest to rest: q(t) = q(s(σ(t))), σ of eq. 9,
 at the shortest duration, not shorter than the part took, that keeps `PEAK_RATIO` of the
 velocity and acceleration limits. The next segment takes the arm on from where this one
@@ -23,20 +23,18 @@ from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.backends.rrt.path_timing import progress_timed
 from a2ml_tamp.language import Kind, Segment, StateVariable, Void
 from a2ml_tamp.language.features import path_unit
-from a2ml_tamp.motion.kinematic_series import kinematic_series
+from a2ml_tamp.motion.kinematic_series import PEAK_PROMINENCE, kinematic_series
 from a2ml_tamp.motion.state_values import goal_value, moved_value, residuals, state_values
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.trajectory import JointTrajectory
 
-DIP_PROMINENCE = 0.05
-"""The likeness rule's prominence, a fraction of the highest speed of the variable."""
 PEAK_RATIO = 0.95
 """The re-timed part's highest velocity and acceleration, a fraction of the limits."""
 MIN_TRAVEL = 1e-3
 """[rad] a part shorter than this in joint space is not worth a segment: the motion stays."""
 
 
-def first_dip(speed: np.ndarray, prominence: float = DIP_PROMINENCE) -> int | None:
+def first_dip(speed: np.ndarray, prominence: float = PEAK_PROMINENCE) -> int | None:
     """The first sample where `speed` (n,) dips between two rises: a local minimum below the
     highest speed before it and below a later speed, by at least `prominence` of the
     highest speed in both; None for one bell."""

@@ -17,6 +17,11 @@ import numpy as np
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.trajectory import JointTrajectory
 
+PEAK_PROMINENCE = 0.05
+"""The likeness rule: a local maximum of a speed profile counts as a peak when it stands out
+by at least this fraction of the profile's highest speed (the likeness report, the RRT's
+bell timing and the soft path's first dip all count by it)."""
+
 
 @dataclass(frozen=True, eq=False)
 class KinematicSeries:

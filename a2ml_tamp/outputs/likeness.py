@@ -38,12 +38,13 @@ import numpy as np
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.errors import A2mlError
-from a2ml_tamp.motion.kinematic_series import KinematicSeries, kinematic_series
+from a2ml_tamp.motion.kinematic_series import (
+    PEAK_PROMINENCE,
+    KinematicSeries,
+    kinematic_series,
+)
 from a2ml_tamp.trajectory import JointTrajectory
 
-PEAK_PROMINENCE = 0.05
-"""A local maximum of a speed profile counts as a peak when it stands out by at least this
-fraction of the profile's highest speed."""
 HELD_SPEED = 0.005
 """[m/s or rad/s] a quantity whose highest speed stays below this is held, not moved: no peak
 is counted (a path-held 'void' wrist drifts at a fraction of a mm/s by the QP's feedback

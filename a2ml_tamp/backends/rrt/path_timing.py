@@ -33,6 +33,7 @@ from scipy.interpolate import CubicSpline
 from scipy.signal import find_peaks
 
 from a2ml_tamp.arm import Arm
+from a2ml_tamp.motion.kinematic_series import PEAK_PROMINENCE
 from a2ml_tamp.trajectory import JointTrajectory
 
 MAX_REFITS = 4
@@ -47,8 +48,6 @@ the fastest share's is taken."""
 UNIMODAL_SLOWDOWN = 3.0
 """The fastest share whose wrist speed is one bell (`wrist_peaks`) is taken when it is at
 most this factor slower than the fastest share's."""
-PEAK_PROMINENCE = 0.05
-"""The likeness rule's peak prominence, a fraction of the highest speed."""
 MIN_WRIST_TRAVEL = 0.01
 """[m] below this wrist travel the path parameter is the joints' arc length alone."""
 GRID = 2000
