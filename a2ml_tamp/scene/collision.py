@@ -22,9 +22,13 @@ Watched pairs (see `distance_set` for the sign and direction conventions):
 Object × object and obstacle × obstacle pairs are not watched (neither moves).
 
 Cost: coal's narrow phase for one primitive pair is far cheaper in C++ than a numpy call
-here, and a numpy-side broad phase (bounding spheres, per-query pair masks) paid for itself
-only with some hundreds of pairs, so every query runs coal over all pairs in one C++ call and
-touches the results with a handful of numpy calls (measured by `benchmarks/scene_distances.py`).
+here, so on primitive worlds every query runs coal over all pairs in one C++ call and touches
+the results with a handful of numpy calls (measured by `benchmarks/scene_distances.py`). A
+pair with a hull costs several times a primitive pair (more so when it penetrates: EPA), so
+mesh worlds of `CULLED_PAIR_COUNT` pairs or more answer `clearance` by branch and bound over
+bounding spheres (`_closest_culled`) and `distance_rows` by their culling; the spheres' centres
+are read from a view of pinocchio's geometry placements (one matrix product per query, not
+one accessor call per body).
 
 Bulk reading: coal stores each pair's result (distance, normal, both nearest points) in a
 std::vector in GeometryData. The world maps that memory once as one strided numpy view
@@ -102,15 +106,67 @@ def _outer_radius(geometry: coal.CollisionGeometry) -> float:
 
 
 def _local_sphere(geometry: coal.CollisionGeometry) -> tuple[np.ndarray, float]:
-    """(centre in the geometry's frame, radius) of a sphere containing the geometry."""
+    """(centre in the geometry's frame, radius) of a sphere containing the geometry: about its
+    AABB's centre, the farthest vertex of a hull, a capsule's tip, a cylinder's rim (tighter
+    than the AABB's half-diagonal), else the AABB's half-diagonal."""
     geometry.computeLocalAABB()
-    return np.array(geometry.aabb_center, dtype=float), float(geometry.aabb_radius)
+    centre = np.array(geometry.aabb_center, dtype=float)
+    radius = float(geometry.aabb_radius)
+    if not isinstance(geometry, coal.ShapeBase):  # a BVH (exact mesh): its AABB
+        return centre, radius
+    swept = float(geometry.getSweptSphereRadius())
+    if isinstance(geometry, coal.ConvexBase):
+        points = np.asarray(geometry.points(), dtype=float).reshape(-1, 3)
+        if points.size:
+            tight = float(np.sqrt(((points - centre) ** 2).sum(axis=1).max()))
+            radius = min(radius, tight + swept)
+    elif isinstance(geometry, coal.Capsule):
+        tight = float(np.linalg.norm(centre)) + geometry.halfLength + geometry.radius
+        radius = min(radius, tight + swept)
+    elif isinstance(geometry, coal.Cylinder):
+        tight = float(np.linalg.norm(centre)) + math.hypot(geometry.halfLength, geometry.radius)
+        radius = min(radius, tight + swept)
+    return centre, radius
 
 
-CULLED_PAIR_COUNT = 100
+def _alias_placements(geometry_data: pin.GeometryData) -> np.ndarray | None:
+    """A (G, 3, 4) view [R | t] of the geometry placements oMg that pinocchio's
+    updateGeometryPlacements writes (each SE3 stores its rotation column-major, then its
+    translation: 12 doubles, the 3 × 4 matrix [R | t] column-major), or None if the memory
+    layout is not that one. Checked against the accessors."""
+    placements = geometry_data.oMg
+    count = len(placements)
+    if count == 0:
+        return None
+    rotations = [placements[k].rotation for k in range(count)]
+    translations = [placements[k].translation for k in range(count)]
+    if any(a.flags.owndata or a.dtype != np.float64 for a in rotations + translations):
+        return None
+    address = lambda a: a.__array_interface__["data"][0]  # noqa: E731
+    starts = [address(r) for r in rotations]
+    stride = starts[1] - starts[0] if count > 1 else 96
+    if (
+        stride < 96
+        or any(start != starts[0] + k * stride for k, start in enumerate(starts))
+        or any(address(t) != start + 72 for t, start in zip(translations, starts, strict=True))
+        or any(r.strides != (8, 24) for r in rotations)
+    ):
+        return None
+    doubles = ((count - 1) * stride) // 8 + 12
+    flat = np.ctypeslib.as_array((ctypes.c_double * doubles).from_address(starts[0]))
+    view = np.lib.stride_tricks.as_strided(flat, (count, 3, 4), (stride, 8, 24))
+    for k in range(count):
+        expected = np.column_stack([placements[k].rotation, placements[k].translation])
+        if not np.array_equal(view[k], expected):
+            return None
+    return view
+
+
+CULLED_PAIR_COUNT = 8
 """Worlds with mesh bodies (hulls or BVHs) and at least this many pairs answer `clearance` and
 `distance_rows` with bounding-sphere culling (`_closest_culled`); below it, the numpy work of
-the culling costs more than the pairs it skips (`benchmarks/real_robots.py`)."""
+the bounds (about 5 µs) costs more than the pairs it skips (COMAN as hulls: all pairs and
+culled cost alike at 7 pairs, culling wins from 10; `benchmarks/real_robots.py`)."""
 
 
 @dataclass
@@ -339,33 +395,36 @@ class CollisionWorld:
         self._build_spheres()
 
     def _build_spheres(self) -> None:
-        """Bounding spheres of every body in its joint's frame, and per pair the two bodies
-        and the sum of their radii, for `_closest_culled`."""
+        """Bounding spheres of every body in its geometry's frame, the pairs' difference
+        matrix and the sums of their radii, and a view of the geometry placements, for
+        `_closest_culled` (call after one computation: the view is checked on its values)."""
         objects = self._geometry.geometryObjects
         has_mesh = any(not isinstance(item.geometry, _PRIMITIVES) for item in objects)
         self._culled = has_mesh and len(self._pairs) >= CULLED_PAIR_COUNT
         if not self._culled:
             return
-        centres = np.ones((len(objects), 4))
-        radii = np.zeros(len(objects))
-        joints = np.zeros(len(objects), dtype=int)
-        for index, item in enumerate(objects):
-            centre, radius = _local_sphere(item.geometry)
-            centres[index, 0:3] = item.placement.act(centre)
-            radii[index] = radius
-            joints[index] = int(item.parentJoint)
-        self._sphere_centres, self._sphere_joints = centres, joints
+        spheres = [_local_sphere(item.geometry) for item in objects]
+        self._sphere_centres = np.ones((len(objects), 4, 1))  # [c; 1] per body
+        self._sphere_centres[:, 0:3, 0] = np.array([centre for centre, _ in spheres])
+        radii = np.array([radius for _, radius in spheres])
         pairs = self._geometry.collisionPairs
-        self._pair_first = np.array([pair.first for pair in pairs], dtype=int)
-        self._pair_second = np.array([pair.second for pair in pairs], dtype=int)
-        self._pair_radii = radii[self._pair_first] + radii[self._pair_second]
+        first = np.array([pair.first for pair in pairs], dtype=int)
+        second = np.array([pair.second for pair in pairs], dtype=int)
+        self._pair_difference = np.zeros((len(first), len(objects)))  # gap = D @ centres
+        self._pair_difference[np.arange(len(first)), first] += 1.0
+        self._pair_difference[np.arange(len(first)), second] -= 1.0
+        self._pair_radii = radii[first] + radii[second]
+        self._placements = _alias_placements(self._geometry_data)
 
     def _sphere_bounds(self) -> np.ndarray:
-        """Per pair, a lower bound [m] of its distance at the joint placements in Data: its
-        bounding spheres' centre distance less their radii."""
-        frames = np.array([placement.homogeneous for placement in self._data.oMi])
-        centres = np.einsum("bij,bj->bi", frames[self._sphere_joints], self._sphere_centres)
-        gap = centres[self._pair_first, 0:3] - centres[self._pair_second, 0:3]
+        """Per pair, a lower bound [m] of its distance at the geometry placements in
+        GeometryData: its bounding spheres' centre distance less their radii."""
+        placements = self._placements
+        if placements is None:  # the accessors (correct, slower)
+            placements = np.array(
+                [np.column_stack([p.rotation, p.translation]) for p in self._geometry_data.oMg]
+            )
+        gap = self._pair_difference @ (placements @ self._sphere_centres)[:, :, 0]
         return np.sqrt(np.einsum("ij,ij->i", gap, gap)) - self._pair_radii
 
     def _rows_culled(self, jacobian: np.ndarray, influence: float) -> DistanceRows:
@@ -392,7 +451,10 @@ class CollisionWorld:
         """`closest_pair` by bounding-volume culling: a pair's distance is at least the
         distance of its bounding spheres' centres less their radii; pairs are computed in the
         order of that bound, and the rest skipped once the bound exceeds the best distance so
-        far. The cost grows with the pairs near the closest one, not with all pairs."""
+        far (a skipped pair's signed distance is at least its bound, so the minimum is exact:
+        coal's, to its GJK/EPA tolerance; a penetrating pair's depth is computed only while it
+        can be the minimum). The cost grows with the pairs near the closest one, not with all
+        pairs."""
         model, data, geometry, geometry_data = (
             self._model,
             self._data,
@@ -400,18 +462,14 @@ class CollisionWorld:
             self._geometry_data,
         )
         pin.forwardKinematics(model, data, q)
-        frames = np.array([placement.homogeneous for placement in data.oMi])
-        centres = np.einsum("bij,bj->bi", frames[self._sphere_joints], self._sphere_centres)[:, 0:3]
-        bound = (
-            np.linalg.norm(centres[self._pair_first] - centres[self._pair_second], axis=1)
-            - self._pair_radii
-        )
-        order = np.argsort(bound)
         pin.updateGeometryPlacements(model, data, geometry, geometry_data)
+        bound = self._sphere_bounds()
+        order = bound.argsort()
         best, best_index = math.inf, -1
         rows = self._rows
-        for index, lower in zip(order.tolist(), bound[order].tolist(), strict=True):
-            if lower >= best:
+        lowers = bound.tolist()
+        for index in order.tolist():
+            if lowers[index] >= best:
                 break
             result = pin.computeDistance(geometry, geometry_data, index)
             distance = float(rows[index, 0]) if rows is not None else result.min_distance
@@ -640,9 +698,6 @@ class CollisionWorld:
         item.placement = _se3(pose)
         self._geometry.geometryObjects[body.index] = item
         self._scene = self._scene.with_object_pose(name, pose)
-        if self._culled:
-            centre, _ = _local_sphere(item.geometry)
-            self._sphere_centres[body.index, 0:3] = item.placement.act(centre)
 
     def grasp_placement(self, name: str, q: np.ndarray, frame: str | None = None) -> Pose:
         """The pose of free object `name` in `frame` (default: the hand frame) at q: what
