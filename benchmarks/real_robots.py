@@ -6,7 +6,10 @@ the `robots` suite of run.py).
   tessellated into meshes (a capsule of 16 × 2·5 facets: 162 vertices, about a real link's
   hull), written as OBJ files beside a copy of its URDF, loaded as hulls by the descriptor's
   default `collision.mesh: convex`; clearance(q) is timed side by side with the capsule arm at
-  the same random configurations, empty scene and 10 obstacles.
+  the same random configurations, empty scene and 10 obstacles, in wall time and in the
+  thread's CPU time of the same loops (`side_by_side`). The hull world answers clearance by
+  branch and bound over bounding spheres from 8 pairs on (`CULLED_PAIR_COUNT`), the capsule
+  world by coal over all pairs in one C++ call.
 * Romeo whole body (example-robot-data, the robots extra): the right arm plus, as static
   self-obstacles, every other link with a collision mesh (44 mesh bodies). Before: the meshes
   as they are (`collision.mesh: exact`, coal's BVHs) and no collision matrix; after: the
@@ -24,7 +27,9 @@ import math
 import tempfile
 import time
 import xml.etree.ElementTree as ET
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import harness  # benchmarks/ is on sys.path: run as a script, or by run.py
 import numpy as np
@@ -148,6 +153,32 @@ def type_v_action(arm: Arm) -> str:
     return "GC(A) = {" + goal + "}; PC(A) = {Os^p(rotation, axis=l), soft}"
 
 
+def side_by_side(
+    functions: dict[str, tuple[Callable[..., Any], list[tuple[Any, ...]]]], repeats: int
+) -> tuple[dict[str, harness.Timing], dict[str, harness.Timing]]:
+    """Per-call (wall, thread CPU) timings of functions measured side by side, as
+    `harness.interleaved_per_call` (the order rotating between repeats), both clocks read
+    around the same loops. On a shared machine a longer loop is preempted more often, so
+    wall-time ratios of a slow function to a fast one drift up with the load; the thread's
+    CPU time leaves the time spent waiting for a core out."""
+    wall: dict[str, list[float]] = {name: [] for name in functions}
+    cpu: dict[str, list[float]] = {name: [] for name in functions}
+    names = list(functions)
+    for repeat in range(repeats):
+        shift = repeat % len(names)
+        for name in names[shift:] + names[:shift]:
+            function, arguments = functions[name]
+            began, began_cpu = time.perf_counter(), time.thread_time()
+            for args in arguments:
+                function(*args)
+            cpu[name].append((time.thread_time() - began_cpu) / len(arguments))
+            wall[name].append((time.perf_counter() - began) / len(arguments))
+    return (
+        {name: harness.Timing.of(values) for name, values in wall.items()},
+        {name: harness.Timing.of(values) for name, values in cpu.items()},
+    )
+
+
 def run(quick: bool) -> harness.SuiteResult:
     calls, repeats, actions = (100, 3, 2) if quick else (500, 7, 5)
     suite = harness.SuiteResult("robots", "Real robots: mesh hulls, a whole-body humanoid")
@@ -158,8 +189,9 @@ def run(quick: bool) -> harness.SuiteResult:
         meshes = meshed_coman(folder)
         table = harness.Table(
             f"clearance(q), the same arm as capsules and as hulls, {calls} random "
-            f"configurations, median (min–max) over {repeats} repeats",
-            ("scene", "bodies", "pairs", "capsules", "hulls", "hulls / capsules"),
+            f"configurations, median (min–max) over {repeats} repeats (wall time; the last "
+            "column: the ratio of the thread CPU times of the same loops)",
+            ("scene", "bodies", "pairs", "capsules", "hulls", "hulls / capsules", "CPU time"),
         )
         random_qs = rng.uniform(capsules.lower + 0.05, capsules.upper - 0.05, size=(calls, 7))
         # a planner's queries follow a motion: a random walk of 0.01 rad steps from home
@@ -179,10 +211,11 @@ def run(quick: bool) -> harness.SuiteResult:
             for label, chosen in ((motion, qs), (f"{motion}, collision-free", free)):
                 if (count == 0 and label != motion) or len(chosen) == 0:
                     continue
-                timings = harness.interleaved_per_call(
+                timings, cpu = side_by_side(
                     {k: (w.clearance, [(q,) for q in chosen]) for k, w in worlds.items()}, repeats
                 )
                 ratio = timings["hulls"].median / timings["capsules"].median
+                cpu_ratio = cpu["hulls"].median / cpu["capsules"].median
                 table.add(
                     f"{count} obstacles, {label} ({len(chosen)})",
                     len(meshes.collision_model.geometryObjects),
@@ -190,6 +223,7 @@ def run(quick: bool) -> harness.SuiteResult:
                     timings["capsules"],
                     timings["hulls"],
                     f"{ratio:.2f}×",
+                    f"{cpu_ratio:.2f}×",
                 )
                 suite.rows.append(
                     harness.Row(
