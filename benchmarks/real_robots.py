@@ -44,6 +44,11 @@ from a2ml_tamp.arm.registry import descriptor_path
 from a2ml_tamp.scene import CollisionWorld
 
 SEGMENTS, RINGS = 16, 5
+CPU_NOTE = (
+    "Hulls / capsules: on a loaded machine the wall-time ratio drifts up (the hull loop is "
+    "the longer one, so other jobs preempt it more often); the CPU-time column, the thread's "
+    "CPU time of the same loops, leaves the waiting out."
+)
 
 
 def _capsule_mesh(radius: float, length: float) -> tuple[list, list]:
@@ -278,6 +283,7 @@ def run(quick: bool) -> harness.SuiteResult:
         "Hull meshes: COMAN's capsules tessellated (162 vertices each) and its torso box; coal "
         "builds their hulls. Romeo's whole body: 44 collision meshes of example-robot-data."
     )
+    suite.notes.append(CPU_NOTE)
     return suite
 
 
