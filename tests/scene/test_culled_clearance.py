@@ -6,6 +6,8 @@ requests), with and without penetration, moved and held objects included."""
 from __future__ import annotations
 
 import itertools
+import sys
+from pathlib import Path
 
 import coal
 import numpy as np
@@ -93,6 +95,24 @@ def test_culled_clearance_is_the_minimum_of_every_pair(mesh_arm):
     qs = rng.uniform(mesh_arm.lower + 0.05, mesh_arm.upper - 0.05, size=(120, 7))
     separated, penetrating = _check_against_independent(world, qs)
     assert separated > 20 and penetrating > 20  # both cases are exercised
+
+
+def test_the_benchmark_s_hull_arm_among_ten_obstacles(tmp_path):
+    """benchmarks/real_robots.py's case: COMAN's capsules as 162-vertex hulls among the
+    benchmark's 10 obstacles, random q (about 3 in 10 penetrate)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "benchmarks"))
+    from real_robots import meshed_coman
+    from scene_distances import random_scene
+
+    capsules = load_arm("coman_right_arm")
+    world = CollisionWorld(
+        meshed_coman(tmp_path), random_scene(capsules, 10, np.random.default_rng(10))
+    )
+    assert world._culled and len(world.pairs) == 34
+    rng = np.random.default_rng(0)
+    qs = rng.uniform(capsules.lower + 0.05, capsules.upper - 0.05, size=(150, 7))
+    separated, penetrating = _check_against_independent(world, qs)
+    assert separated > 60 and penetrating > 20
 
 
 def test_a_few_pairs_are_culled_too(mesh_arm):
