@@ -30,6 +30,7 @@ from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.backends.rrt.path_timing import bell_timed as wrist_bell_timed
 from a2ml_tamp.backends.rrt.path_timing import progress_timed
+from a2ml_tamp.execution.hand_in_step import hand_in_step
 from a2ml_tamp.language import Kind, Segment, StateVariable, Void
 from a2ml_tamp.language.features import path_unit
 from a2ml_tamp.motion.kinematic_series import PEAK_PROMINENCE, KinematicSeries, kinematic_series
@@ -94,39 +95,60 @@ def reached_in_one_bell(
     arm: Arm, world: CollisionWorld, result: SegmentResult, segment: Segment
 ) -> SegmentResult:
     """A REACHED QP result whose wrist speed dips between two bells (`first_dip`) re-timed
-    along its own path in one bell (module docstring); `result` itself when the wrist has
-    one bell or barely moves (`MIN_WRIST_TRAVEL`), or the re-timed motion fails validation,
-    keeps a dip in the wrist speed or adds one to a tracked variable."""
+    along its own path in one bell (module docstring), its hand first put back on O_w's
+    reference in step with the wrist (`hand_in_step`) when that validates too; `result`
+    itself when the wrist has one bell or barely moves (`MIN_WRIST_TRAVEL`), or no re-timed
+    motion validates with one bell in the wrist speed and no dip added to a tracked
+    variable."""
     trajectory = result.trajectory
     if result.status is not SegmentStatus.REACHED or result.backend != "qp" or len(trajectory) < 4:
         return result
     series = kinematic_series(arm, trajectory)
-    wrist = StateVariable.P_W.symbol
-    if first_dip(series.speed(wrist)) is None or _wrist_travel(series) < MIN_WRIST_TRAVEL:
+    if first_dip(series.wrist_speed) is None or _wrist_travel(series) < MIN_WRIST_TRAVEL:
         return result
+    dipped = {v for v in _tracked_symbols(segment) if first_dip(series.speed(v)) is not None}
+    stepped = hand_in_step(arm, segment, trajectory.q)
+    for q, how in ((stepped, ", its hand in step with the wrist"), (trajectory.q, "")):
+        if q is None:
+            continue
+        timed = _one_bell(arm, world, q, trajectory, _tracked_symbols(segment) - dipped)
+        if timed is None:
+            continue
+        stats = {**result.stats, "wrist_bell": {"duration_s": timed.duration, "hand": bool(how)}}
+        left = {**result.residuals, **_residuals(arm, segment, q[0], timed.q[-1])}
+        return replace(
+            result,
+            trajectory=timed,
+            residuals=left,
+            stats=stats,
+            message=(
+                f"{result.message}; its path re-timed in one bell of {timed.duration:.2f} s"
+                f"{how} (was {trajectory.duration:.2f} s with a dip in the wrist speed)"
+            ),
+        )
+    return result
+
+
+def _one_bell(
+    arm: Arm,
+    world: CollisionWorld,
+    q: np.ndarray,
+    trajectory: JointTrajectory,
+    undipped: set[str],
+) -> JointTrajectory | None:
+    """The path through the samples q timed with eq. 9's bell along the wrist (the RRT's
+    `bell_timed`) at no shorter a duration than `trajectory`'s, if it validates, its wrist
+    speed has no dip and neither has any variable of `undipped`; else None."""
     dt = float(np.median(np.diff(trajectory.t)))
-    timed = wrist_bell_timed(arm, joint_arc_path(trajectory.q), trajectory.duration, dt, PEAK_RATIO)
+    timed = wrist_bell_timed(arm, joint_arc_path(q), trajectory.duration, dt, PEAK_RATIO)
     after = kinematic_series(arm, timed.trajectory)
-    if first_dip(after.speed(wrist)) is not None:
-        return result
-    for symbol in _tracked_symbols(segment):
-        if first_dip(after.speed(symbol)) is not None and first_dip(series.speed(symbol)) is None:
-            return result
+    if first_dip(after.wrist_speed) is not None:
+        return None
+    if any(first_dip(after.speed(symbol)) is not None for symbol in undipped):
+        return None
     if not validate_trajectory(arm, world, timed.trajectory).ok:
-        return result
-    stats = {
-        **result.stats,
-        "wrist_bell": {"duration_s": timed.duration, "wrist_share": timed.wrist_share},
-    }
-    return replace(
-        result,
-        trajectory=timed.trajectory,
-        stats=stats,
-        message=(
-            f"{result.message}; its path re-timed in one bell of {timed.duration:.2f} s "
-            f"(was {trajectory.duration:.2f} s with a dip in the wrist speed)"
-        ),
-    )
+        return None
+    return timed.trajectory
 
 
 def _wrist_travel(series: KinematicSeries) -> float:
@@ -177,13 +199,16 @@ def followed_in_one_bell(
 def _residuals(
     arm: Arm, segment: Segment, q_start: np.ndarray, q_end: np.ndarray
 ) -> dict[str, float]:
-    """The segment's goals and path ends against the values at q_end."""
+    """The segment's goals, path ends and holds (their start values) against the values at
+    q_end."""
     start = state_values(arm, q_start)
     shoulder = np.asarray(start[StateVariable.O_S])
     target = {}
     for basic in segment.basics:
         if basic.kind is Kind.GOAL:
             target[basic.variable] = goal_value(basic.goal)
+        elif isinstance(basic.feature, Void):
+            target[basic.variable] = start[basic.variable]
         elif basic.kind is Kind.PATH and isinstance(basic.size, int | float):  # grounded
             unit = path_unit(basic.feature, shoulder)
             target[basic.variable] = moved_value(
