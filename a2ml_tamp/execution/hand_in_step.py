@@ -20,9 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.backends.qp.kinematics import reference_on_grid, space_kinematics
-from a2ml_tamp.backends.qp.wrist_reference import ORIENTATION, WRIST
-from a2ml_tamp.language import Segment, SegmentReference, SpaceState, progress
+from a2ml_tamp.language import Segment, SegmentReference, Space, SpaceState, progress
 
 NEWTON_STEPS = 4
 """Newton iterations per sample at most (the QP's O_w is within millirad of its reference)."""
@@ -30,6 +28,14 @@ SOLVED = 1e-7
 """[rad] Largest orientation error left at a sample for the projection to count."""
 GRID = 2001
 """Points on which eq. 9's σ(τ) is inverted."""
+WRIST = slice(4, 7)
+"""The wrist joints q5..q7 (0-based columns)."""
+HAND = {
+    Space.CPSA: ("cpsa", slice(3, 12), slice(3, 6)),
+    Space.HAT: ("hat", slice(10, 19), slice(4, 7)),
+}
+"""Per space: the arm evaluator's name, where O_w lies in its flat state and its rows in J
+(`a2ml_tamp.arm.evaluator`'s layout)."""
 
 
 def wrist_progress(arm: Arm, q: np.ndarray) -> np.ndarray | None:
@@ -54,14 +60,16 @@ def hand_in_step(arm: Arm, segment: Segment, q: np.ndarray) -> np.ndarray | None
     tau = np.linspace(0.0, 1.0, GRID)
     times = duration * np.interp(u, progress(tau, 1.0)[0], tau)
     reference = SegmentReference(segment, SpaceState.from_states(*arm.states(q[0])))
-    states = reference_on_grid(reference, times)[0]
-    kinematics = space_kinematics(arm, segment.space)
-    rows = ORIENTATION[segment.space][1]
+    hands = np.asarray(reference.state(times).O_w, dtype=float).reshape(-1, 9).tolist()
+    name, where, rows = HAND[segment.space]
+    kinematics = arm.evaluator(name)
     result = np.array(q, dtype=float)
     for k in range(result.shape[0]):
         for step in range(NEWTON_STEPS + 1):
             kinematics.update(result[k])
-            error = np.asarray(kinematics.error(states[k].tolist()))[rows]
+            target = list(kinematics.state)
+            target[where] = hands[k]  # the rest as it is: only O_w's error is non-zero
+            error = np.asarray(kinematics.error(target))[rows]
             if step == NEWTON_STEPS or float(np.max(np.abs(error))) <= SOLVED:
                 break
             try:

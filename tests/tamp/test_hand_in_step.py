@@ -86,3 +86,17 @@ def test_a_braked_segment_whose_hand_wobbles_is_re_timed_with_the_hand_held():
     assert series.speed("Ow").max() < 1e-4  # held, where it wobbled at ~0.3 rad/s
     assert validate_trajectory(arm, world, timed.trajectory).ok
     assert timed.residuals["Ow"] < 1e-6 and timed.residuals["Pw"] < 1e-9
+
+
+def test_in_the_hat_space_too():
+    """A HAT segment holding O_w (its rows and state slots differ from CPSA's)."""
+    arm = load_arm("human_right_arm")
+    q = _path(arm, np.linspace(0.0, 1.0, 41))
+    segment = parse(
+        "Os theta_e^p(Os=(rotation, axis=l, S=0.2), theta_e=void, T=2) +Pa Os theta_e^-p(void, T=2)"
+    )
+    stepped = hand_in_step(arm, segment, q)
+    assert stepped is not None
+    held = arm.hat(arm.home).O_w
+    assert max(_angle(arm.hat(qi).O_w, held) for qi in stepped) < 1e-6
+    np.testing.assert_array_equal(stepped[:, :4], q[:, :4])
