@@ -118,7 +118,7 @@ def test_an_rrt_segment_around_a_bar_has_one_bell_per_goal_variable(arm):
 
 
 def test_without_an_a2ml_path_the_rrt_keeps_the_found_paths_spline(arm, monkeypatch):
-    monkeypatch.setattr(rrt, "corridor_path", lambda *args: "refused by the test")
+    monkeypatch.setattr(rrt, "corridor_path", lambda *args, **kwargs: "refused by the test")
     world = _bar_world(arm)
     result = _around_the_bar(arm, world)
     smoothing = result.stats["smoothing"]
@@ -223,7 +223,7 @@ def test_the_a2ml_path_ends_where_the_found_paths_spline_ends_bit_for_bit(arm, m
     world = _bar_world(arm)
     chosen = _around_the_bar(arm, world)
     assert chosen.stats["smoothing"]["corridor"].startswith("A²ML path"), chosen.stats
-    monkeypatch.setattr(rrt, "corridor_path", lambda *args: "refused by the test")
+    monkeypatch.setattr(rrt, "corridor_path", lambda *args, **kwargs: "refused by the test")
     spline = _around_the_bar(arm, world)
     assert np.array_equal(chosen.trajectory.q[0], arm.home)
     assert np.array_equal(chosen.trajectory.q[-1], spline.trajectory.q[-1])
@@ -268,7 +268,7 @@ def test_the_rrt_tries_no_more_a2ml_paths_once_the_segments_budget_is_spent(arm,
 
     calls = []
 
-    def slow(*args):
+    def slow(*args, **kwargs):
         calls.append(args)
         deadline = args[-1]
         while time.perf_counter() <= deadline:
@@ -308,7 +308,7 @@ def test_tries_that_build_the_same_path_are_run_once(arm, monkeypatch):
 
     calls = []
 
-    def refuse(*args):
+    def refuse(*args, **kwargs):
         calls.append(args[7:10])
         return "refused by the test"
 
@@ -327,7 +327,9 @@ def test_a_spline_whose_bell_is_one_per_goal_variable_is_kept_without_a_corridor
     every goal variable one peak already (by the rule an A²ML path must pass, and by the
     likeness rule on the trajectory), and no A²ML path is built."""
     calls = []
-    monkeypatch.setattr(rrt, "corridor_path", lambda *args: calls.append(args) or "unused")
+    monkeypatch.setattr(
+        rrt, "corridor_path", lambda *args, **kwargs: calls.append(args) or "unused"
+    )
     world = CollisionWorld(arm, Scene())
     q0 = arm.home.copy()
     q_goal = q0 + np.array([-0.3, -0.2, 0.1, -0.2, 0.1, 0.05, -0.1])
@@ -341,3 +343,42 @@ def test_a_spline_whose_bell_is_one_per_goal_variable_is_kept_without_a_corridor
     assert not calls
     assert max(_peaks(arm, result.trajectory).values()) == 1
     assert validate_trajectory(arm, world, result.trajectory).ok
+
+
+def _corridor_from_a_wrist_limit(arm):
+    """A straight joint path whose wrist joint q6 starts at its upper limit and leaves it:
+    the straight O_w (slerp) from its start needs q6 beyond the limit."""
+    q0 = np.array([-0.358, -0.552, 0.373, -1.247, 0.266, arm.upper[5], 0.356])
+    q1 = np.array([-0.045, -0.072, 0.070, -1.270, 0.152, 0.394, 0.106])
+    u = np.linspace(0.0, 1.0, 200)[:, None]
+    return q0 + u * (q1 - q0)
+
+
+def test_a_straight_state_beyond_a_joint_limit_is_tracked_within_the_limits(arm):
+    world = CollisionWorld(arm, Scene())
+    radii = world.motion_radii()
+    q = _corridor_from_a_wrist_limit(arm)
+    corridor = Corridor(arm, q)
+    walked = corridor_path(arm, Space.CPSA, GOALS, corridor, arm.within_limits, radii, 0.005)
+    assert isinstance(walked, str) and "no IK within the limits" in walked, walked
+
+    path = corridor_path(
+        arm, Space.CPSA, GOALS, corridor, arm.within_limits, radii, 0.005, tracked=True
+    )
+    assert isinstance(path, CorridorPath) and path.tracked, path
+    assert path.peaks == {"Pw": 1, "Ow": 1, "theta_sw": 1}
+    samples = path.spline(np.linspace(0.0, 1.0, 2001))
+    assert all(arm.within_limits(x) for x in samples)
+    np.testing.assert_allclose(path.spline(np.array([0.0, 1.0])), q[[0, -1]], atol=1e-12)
+    trajectory = progress_timed(arm, path.spline, 1.0, 0.01, 0.9, (q[0], q[-1])).trajectory
+    assert _peaks(arm, trajectory) == {"Pw": 1, "Ow": 1, "theta_sw": 1}
+    assert validate_trajectory(arm, world, trajectory).ok
+
+
+def test_a_tracked_path_that_fails_the_state_check_is_refused(arm):
+    radii = CollisionWorld(arm, Scene()).motion_radii()
+    corridor = Corridor(arm, _corridor_from_a_wrist_limit(arm))
+    refused = corridor_path(
+        arm, Space.CPSA, GOALS, corridor, lambda x: False, radii, 0.005, tracked=True
+    )
+    assert isinstance(refused, str) and "fails the state check" in refused, refused

@@ -25,6 +25,12 @@ motion (`path_timing.failing_pieces`), and each goal variable's speed under the 
 have one peak by the likeness rule (`path_timing.wrist_peaks` on the variable's path length
 along s): the straight variables have by construction, and P_w moves at a constant rate;
 what is checked is that the IK realised them smoothly.
+
+Where the walk finds no IK within the limits (a joint starts at its limit and the straight
+state leaves it), jumps between branches or ends in another one, the same states can be
+tracked by differential IK instead (`tracked_path`, with `tracked`): seeded continuously and
+bounded by the joint limits, the goal variables deviate from straight where a limit binds,
+and the same checks (one peak each, the end, the state check) decide.
 """
 
 from __future__ import annotations
@@ -41,6 +47,7 @@ from scipy.spatial.transform import Rotation, RotationSpline
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.rrt.path_timing import MIN_WRIST_TRAVEL, failing_pieces, wrist_peaks
+from a2ml_tamp.backends.rrt.tracked_path import TRACK_VARIANT, path_length, tracked_knots
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Space, StateVariable
 from a2ml_tamp.motion.state_values import state_of, state_values
@@ -71,6 +78,7 @@ class CorridorPath:
     wrist_joints: bool
     own_rate: bool
     peaks: dict[str, int]
+    tracked: bool = False
 
     @property
     def unimodal(self) -> bool:
@@ -108,7 +116,7 @@ class Corridor:
         }
         self._own = {}  # each rotation's own arc-length fraction along the corridor
         for variable in self._rotations:
-            turned = _length(variable, kept)
+            turned = path_length(variable, kept)
             self._own[variable] = turned / turned[-1] if turned[-1] > 1e-3 else self.s
         swivel = np.unwrap([float(v[StateVariable.THETA_SW]) for v in kept])  # type: ignore[arg-type]
         elbow = np.array([float(v[StateVariable.THETA_E]) for v in kept])  # type: ignore[arg-type]
@@ -159,24 +167,6 @@ class Corridor:
         return straight + blend * difference
 
 
-def _length(variable: StateVariable, values: Sequence[Values]) -> np.ndarray:
-    """The cumulative path length of one variable along states [m or rad]."""
-    steps = []
-    for a, b in itertools.pairwise(values):
-        x, y = a[variable], b[variable]
-        if variable is StateVariable.P_W:
-            steps.append(float(np.linalg.norm(np.asarray(y) - np.asarray(x))))
-        elif variable in (StateVariable.O_W, StateVariable.O_S):
-            relative = np.asarray(x).T @ np.asarray(y)
-            steps.append(math.acos(max(-1.0, min(1.0, 0.5 * (float(np.trace(relative)) - 1.0)))))
-        else:
-            difference = float(y) - float(x)  # type: ignore[arg-type]
-            if variable is StateVariable.THETA_SW:
-                difference = math.remainder(difference, 2.0 * math.pi)
-            steps.append(abs(difference))
-    return np.concatenate([[0.0], np.cumsum(steps)])
-
-
 def goal_peaks(
     arm: Arm, q: np.ndarray, s: np.ndarray, variables: Sequence[StateVariable]
 ) -> dict[str, int]:
@@ -186,7 +176,7 @@ def goal_peaks(
     values = [state_values(arm, qi) for qi in q]
     out = {}
     for variable in variables:
-        length = _length(variable, values)
+        length = path_length(variable, values)
         out[variable.symbol] = 0 if length[-1] < 1e-3 else wrist_peaks(s, length)
     return out
 
@@ -306,6 +296,43 @@ class _PathBuilder:
         return None
 
 
+def _walked(
+    builder: _PathBuilder, variables: Sequence[StateVariable], deadline: float | None
+) -> tuple[np.ndarray, np.ndarray, dict[str, int]] | str:
+    """The knots (s, q) of the A²ML path by the analytic IK walk (`_PathBuilder.walk`) and
+    its goal peaks (`goal_peaks` of `variables`), or why there are none."""
+    corridor = builder.corridor
+    failure = builder.walk(deadline)
+    if failure is not None:
+        return failure
+    points = builder.points
+    miss = float(np.max(np.abs(points[-1] - corridor.q[-1])))
+    if miss > END_TOLERANCE:  # another configuration of the end state
+        return f"it ends {miss:.3g} rad from the corridor's end configuration"
+    points[0], points[-1] = corridor.q[0], corridor.q[-1]
+    s, q = np.asarray(builder.knots), np.asarray(points)
+    return s, q, goal_peaks(builder.arm, q, s, variables)
+
+
+def _tracked(
+    builder: _PathBuilder, variables: Sequence[StateVariable], deadline: float | None
+) -> tuple[np.ndarray, np.ndarray, dict[str, int]] | str:
+    """The knots (s, q) of the A²ML path by differential IK (`tracked_path.tracked_knots`
+    on the grid in s: the joint limits bound it, the goal variables deviate from straight
+    where one binds, the joints are pulled towards the corridor's) and its goal peaks, or
+    why there are none."""
+    corridor, grid = builder.corridor, builder.grid
+    postures = np.column_stack([np.interp(grid, corridor.s, corridor.q[:, k]) for k in range(7)])
+    postures[0], postures[-1] = corridor.q[0], corridor.q[-1]
+    targets = [builder.on_grid[s] for s in grid.tolist()]
+    tracked = tracked_knots(
+        builder.arm, builder.space, builder.straight, targets, postures, TRACK_VARIANT, deadline
+    )
+    if isinstance(tracked, str):
+        return tracked
+    return grid, tracked, goal_peaks(builder.arm, tracked, grid, variables)
+
+
 def corridor_path(
     arm: Arm,
     space: Space,
@@ -319,6 +346,7 @@ def corridor_path(
     own_rate: bool = False,
     refuse: Callable[[CubicSpline], str | None] | None = None,
     deadline: float | None = None,
+    tracked: bool = False,
 ) -> CorridorPath | str:
     """The A²ML path through `corridor` (module docstring) keeping `blend` of its goal
     variables' deviation, or why there is none: a state has no IK within the limits, the IK
@@ -331,7 +359,10 @@ def corridor_path(
     closer to the found path than a slerp). `refuse`, a cheaper test of the spline q(s) run
     before the state check (a bound on its duration), gives a reason to refuse it or None.
     Past `deadline` (time.perf_counter()), looked at every step of the grid in s, there is
-    no path: the time is the segment's."""
+    no path: the time is the segment's. With `tracked`, the states' joints come from
+    differential IK (`_tracked`: within the joint limits and on the corridor's IK branch
+    where the analytic walk has no IK or jumps), the goal variables straight where the
+    limits let them."""
     if not 0.0 <= blend < 1.0:
         raise A2mlError(f"corridor_path: blend must be in [0, 1), got {blend!r}")
     straight = [v for v in goal_variables if v is not StateVariable.P_W and v in space.variables]
@@ -339,18 +370,11 @@ def corridor_path(
         space, goal_variables, blend, wrist_joints, own_rate
     )
     builder = _PathBuilder(arm, space, straight, corridor, blend, wrist_joints, own_rate)
-    failure = builder.walk(deadline)
-    if failure is not None:
-        return failure
-    points = builder.points
-    miss = float(np.max(np.abs(points[-1] - corridor.q[-1])))
-    if miss > END_TOLERANCE:  # another configuration of the end state
-        return f"it ends {miss:.3g} rad from the corridor's end configuration"
-    points[0], points[-1] = corridor.q[0], corridor.q[-1]
-    s = np.asarray(builder.knots)
-    q = np.asarray(points)
+    knots = (_tracked if tracked else _walked)(builder, goal_variables, deadline)
+    if isinstance(knots, str):
+        return knots
+    s, q, peaks = knots
     spline = CubicSpline(s, q, axis=0)
-    peaks = goal_peaks(arm, q, s, goal_variables)
     if any(p > 1 for p in peaks.values()):
         return f"peaks {peaks}"
     refusal = None if refuse is None else refuse(spline)
@@ -359,4 +383,4 @@ def corridor_path(
     failing = failing_pieces(spline, s, state_is_valid, radii, resolution)
     if failing:
         return f"it fails the state check near s = {s[failing[0]]:.3f}"
-    return CorridorPath(spline, blend, wrist_joints, own_rate, peaks)
+    return CorridorPath(spline, blend, wrist_joints, own_rate, peaks, tracked)

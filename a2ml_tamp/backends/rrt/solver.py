@@ -136,15 +136,18 @@ O_w straight in the wrist joints (which keep their limits), and the orientation'
 with half the corridor's deviation of the other variables."""
 CORRIDOR_SLOWDOWN = 2.0
 """The A²ML path is taken when its bell is at most this factor slower than the spline's."""
+TRACKED_TRIES = ((0.0, False, False),)
+"""The options of the A²ML paths tracked by differential IK (`corridor_path(tracked=True)`),
+tried in turn after `CORRIDOR_TRIES` when one of them had no IK within the limits, jumped
+between IK branches or ended in another one: the goal variables straight where the limits
+let them (the orientations on the corridor's own path at a constant rate as well made one
+more of the shipped problems' 44 push-box and cup-to-shelf segments one bell each)."""
+_NO_WALK = ("no IK within the limits", "the IK branch jumps", "rad from the corridor's end")
 
 
-def _try_name(blend: float, wrist_joints: bool, own_rate: bool) -> str:
-    """How a try of `CORRIDOR_TRIES` is named in the stats."""
-    return (
-        f"blend {blend:g}"
-        + (", O_w in the wrist joints" if wrist_joints else "")
-        + (", orientations at their own rate" if own_rate else "")
-    )
+def _no_walk(reason: str) -> bool:
+    """Whether a try's reason is the analytic IK walk's: no IK, a branch jump, another end."""
+    return any(text in reason for text in _NO_WALK)
 
 
 class _CorridorBells:
@@ -198,6 +201,30 @@ class _CorridorChoice:
     trajectory: JointTrajectory
     bound: str
     peaks: dict[str, int]
+
+
+def _chosen(
+    smoothing: dict[str, Any], name: str, chosen: _CorridorChoice, tried: list[str]
+) -> JointTrajectory:
+    """The chosen A²ML path's trajectory, described in `smoothing` (with the tries before)."""
+    smoothing.update(
+        corridor=f"A²ML path, {name}",
+        duration=chosen.trajectory.duration,
+        duration_bound=chosen.bound,
+        goal_peaks=chosen.peaks,
+    )
+    if tried:
+        smoothing["corridor_tried"] = tried
+    return chosen.trajectory
+
+
+def _try_name(blend: float, wrist_joints: bool, own_rate: bool) -> str:
+    """How a try of `CORRIDOR_TRIES` is named in the stats."""
+    return (
+        f"blend {blend:g}"
+        + (", O_w in the wrist joints" if wrist_joints else "")
+        + (", orientations at their own rate" if own_rate else "")
+    )
 
 
 def _onto_constraint(
@@ -967,10 +994,11 @@ class RrtSolver:
     ) -> JointTrajectory | None:
         """The A²ML path through the found corridor (`corridor_path`: the wrist follows it,
         the other goal variables move straight in step with it) timed with eq. 9's bell at
-        the shortest duration within the limits, for the first of `CORRIDOR_TRIES` whose
-        path passes the state check, gives every goal variable one bell, is at most
-        `CORRIDOR_SLOWDOWN` slower than the spline's bell (`spline_timing`) and passes the
-        validator (stretched for the limits if need be); None, with the reason in
+        the shortest duration within the limits, for the first of `CORRIDOR_TRIES` (then
+        `TRACKED_TRIES`, if a try's IK walk failed) whose path passes the state check, gives
+        every goal variable one bell, is at most `CORRIDOR_SLOWDOWN` slower than the
+        spline's bell (`spline_timing`) and passes the validator (stretched for the limits
+        if need be); None, with the reason in
         `stats["smoothing"]["corridor"]`, when no blend does or the segment's time budget
         runs out first (the spline's result is then kept: it is ready)."""
         smoothing = stats.setdefault("smoothing", {})
@@ -982,33 +1010,29 @@ class RrtSolver:
         ends = (found.q[0], found.q[-1])  # the found path's: the next segment starts there
         bells = _CorridorBells(arm, nominal, self.dt, self.velocity_fraction, ends, spline_timing)
         built: dict[tuple[float, bool, bool], str] = {}  # acting options → first try's name
-        for blend, wrist_joints, own_rate in CORRIDOR_TRIES:
+        for options in CORRIDOR_TRIES:
             if time.perf_counter() > self._deadline:
                 tried.append("the segment's time budget is spent")
                 break
-            name = _try_name(blend, wrist_joints, own_rate)
-            acting = acting_options(
-                self._space, self._goal_variables, blend, wrist_joints, own_rate
-            )
+            name = _try_name(*options)
+            acting = acting_options(self._space, self._goal_variables, *options)
             if acting in built:  # e.g. no goal orientation: the same path as a try before
                 tried.append(f"{name}: the same path as {built[acting]}")
                 continue
             built[acting] = name
-            chosen = self._corridor_try(
-                arm, world, found, valid, radii, (blend, wrist_joints, own_rate), bells
-            )
-            if isinstance(chosen, str):
-                tried.append(f"{name}: {chosen}")
-                continue
-            smoothing.update(
-                corridor=f"A²ML path, {name}",
-                duration=chosen.trajectory.duration,
-                duration_bound=chosen.bound,
-                goal_peaks=chosen.peaks,
-            )
-            if tried:
-                smoothing["corridor_tried"] = tried
-            return chosen.trajectory
+            chosen = self._corridor_try(arm, world, found, valid, radii, options, bells)
+            if not isinstance(chosen, str):
+                return _chosen(smoothing, name, chosen, tried)
+            tried.append(f"{name}: {chosen}")
+        walks_failed = any(_no_walk(reason) for reason in tried)
+        for options in TRACKED_TRIES if walks_failed else ():
+            if time.perf_counter() > self._deadline:
+                break
+            name = _try_name(*options) + ", tracked by differential IK"
+            chosen = self._corridor_try(arm, world, found, valid, radii, options, bells, True)
+            if not isinstance(chosen, str):
+                return _chosen(smoothing, name, chosen, tried)
+            tried.append(f"{name}: {chosen}")
         smoothing["corridor"] = "the found path (" + "; ".join(tried) + ")"
         return None
 
@@ -1021,10 +1045,11 @@ class RrtSolver:
         radii: np.ndarray,
         options: tuple[float, bool, bool],
         bells: _CorridorBells,
+        tracked: bool = False,
     ) -> _CorridorChoice | str:
         """One try of `_corridor_trajectory`: the A²ML path with the (blend, wrist_joints,
-        own_rate) `options`, its bell, validated (stretched for the limits if need be) and
-        kept as validated; or why it is refused."""
+        own_rate) `options` (by differential IK if `tracked`), its bell, validated
+        (stretched for the limits if need be) and kept as validated; or why it is refused."""
         blend, wrist_joints, own_rate = options
         path = corridor_path(
             arm,
@@ -1039,6 +1064,7 @@ class RrtSolver:
             own_rate,
             bells.too_slow,
             self._deadline,
+            tracked=tracked,
         )
         if isinstance(path, str):
             return path
