@@ -140,8 +140,9 @@ TRACKED_TRIES = ((0.0, False, False),)
 """The options of the A²ML paths tracked by differential IK (`corridor_path(tracked=True)`),
 tried in turn after `CORRIDOR_TRIES` when one of them had no IK within the limits, jumped
 between IK branches or ended in another one: the goal variables straight where the limits
-let them (the orientations on the corridor's own path at a constant rate as well made one
-more of the shipped problems' 44 push-box and cup-to-shelf segments one bell each)."""
+let them (a second try with the orientations on the corridor's own path at a constant rate
+made none more of the shipped push-box and cup-to-shelf problems' 44 RRT segments one bell
+each, and cost half as much smoothing time again)."""
 _NO_WALK = ("no IK within the limits", "the IK branch jumps", "rad from the corridor's end")
 
 
