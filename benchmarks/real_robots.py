@@ -6,7 +6,7 @@ the `robots` suite of run.py).
   tessellated into meshes (a capsule of 16 × 2·5 facets: 162 vertices, about a real link's
   hull), written as OBJ files beside a copy of its URDF, loaded as hulls by the descriptor's
   default `collision.mesh: convex`; clearance(q) is timed side by side with the capsule arm at
-  the same random configurations, empty scene and 10 obstacles, in wall time and in the
+  the same random configurations, empty scene and 1–10 obstacles, in wall time and in the
   thread's CPU time of the same loops (`side_by_side`). The hull world answers clearance by
   branch and bound over bounding spheres from 8 pairs on (`CULLED_PAIR_COUNT`), the capsule
   world by coal over all pairs in one C++ call.
@@ -202,7 +202,8 @@ def run(quick: bool) -> harness.SuiteResult:
         # a planner's queries follow a motion: a random walk of 0.01 rad steps from home
         walk = capsules.home + np.cumsum(rng.normal(scale=0.01, size=(calls, 7)), axis=0)
         walk = np.clip(walk, capsules.lower, capsules.upper)
-        cases = [(0, "random q", random_qs), (10, "random q", random_qs)]
+        # 0–10 obstacles: the culling's break-even (it starts at 8 pairs) is between 1 and 2
+        cases = [(count, "random q", random_qs) for count in (0, 1, 2, 3, 5, 10)]
         cases.append((10, "along a motion", walk))
         for count, motion, qs in cases:
             scene = random_scene(capsules, count, np.random.default_rng(count))
@@ -214,7 +215,7 @@ def run(quick: bool) -> harness.SuiteResult:
             # which costs far more on a hull than on two primitives)
             free = [q for q in qs if min(w.clearance(q) for w in worlds.values()) > 0.0]
             for label, chosen in ((motion, qs), (f"{motion}, collision-free", free)):
-                if (count == 0 and label != motion) or len(chosen) == 0:
+                if (count < 10 and label != motion) or len(chosen) == 0:
                     continue
                 timings, cpu = side_by_side(
                     {k: (w.clearance, [(q,) for q in chosen]) for k, w in worlds.items()}, repeats
