@@ -21,6 +21,7 @@ a failed motion) and `results`; this module runs them for one action.
 
 from __future__ import annotations
 
+import re
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
@@ -46,6 +47,15 @@ from a2ml_tamp.status import ActionStatus, FailureCause
 from a2ml_tamp.trajectory import JointTrajectory
 
 MIN_RETRY_TIME = 1.0  # [s] left in the budget for another decomposition to be tried
+SAME_DIGITS = 3  # decimals to which two decompositions' values are the same (mm, mrad)
+_NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:e-?\d+)?")
+
+
+def _rounded(match: re.Match[str]) -> str:
+    value = round(float(match.group()), SAME_DIGITS)
+    return f"{value + 0.0:.{SAME_DIGITS}f}"  # + 0.0: no "-0.000"
+
+
 OPTIMISED_TYPES = frozenset(
     {ActionType.III, ActionType.IV, ActionType.V, ActionType.VI, ActionType.VII}
 )  # the types whose goal values the seeded optimisers compute
@@ -143,6 +153,7 @@ def _plan_with_retries(request: _Request, seed: int, attempts: int) -> ActionRes
     decomposing = 0.0
     result: ActionResult | None = None
     failures: list[str] = []
+    failed: dict[tuple[int, str], int] = {}  # (index, rounded text) of a failed segment
     for attempt in range(attempts):
         attempt_seed = seed + attempt * RESEED
         begun = time.perf_counter()
@@ -166,7 +177,15 @@ def _plan_with_retries(request: _Request, seed: int, attempts: int) -> ActionRes
                 return result  # GC(A) itself asks for it: no decomposition can help
             failures.append(note + refused.message)
             continue  # a computed goal value out of its domain: decompose again
+        repeated = _repeated(decomposition, failed)
+        if repeated is not None and result is not None:
+            failures.append(note + repeated)  # the same segments fail the same way: stop
+            result = replace(result, timings={**result.timings, **timings})
+            break
         result = _refine(request, decomposition, seed=attempt_seed, timings=timings)
+        stopped = _failed_segment(result)
+        if stopped is not None:
+            failed[stopped] = attempt
         if not result.ok:
             failures.append(note + result.message)
         if (
@@ -180,6 +199,31 @@ def _plan_with_retries(request: _Request, seed: int, attempts: int) -> ActionRes
         return result
     count = int(result.timings["decompositions"])
     return replace(result, message=f"after {count} decompositions: " + " | ".join(failures))
+
+
+def _repeated(decomposition: Decomposition, failed: dict[tuple[int, str], int]) -> str | None:
+    """Why a decomposition is not refined: its segment at the index where an earlier one
+    failed is that segment again, every goal value the same to SAME_DIGITS decimals (the
+    seeded searches found the same optimum): the solvers would meet the same joint limits
+    and stalls there and spend their budget again. None when it is new."""
+    if decomposition.action is None:
+        return None
+    for index, segment in enumerate(decomposition.action.segments):
+        earlier = failed.get((index, _NUMBER.sub(_rounded, to_text(segment))))
+        if earlier is not None:
+            return (
+                f"segment {index + 1} as in decomposition {earlier + 1}, where it failed: "
+                "not refined again"
+            )
+    return None
+
+
+def _failed_segment(result: ActionResult) -> tuple[int, str] | None:
+    """The index and the rounded text of the segment a failed refinement stopped at."""
+    if result.ok or not result.segments:
+        return None
+    record = result.segments[-1]
+    return record.index, _NUMBER.sub(_rounded, to_text(record.segment.with_duration(None)))
 
 
 def _out_of_domain(arm: Arm, decomposition: Decomposition) -> tuple[ActionResult | None, bool]:
