@@ -6,7 +6,8 @@ problem that the feedback loop makes, each on a copy, through UP's problem API.
   ground fact (constant arguments, so the domain stays STRIPS). The grounded action is blocked
   from that state until any other grounded action is applied, i.e. until the world changes.
   (The refuted action deletes it too: its other groundings change the world as well, and the
-  refuted grounding itself cannot run.)
+  refuted grounding itself cannot run.) The actions named `motionless` (purely symbolic: no
+  motion, the world as it was) do not delete it: after one the failure stands as it was.
 - `with_state`: the same problem from another state (the facts a failure cause declares are
   added to a state this way).
 - `state_after`: the state a plan prefix leads to, by UP's sequential simulator.
@@ -90,9 +91,14 @@ def with_state(problem: Problem, state: Iterable[Atom]) -> Problem:
 
 
 def forbid(
-    problem: Problem, action: str, args: Sequence[str], state: State
+    problem: Problem,
+    action: str,
+    args: Sequence[str],
+    state: State,
+    motionless: Iterable[str] = (),
 ) -> tuple[Problem, Atom]:
-    """A copy of `problem` from `state` in which `action(args)` is refuted; the refuting fact."""
+    """A copy of `problem` from `state` in which `action(args)` is refuted; the refuting fact.
+    The actions named in `motionless` leave the refutation standing (the module docstring)."""
     up_action = _action(problem, action)
     objects = _arguments(problem, up_action, args)
     new = with_state(problem, state)
@@ -108,8 +114,10 @@ def forbid(
         em = environment.expression_manager
         refuted.add_precondition(em.Not(fluent(*refuted.parameters)))
     ground = new.fluent(name)(*objects)
+    keeping = {m.lower() for m in motionless}
     for other in new.actions:
-        other.add_effect(ground, False)
+        if other.name.lower() not in keeping:
+            other.add_effect(ground, False)
     new.set_initial_value(ground, True)
     return new, atom_of(ground)
 

@@ -78,18 +78,25 @@ class SymbolicProblem:
     # -- the feedback loop's changes (feedback.py)
 
     def forbid(
-        self, action: str, args: Sequence[str], state: Iterable[Atom] | None = None
+        self,
+        action: str,
+        args: Sequence[str],
+        state: Iterable[Atom] | None = None,
+        motionless: Iterable[str] = (),
     ) -> SymbolicProblem:
         """The problem from `state` (default: this problem's initial state) with the grounded
-        action `action(args)` refuted there: blocked until another grounded action is applied.
-        A given `state` replaces the initial state as a whole."""
+        action `action(args)` refuted there: blocked until another grounded action is applied,
+        one of `motionless` (purely symbolic actions: the world unchanged) excepted. A given
+        `state` replaces the initial state as a whole."""
         start = self.initial_state if state is None else frozenset(state)
-        new, fact = feedback.forbid(self._problem, action, tuple(args), start)
+        keeping = tuple(m.lower() for m in motionless)
+        new, fact = feedback.forbid(self._problem, action, tuple(args), start, keeping)
         step = GroundAction(action.lower(), tuple(a.lower() for a in args))
         predicate = feedback.refuted_predicate(step.name)
+        but = f" but {', '.join(keeping)}" if keeping else ""
         text = (
-            f"forbid {step}: {step.name} requires (not ({predicate} ...)), every action "
-            f"deletes {fact}"
+            f"forbid {step}: {step.name} requires (not ({predicate} ...)), every action"
+            f"{but} deletes {fact}"
         )
         return self._changed(new, Modification("forbid", (fact,), text))
 

@@ -241,6 +241,8 @@ class _TaskLoop:
     refined: dict[tuple[object, ...], ActionResult] = field(default_factory=dict)
     """Step refinements that succeeded, reused by a replan that meets the step again."""
     kept: list[StepRecord] = field(default_factory=list)
+    refuting: bool = False
+    """Whether a refutation learnt at a failure state is in force (the problem starts there)."""
     iteration: int = 0
 
     def __post_init__(self) -> None:
@@ -251,6 +253,7 @@ class _TaskLoop:
     def _restart_world(self) -> None:
         """Back to the initial state: nothing executed, the arm at q_start, the clock at 0."""
         self.kept = []
+        self.refuting = False
         self.world = self.initial_world
         self.trajectory = JointTrajectory.stationary(self.q_start)
         self.clock = 0.0
@@ -453,7 +456,7 @@ class _TaskLoop:
             message = f"{action} failed and the replan limit ({self.max_replans}) is reached"
             return self._finish(TaskStatus.GEOMETRIC_FAILURE, steps, message)
         fact_objects = {arg for fact in facts for arg in fact.args}
-        if facts and not (fact_objects & attempt.moved):
+        if facts and not (fact_objects & attempt.moved) and not self.refuting:
             self._replan_from_initial_state(action, reason, facts)
         else:
             self._replan_from_failure_state(action, reason, facts, attempt)
@@ -519,12 +522,14 @@ class _TaskLoop:
     ) -> None:
         """Keep the executed prefix; forbid the action from the state it failed in."""
         state = self.current.state_after(attempt.executed)
-        refuted = self.current.forbid(action.name, action.args, state)
+        motionless = [a for a in self.domain.action_names if self.domain.annotation(a) is None]
+        refuted = self.current.forbid(action.name, action.args, state, motionless)
         forbid_fact = refuted.modifications[-1].facts[0]
         self.current = refuted.with_facts(facts) if facts else refuted
         added = (*(str(f) for f in facts), str(forbid_fact))
         self._report(action, reason, added, "failure state")
         self.kept = attempt.steps
+        self.refuting = True
 
 
 def _world_key(world: WorldState) -> tuple[object, ...]:

@@ -62,6 +62,7 @@
     ;; @pc {Os^p(rotation, axis=-z_b), soft}
     ;; @on-failure unreachable => (hidden ?t)
     ;; @on-failure limits => (hidden ?t)
+    ;; @on-failure collision => (hidden ?t)
     :precondition (and (greeted ?p) (hand-raised) (not (hidden ?t)))
     :effect (and (shown ?p ?t) (not (hand-raised))))
 

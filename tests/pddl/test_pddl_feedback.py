@@ -213,3 +213,27 @@ def test_the_pddl_text_is_the_same_in_every_process() -> None:
     assert len(texts) == 1
     text = texts.pop()
     assert "(:constants" in text and json.dumps(text)  # constants exist, so their order matters
+
+
+TALKING_CORRIDOR = PLAIN_DOMAIN.replace(
+    "(visited ?to))))",
+    "(visited ?to)))\n  (:action say\n    :parameters (?c - cell)\n"
+    "    :precondition (robot-at ?c)\n    :effect (visited ?c)))",
+)
+
+
+def test_a_motionless_action_leaves_the_refutation_standing() -> None:
+    """`say` (purely symbolic: no motion) does not change the world the refuted `go` failed
+    in: the refutation stands after it; a `go` (a motion) still lifts it."""
+    problem = load_problem(load_domain(TALKING_CORRIDOR), PLAIN_PROBLEM)
+    at_c2 = problem.state_after(["(go c1 c2)"])
+    refuted = Atom("a2ml-refuted-go", ("c2", "c3"))
+    kept = problem.forbid("go", ["c2", "c3"], at_c2, motionless=["say"])
+    assert refuted in kept.state_after(["(say c2)"])
+    with pytest.raises(InputError, match=r"\(go c2 c3\), is not applicable"):
+        kept.state_after(["(say c2)", "(go c2 c3)"])
+    assert refuted not in kept.state_after(["(go c2 c1)"])
+    assert "every action but say deletes" in kept.modifications[-1].description
+    # without `motionless`, any action lifts it (as before)
+    lifted = problem.forbid("go", ["c2", "c3"], at_c2)
+    assert refuted not in lifted.state_after(["(say c2)"])
