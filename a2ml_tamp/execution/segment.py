@@ -1,6 +1,7 @@
 """One segment refined: its solvers tried in turn within the time left, each answer judged
 (stretched for timing faults, soft holds accepted, a soft path followed, ends within the
-tolerances, no thrashing), a thrashing search given other seeds, until one finishes it."""
+tolerances, no thrashing), a thrashing search given other seeds, a QP stalled against its
+soft holds tried again with them given way, until one finishes it."""
 
 from __future__ import annotations
 
@@ -58,23 +59,21 @@ class SegmentOutcome:
 
 
 def solve_segment(task: SegmentTask, order: list[str], solvers: SolverCache) -> SegmentOutcome:
-    """The solvers of `order` tried in turn on `task` until one finishes the segment."""
+    """The solvers of `order` tried in turn on `task` until one finishes the segment. A QP
+    that stalls while holding soft holds is tried once more with them given way (`_retry`)."""
     attempts: list[tuple[str, str, str]] = []
     result: SegmentResult | None = None
     used = order[0]
-    tries = [(name, 0) for name in order]
+    tries: list[tuple[str, int, np.ndarray | None]] = [(name, 0, None) for name in order]
     while tries:
-        name, reseed = tries.pop(0)
+        name, reseed, stalled_at = tries.pop(0)
         remaining = min(task.deadline - time.perf_counter(), task.segment_budget)
         if remaining <= MIN_ATTEMPT_TIME:
             break
-        target = task.segment
-        if name == "rrt" and task.soft:
-            relaxed = relax_soft_holds(
-                task.arm, task.world, task.segment, task.soft, task.q_start, task.safety_distance
-            )
-            target = relaxed or task.segment
-        result = solvers.get(name, task.soft).solve(
+        target, soft = _target(task, name, stalled_at)
+        if target is None:
+            continue
+        result = solvers.get(name, soft).solve(
             task.arm,
             task.world,
             target,
@@ -89,8 +88,43 @@ def solve_segment(task: SegmentTask, order: list[str], solvers: SolverCache) -> 
             break
         thrashing = result.status is SegmentStatus.THRASHING and name == "rrt"
         if thrashing and reseed < THRASHING_RESEARCHES:  # another search may do better
-            tries.insert(0, (name, reseed + 1))
+            tries.insert(0, (name, reseed + 1, None))
+        elif _retry(task, name, stalled_at, result):
+            tries.insert(0, (name, reseed, result.q_final))
     return SegmentOutcome(result=result, backend=used, attempts=tuple(attempts))
+
+
+def _retry(
+    task: SegmentTask, name: str, stalled_at: np.ndarray | None, result: SegmentResult
+) -> bool:
+    """Whether the QP is tried again with the soft holds given way: it stalled (a joint limit
+    between its soft-held values and its goals) on its first try of a segment with soft
+    holds. Its goals then become the completion nearest where it stalled (`_target`): the
+    configuration its own motion was heading to, on its IK branch. (The RRT's completion,
+    nearest the start, can lie on another branch as far from the start — Centauro's
+    raise-hand of wave_and_point: two branches 14.0 rad² away — and the branch decides what
+    the next actions can do: there, every later one stalled on j_arm2_1 or j_arm2_2.)"""
+    stalled = result.status is SegmentStatus.STALLED and len(result.trajectory) > 1
+    return name == "qp" and stalled_at is None and bool(task.soft) and stalled
+
+
+def _target(
+    task: SegmentTask, name: str, stalled_at: np.ndarray | None
+) -> tuple[Segment | None, frozenset[Any]]:
+    """The segment a solver is given and its soft holds: as decomposed; the RRT's with the
+    soft holds given way at the completion nearest the start; a QP retry's nearest where it
+    stalled (None: no such completion, the retry is skipped)."""
+    if name == "rrt" and task.soft:
+        relaxed = relax_soft_holds(
+            task.arm, task.world, task.segment, task.soft, task.q_start, task.safety_distance
+        )
+        return relaxed or task.segment, task.soft
+    if stalled_at is None:
+        return task.segment, task.soft
+    relaxed = relax_soft_holds(
+        task.arm, task.world, task.segment, task.soft, stalled_at, task.safety_distance
+    )
+    return relaxed, frozenset()
 
 
 def _judged(task: SegmentTask, name: str, target: Segment, result: SegmentResult) -> SegmentResult:

@@ -1,7 +1,8 @@
 """Soft holds (the decomposition's "keep the rest" of types III-VII, see `Decomposition`):
 held only as far as the segment's goals allow. The QP weighs them low; a sampling planner
-gets them as goals at the nearest completion; a stalled QP segment that meets every goal
-and user path is reached, its soft holds having given way."""
+gets them as goals at the nearest completion (so does the QP's retry after a stall,
+`execution.segment`); a stalled QP segment that meets every goal and user path is reached,
+its soft holds having given way."""
 
 from __future__ import annotations
 
@@ -63,8 +64,9 @@ def relax_soft_holds(
     safety_distance: float,
 ) -> Segment | None:
     """The segment for a sampling planner with its soft holds given way: they become goals
-    at the completion of the segment's goals nearest (in joint space) the start — what the
-    QP's low weights do. None when there is no such completion (or nothing to relax)."""
+    at the completion of the segment's goals nearest (in joint space) `q` — the start: what
+    the QP's low weights do; for the QP's retry, where it stalled. None when there is no
+    such completion (or nothing to relax)."""
     goals = [b for b in segment.basics if b.kind is Kind.GOAL]
     held = [b for b in segment.basics if b.variable in soft]
     others = [b for b in segment.basics if b not in goals and b not in held]

@@ -64,3 +64,25 @@ def test_cup_to_shelf_solves_on_centauro() -> None:
         own = record.result.trajectory
         straight = float(np.linalg.norm(own.q[-1] - own.q[0]))
         assert straight < 3.0, record.text
+
+
+def test_one_visitor_solves_on_centauro_within_its_budget() -> None:
+    """raise-hand's MS1 (the hand up, the swivel soft-held) stalls in the QP on j_arm2_1's
+    upper limit 10 mm short of the goal; the QP is tried again with the soft hold given way
+    at the completion nearest its stall, and ends on the branch its motion was on (j_arm2_1
+    0.54, j_arm2_2 -0.97). The RRT, planning to the completion nearest the start, reached
+    the other branch (-2.60, -2.52), as far from the start, where point-at stalled on
+    j_arm2_1 and lower-hand on j_arm2_2: 60-75 s to a geometric failure; now ~3.5 s."""
+    result = solve(
+        "wave_and_point", "wave_and_point/one_visitor", robot="centauro_right_arm", timeout_s=60
+    )
+    assert result.status == "solved", result.message
+    assert result.replans == ()
+    assert result.timings["total_s"] < 20.0
+    assert result.verification["ok"] is True
+    raise_hand = result.steps[0].result
+    assert [r.backend for r in raise_hand.segments] == ["qp", "qp"]
+    assert [a[1] for a in raise_hand.segments[0].attempts] == ["stalled", "reached"]
+    assert raise_hand.q_final[0] > 0.0  # j_arm2_1: the QP's branch, not the one at -2.6
+    actions = [str(step.action) for step in result.steps]
+    assert actions == ["(raise-hand)", "(wave visitor)", "(point-at visitor exit)", "(lower-hand)"]
