@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 
 from a2ml_tamp.arm import Arm
+from a2ml_tamp.backends.base import SegmentStatus
 from a2ml_tamp.budget import DEFAULT_TIMEOUT_S, renamed_timeout
 from a2ml_tamp.decompose.decomposition import Decomposition
 from a2ml_tamp.execution.blocking import CAUSES, failure_blocking
@@ -47,6 +48,7 @@ from a2ml_tamp.status import ActionStatus, FailureCause
 from a2ml_tamp.trajectory import JointTrajectory
 
 MIN_RETRY_TIME = 1.0  # [s] left in the budget for another decomposition to be tried
+FOUND_BUT_REJECTED = frozenset({SegmentStatus.THRASHING, SegmentStatus.UNSAFE})
 SAME_DIGITS = 3  # decimals to which two decompositions' values are the same (mm, mrad)
 _NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:e-?\d+)?")
 
@@ -219,10 +221,15 @@ def _repeated(decomposition: Decomposition, failed: dict[tuple[int, str], int]) 
 
 
 def _failed_segment(result: ActionResult) -> tuple[int, str] | None:
-    """The index and the rounded text of the segment a failed refinement stopped at."""
+    """The index and the rounded text of the segment a failed refinement stopped at, unless
+    its last answer was a path found but rejected (`FOUND_BUT_REJECTED`): another seed's
+    search may find a good one (COMAN's retreat of shelf_pick_place/swap, thrashing on the
+    first decomposition's seeds, is solved on the second's)."""
     if result.ok or not result.segments:
         return None
     record = result.segments[-1]
+    if record.result.status in FOUND_BUT_REJECTED:
+        return None
     return record.index, _NUMBER.sub(_rounded, to_text(record.segment.with_duration(None)))
 
 
