@@ -98,6 +98,11 @@ class ConfigurationSearch:
 
     def _configuration(self, space: Space, values: Values) -> tuple[np.ndarray | None, float]:
         self.evaluations += 1
+        elbow = values.get(StateVariable.THETA_E)
+        if elbow is not None and not 0.0 < float(elbow) <= math.pi:  # type: ignore[arg-type]
+            # outside θ_e's domain (the arm triangle's angle at the elbow): the IK would
+            # read the reflected triangle, but the value could not be a segment's goal
+            return None, 2.0
         try:
             state = state_of(space, values)
             # nearest the seed first (joint distance): the configuration a continuous motion

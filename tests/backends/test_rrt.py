@@ -253,3 +253,19 @@ def test_the_simplifier_keeps_a_margin_made_stricter_after_the_search():
 
     assert closest(result.path) > 0.05
     assert closest(result.tight_path) < closest(result.path)
+
+
+def test_goal_configurations_with_room_from_the_limits_come_first():
+    """The nearest goal configuration first, unless it lies within GOAL_ROOM of a joint
+    limit and another does not (Centauro's second reach of shelf_pick_place/swap: j_arm2_1
+    0.14 rad from its limit, the other branch 0.55 rad clear)."""
+    from a2ml_tamp.backends.rrt.solver import GOAL_ROOM, _room_first
+
+    arm = load_arm("centauro_right_arm")
+    tight = np.array([1.46, -1.29, -2.31, -1.10, -1.84, 0.96, 0.42])
+    roomy = np.array([-1.68, -2.20, 0.84, -1.10, -1.84, 0.96, 0.42])
+    assert arm.upper[0] - tight[0] < GOAL_ROOM
+    ordered = _room_first(arm, [tight, roomy])
+    assert [q is roomy for q in ordered] == [True, False]
+    also_roomy = roomy + 0.01
+    assert [q is roomy for q in _room_first(arm, [roomy, also_roomy])] == [True, False]

@@ -126,3 +126,22 @@ def test_opt1_realises_g1_and_reports_the_residual_of_g2():
     theta = math.degrees(state.theta_sw)
     assert 55.0 < theta < 90.0
     assert d.approached_only and opt1.residuals["Os"] > math.radians(18.0)
+
+
+def test_a_configuration_search_keeps_theta_e_in_its_domain() -> None:
+    """θ_e beyond π is the reflected triangle to the IK, but a goal value outside (0, π] is
+    refused by the executor: the searches treat it as infeasible (Centauro's transfer of
+    shelf_pick_place/swap got θ_e 3.898 rad from Opt2 on every seed, and was refused)."""
+    from a2ml_tamp.decompose.optimizers import ConfigurationSearch
+    from a2ml_tamp.language import Space
+    from a2ml_tamp.motion.state_values import state_values
+
+    arm = load_arm("centauro_right_arm")
+    q = np.array([0.2, -0.8, 0.3, -1.2, 0.1, 0.3, 0.2])
+    values = state_values(arm, q)
+    hat = {v: values[v] for v in (StateVariable.O_S, StateVariable.THETA_E, StateVariable.O_W)}
+    search = ConfigurationSearch(arm, None, 0.0, q)
+    found, infeasibility = search.configuration(Space.HAT, hat)
+    assert found is not None and infeasibility == 0.0
+    reflected = {**hat, StateVariable.THETA_E: 2 * math.pi - float(hat[StateVariable.THETA_E])}
+    assert search.configuration(Space.HAT, reflected) == (None, 2.0)

@@ -86,3 +86,19 @@ def test_one_visitor_solves_on_centauro_within_its_budget() -> None:
     assert raise_hand.q_final[0] > 0.0  # j_arm2_1: the QP's branch, not the one at -2.6
     actions = [str(step.action) for step in result.steps]
     assert actions == ["(raise-hand)", "(wave visitor)", "(point-at visitor exit)", "(lower-hand)"]
+
+
+def test_swap_solves_on_centauro_within_its_budget() -> None:
+    """Two causes stood in the way: the second reach of the cup on shelf-high ended on the
+    IK branch nearest the start, j_arm2_1 0.14 rad from its limit, where lifting it 8 cm
+    stalled (the RRT now plans to a goal with room from the limits first); and the
+    transfer's Opt2 gave θ_e 3.898 rad, outside (0, π], on every seed (the searches now keep
+    θ_e in its domain). Was a geometric failure (13 s); now ~10 s, no replan."""
+    result = solve(
+        "shelf_pick_place", "shelf_pick_place/swap", robot="centauro_right_arm", timeout_s=60
+    )
+    assert result.status == "solved", result.message
+    assert result.timings["total_s"] < 30.0
+    assert result.verification["ok"] is True
+    actions = [str(step.action) for step in result.steps]
+    assert actions.count("(lift cup shelf-high)") == 1

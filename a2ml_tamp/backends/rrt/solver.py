@@ -76,6 +76,19 @@ class _DensePath:
     x: list[np.ndarray] | None  # the constrained coordinates of each q, if any
 
 
+def _room_first(arm: Arm, goals: list[np.ndarray]) -> list[np.ndarray]:
+    """The goal configurations (nearest the start first) with those that keep GOAL_ROOM
+    from every joint limit before the others, each group in its order: the next action
+    starts where this one ends, and a goal at a limit leaves it no room (Centauro's second
+    reach of shelf_pick_place/swap ended with j_arm2_1 0.14 rad from its limit, and lifting
+    the cup 8 cm from there needed more; the other branch, 0.55 rad clear, lifts it)."""
+    lower, upper = arm.lower + GOAL_ROOM, arm.upper - GOAL_ROOM
+    roomy = [bool(np.all(q >= lower) and np.all(q <= upper)) for q in goals]
+    return [q for q, r in zip(goals, roomy, strict=True) if r] + [
+        q for q, r in zip(goals, roomy, strict=True) if not r
+    ]
+
+
 def _joint_length(path: list[np.ndarray]) -> float:
     """[rad] the length of a joint-space polyline."""
     return float(sum(np.linalg.norm(b - a) for a, b in itertools.pairwise(path)))
@@ -122,6 +135,7 @@ def _contact(world: CollisionWorld, q: np.ndarray) -> str:
 
 
 SAFETY_DISTANCE = 0.01
+GOAL_ROOM = 0.25  # [rad] from every joint limit: a goal configuration the next action can leave
 """[m] the clearance a joint-space path keeps by default (the decomposition's safety distance)."""
 MARGIN_COST = 1.05
 """The path that keeps the clearance margin is taken when at most this factor longer (in
@@ -556,7 +570,7 @@ class RrtSolver:
                 "goal_configurations": 0,
                 "reason": "the goal is reachable only outside the joint limits",
             }
-        goals = [c.q for c in candidates if not world.in_collision(c.q)]
+        goals = _room_first(arm, [c.q for c in candidates if not world.in_collision(c.q)])
         info: dict[str, Any] = {
             "goal_configurations": len(goals),
             "goal_branches": len(candidates),
