@@ -5,7 +5,7 @@
 ;   wave         I    void              {Os, S}              the forearm swings about r
 ;   point-at     VII  {Pw Ow // Os}     {Os, soft}           eq. 12's type: the shoulder turns
 ;                                                            about the vertical towards ?t
-;   show-palm    VI   {Pw Ow // Os}     {Os theta_e, hard}   "please wait", palm forward
+;   show-palm    VI   {Pw Ow // Os}     {Os theta_e, hard}   "please wait", palm to the visitor
 ;   lower-hand   IV   {Pw Ow}           {Os theta_e, hard}   back to rest about l, elbow still
 ;   describe-way      (purely symbolic: no annotation, no motion)
 ;
@@ -66,9 +66,13 @@
     :precondition (and (greeted ?p) (hand-raised) (not (hidden ?t)))
     :effect (and (shown ?p ?t) (not (hand-raised))))
 
+  ; the hand ahead of the shoulder, fingers up, the palm towards the visitor in front of the
+  ; robot: turned 10 deg from straight ahead towards the body's midline (a palm straight
+  ; ahead needs the forearm pronated 90 deg, past the human arm's 80 deg at every swivel)
   (:action show-palm
     :parameters (?p - person)
-    ;; @gc {Pw Ow^g(Pw=shoulder.position + 0.7 * arm_reach * [1, 0, 0], Ow=(f=[0, 0, 1], p=[1, 0, 0]))
+    ;; @gc {Pw Ow^g(Pw=shoulder.position + 0.7 * arm_reach * [1, 0, 0],
+    ;;              Ow=(f=[0, 0, 1], p=unit([1, 0.176, 0])))
     ;;      // Os^g(r=unit([1, 0, -1]), l=[0, 1, 0])}
     ;; @pc {Os theta_e^p(Os=(rotation, axis=r), theta_e=void), hard}
     :precondition (and (greeted ?p) (not (hand-down)))

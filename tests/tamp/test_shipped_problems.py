@@ -102,3 +102,25 @@ def test_swap_solves_on_centauro_within_its_budget() -> None:
     assert result.verification["ok"] is True
     actions = [str(step.action) for step in result.steps]
     assert actions.count("(lift cup shelf-high)") == 1
+
+
+def test_two_visitors_solves_on_the_human_arm_within_its_budget() -> None:
+    """Three causes stood in the way. Two waves in a row take the human wrist past
+    wrist_deviation's limit (0.6 rad): the loop refutes the second, and a purely symbolic
+    action (describe-way) no longer lifts that refutation, nor does a fact learnt at the
+    failure state (hidden stairs) restart the plan without it — each had the same wave
+    fail again and the loop stop. Pointing at the lift puts the upper arm into the torso:
+    point-at's `collision => (hidden ?t)` makes the lift described in words. And show-palm's
+    palm straight ahead needed 90 deg of forearm pronation (the human arm has 80); it now
+    faces the visitor, 10 deg towards the midline. Was a geometric failure in 0.7 s."""
+    result = solve(
+        "wave_and_point", "wave_and_point/two_visitors", robot="human_right_arm", timeout_s=60
+    )
+    assert result.status == "solved", result.message
+    assert result.timings["total_s"] < 20.0
+    assert result.verification["ok"] is True
+    facts = {fact for replan in result.replans for fact in replan.facts_added}
+    assert {"(hidden stairs)", "(hidden lift)"} <= facts
+    actions = [str(step.action) for step in result.steps]
+    assert actions.index("(wave bob)") > actions.index("(wave ada)") + 1  # not in a row
+    assert "(show-palm bob)" in actions and actions[-1] == "(lower-hand)"
