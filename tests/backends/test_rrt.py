@@ -269,3 +269,22 @@ def test_goal_configurations_with_room_from_the_limits_come_first():
     assert [q is roomy for q in ordered] == [True, False]
     also_roomy = roomy + 0.01
     assert [q is roomy for q in _room_first(arm, [roomy, also_roomy])] == [True, False]
+
+
+def test_a_swivel_goal_beyond_pi_is_a_coordinate_within_the_angle_bounds():
+    """Opt1 gives θ_sw goals such as 3.237 rad; OMPL's SO(2) takes [-π, π] and never
+    accepted the goal state: the constrained search checked its start and then waited out
+    its whole budget for a goal (Centauro's point-at of the lift: 1 state in 8 s)."""
+    import math
+
+    from a2ml_tamp.backends.rrt.space import ConstrainedSpace
+
+    arm = load_arm("centauro_right_arm")
+    q = np.array([0.69, -0.96, -1.37, -1.50, 0.0, 0.77, 0.74])
+    segment = parse("Ow Pw^p(void, T=1) +Pa Ow Pw^-g(G=3.2371918157482154, T=1)")
+    space = ConstrainedSpace(arm, segment, q)
+    found = space.goal()
+    assert found is not None
+    goal_x, _ = found
+    assert -math.pi <= goal_x[-1] <= math.pi
+    assert goal_x[-1] == pytest.approx(3.2371918157482154 - 2 * math.pi)

@@ -186,6 +186,10 @@ class ConstrainedSpace:
                 parts.append(np.asarray(q[4:7], dtype=float))
             elif variable is StateVariable.O_S:
                 parts.append(_Rotation.from_matrix(np.asarray(value)).as_quat())
+            elif variable is StateVariable.THETA_SW:
+                # into OMPL's SO(2) bounds [-π, π]: a goal outside them (Opt1 gives θ_sw 3.237)
+                # is never accepted, and the search spent its whole budget waiting for one
+                parts.append([math.remainder(float(value), 2.0 * math.pi)])  # type: ignore[arg-type]
             else:
                 parts.append([float(value)])  # type: ignore[arg-type]
         return np.concatenate([np.asarray(p, dtype=float) for p in parts])
