@@ -339,6 +339,7 @@ def _segment_task(
         safety_distance=request.safety_distance,
         deadline=request.deadline,
         segment_budget=request.segment_budget,
+        predicted=decomposition.predicted_q,
     )
 
 

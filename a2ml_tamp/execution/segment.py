@@ -46,6 +46,9 @@ class SegmentTask:
     safety_distance: float
     deadline: float
     segment_budget: float
+    predicted: np.ndarray | None = None
+    """The configuration the decomposition predicts the action to end in (its optimisers'
+    IK, nearest the start), if it computed one."""
 
 
 @dataclass(frozen=True)
@@ -99,11 +102,14 @@ def _retry(
 ) -> bool:
     """Whether the QP is tried again with the soft holds given way: it stalled (a joint limit
     between its soft-held values and its goals) on its first try of a segment with soft
-    holds. Its goals then become the completion nearest where it stalled (`_target`): the
-    configuration its own motion was heading to, on its IK branch. (The RRT's completion,
-    nearest the start, can lie on another branch as far from the start — Centauro's
+    holds. Its goals then become the completion nearest the configuration the decomposition
+    predicts the action to end in, else nearest where it stalled (`_target`), and the QP's
+    continuous motion keeps the start's IK branch. (The RRT plans to the IK branch of that
+    completion nearest the start, which can be another, as far from the start — Centauro's
     raise-hand of wave_and_point: two branches 14.0 rad² away — and the branch decides what
-    the next actions can do: there, every later one stalled on j_arm2_1 or j_arm2_2.)"""
+    the next segments and actions can do: there, every later one stalled on j_arm2_1 or
+    j_arm2_2. Nearest the stall alone is not enough: the Panda's drop of push_box then
+    ended where its MS2 could not turn the swivel to G3 past panda_joint5.)"""
     stalled = result.status is SegmentStatus.STALLED and len(result.trajectory) > 1
     return name == "qp" and stalled_at is None and bool(task.soft) and stalled
 
@@ -112,8 +118,8 @@ def _target(
     task: SegmentTask, name: str, stalled_at: np.ndarray | None
 ) -> tuple[Segment | None, frozenset[Any]]:
     """The segment a solver is given and its soft holds: as decomposed; the RRT's with the
-    soft holds given way at the completion nearest the start; a QP retry's nearest where it
-    stalled (None: no such completion, the retry is skipped)."""
+    soft holds given way at the completion nearest the start; a QP retry's nearest the
+    predicted end, else where it stalled (None: no such completion, the retry is skipped)."""
     if name == "rrt" and task.soft:
         relaxed = relax_soft_holds(
             task.arm, task.world, task.segment, task.soft, task.q_start, task.safety_distance
@@ -121,8 +127,9 @@ def _target(
         return relaxed or task.segment, task.soft
     if stalled_at is None:
         return task.segment, task.soft
+    near = stalled_at if task.predicted is None else task.predicted
     relaxed = relax_soft_holds(
-        task.arm, task.world, task.segment, task.soft, stalled_at, task.safety_distance
+        task.arm, task.world, task.segment, task.soft, near, task.safety_distance
     )
     return relaxed, frozenset()
 

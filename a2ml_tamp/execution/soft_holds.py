@@ -65,8 +65,8 @@ def relax_soft_holds(
 ) -> Segment | None:
     """The segment for a sampling planner with its soft holds given way: they become goals
     at the completion of the segment's goals nearest (in joint space) `q` — the start: what
-    the QP's low weights do; for the QP's retry, where it stalled. None when there is no
-    such completion (or nothing to relax)."""
+    the QP's low weights do; for the QP's retry, the predicted end or where it stalled.
+    None when there is no such completion (or nothing to relax)."""
     goals = [b for b in segment.basics if b.kind is Kind.GOAL]
     held = [b for b in segment.basics if b.variable in soft]
     others = [b for b in segment.basics if b not in goals and b not in held]

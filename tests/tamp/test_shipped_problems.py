@@ -69,8 +69,8 @@ def test_cup_to_shelf_solves_on_centauro() -> None:
 def test_one_visitor_solves_on_centauro_within_its_budget() -> None:
     """raise-hand's MS1 (the hand up, the swivel soft-held) stalls in the QP on j_arm2_1's
     upper limit 10 mm short of the goal; the QP is tried again with the soft hold given way
-    at the completion nearest its stall, and ends on the branch its motion was on (j_arm2_1
-    0.54, j_arm2_2 -0.97). The RRT, planning to the completion nearest the start, reached
+    at the completion nearest the decomposition's predicted end, and ends on its branch
+    (j_arm2_1 0.54, j_arm2_2 -0.97). The RRT, planning to the completion nearest the start, reached
     the other branch (-2.60, -2.52), as far from the start, where point-at stalled on
     j_arm2_1 and lower-hand on j_arm2_2: 60-75 s to a geometric failure; now ~3.5 s."""
     result = solve(
