@@ -246,12 +246,19 @@ class _Decomposer:
             soft_path=soft_path,
         )
 
-    def completion_by_opt1(self) -> OptimisationResult:
-        """G3 (III) or G4 (VI, VII) = Opt1(G1, G2): the rest of G1's space nearest G2."""
+    def completion_by_opt1(self, same_branch: bool = False) -> OptimisationResult:
+        """G3 (III) or G4 (VI, VII) = Opt1(G1, G2): the rest of G1's space nearest G2;
+        `same_branch`: on the IK branch of the start if any such completion is feasible."""
         g2 = self.goal.secondary
         assert g2 is not None
         search = self.search(self.q_start)
-        first = opt1(self.arm, self.g1, self.g1_space, g2, search, rng_seed=self.seed)
+        first = None
+        if same_branch:
+            search.branch = self.arm.branch_of(self.q_start)
+            first = opt1(self.arm, self.g1, self.g1_space, g2, search, rng_seed=self.seed)
+            search = self.search(self.q_start)
+        if first is None or not first.feasible:
+            first = opt1(self.arm, self.g1, self.g1_space, g2, search, rng_seed=self.seed)
         self.results.append(first)
         if not first.feasible:
             reason = "no configuration within the limits and clear of obstacles realises G1"
@@ -364,8 +371,11 @@ def _type_vi(d: _Decomposer) -> Decomposition:
 
 def _type_vii(d: _Decomposer) -> Decomposition:
     """VII (eq. 12): MS1 as VI with G1 reachable after it; MS2 = G1^g(G1) +Pa G1⁻^p(void);
-    MS3 = G1^p(void) +Pa G1⁻^g(G4)."""
-    first = d.completion_by_opt1()
+    MS3 = G1^p(void) +Pa G1⁻^g(G4), G4 on the start's IK branch where it can be: MS3 holds
+    G1, and the configurations of a held G1 (its self-motion) on one branch do not reach
+    another's (Centauro's point-at of the lift in wave_and_point: G4 on another branch,
+    MS3 stalled on j_arm2_3 and the RRT found no way in 8 s)."""
+    first = d.completion_by_opt1(same_branch=True)
     g1_values = goal_values(d.g1)
     completion = dict(first.values)
     target = {**g1_values, **completion}

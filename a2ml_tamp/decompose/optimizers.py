@@ -35,7 +35,7 @@ import numpy as np
 from scipy.optimize import minimize
 from scipy.spatial.transform import Rotation
 
-from a2ml_tamp.arm import Arm
+from a2ml_tamp.arm import Arm, CpsaState, HatState
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import (
     BasicPrimitive,
@@ -79,6 +79,8 @@ class ConfigurationSearch:
     least_infeasibility: float = (
         math.inf
     )  # of the candidates so far: 2 reach, 1 limits, ≥0.5 clearance
+    branch: tuple[int, int, int] | None = None
+    """The IK branch (`Arm.branch_of`) every configuration must lie on; None: any."""
 
     @property
     def infeasibility_kind(self) -> str:
@@ -107,7 +109,7 @@ class ConfigurationSearch:
             state = state_of(space, values)
             # nearest the seed first (joint distance): the configuration a continuous motion
             # from the seed most plausibly ends in; found without solving every IK branch
-            nearest = self.arm.ik_nearest(state, self.seed, LIMIT_MARGIN)
+            nearest = self._nearest(state)
         except (UnreachableError, A2mlError):
             return None, 2.0
         if nearest is None:
@@ -131,6 +133,18 @@ class ConfigurationSearch:
                 return q, 0.0
             worst = max(worst, gap)
         return None, 0.5 + max(0.0, self.safety_distance - worst)
+
+    def _nearest(self, state: CpsaState | HatState) -> np.ndarray | None:
+        """The IK solution nearest the seed LIMIT_MARGIN inside every limit (on `branch`)."""
+        if self.branch is None:
+            return self.arm.ik_nearest(state, self.seed, LIMIT_MARGIN)
+        lower = self.arm.lower + LIMIT_MARGIN
+        upper = self.arm.upper - LIMIT_MARGIN
+        for candidate in self.arm.ik_branches(state, self.seed):
+            q = candidate.q
+            if candidate.branch == self.branch and np.all(q >= lower) and np.all(q <= upper):
+                return q
+        return None
 
 
 class _Parametrisation:

@@ -145,3 +145,24 @@ def test_a_configuration_search_keeps_theta_e_in_its_domain() -> None:
     assert found is not None and infeasibility == 0.0
     reflected = {**hat, StateVariable.THETA_E: 2 * math.pi - float(hat[StateVariable.THETA_E])}
     assert search.configuration(Space.HAT, reflected) == (None, 2.0)
+
+
+def test_a_configuration_search_on_a_branch_takes_only_that_branch() -> None:
+    """With `branch`, the search answers the solution on that IK branch, or none."""
+    from a2ml_tamp.decompose.optimizers import ConfigurationSearch
+    from a2ml_tamp.language import Space
+    from a2ml_tamp.motion.state_values import state_values
+
+    arm = load_arm("centauro_right_arm")
+    q = np.array([0.544, -0.971, -1.973, -2.328, 0.626, 0.322, -0.399])  # branch (0, 1, 1)
+    values = state_values(arm, q)
+    cpsa = {v: values[v] for v in (StateVariable.P_W, StateVariable.O_W, StateVariable.THETA_SW)}
+    others = [c for c in arm.ik_branches(arm.cpsa(q), q) if c.branch != arm.branch_of(q)]
+    assert others  # the other shoulder branch realises the same state
+    on_its_own = ConfigurationSearch(arm, None, 0.0, others[0].q)
+    assert np.allclose(on_its_own.configuration(Space.CPSA, cpsa)[0], others[0].q)
+    on_the_start = ConfigurationSearch(arm, None, 0.0, others[0].q, branch=arm.branch_of(q))
+    found, _ = on_the_start.configuration(Space.CPSA, cpsa)
+    assert found is not None and np.allclose(found, q, atol=1e-6)
+    on_the_start.branch = (1, 1, 1)  # an elbow branch this state has not
+    assert on_the_start.configuration(Space.CPSA, cpsa) == (None, 1.0)

@@ -1,10 +1,13 @@
 """A failing action fails fast: a decomposition whose segment, where an earlier one failed,
 is that segment again (the same goal values) is not refined again (`action_planner`).
 
-The case is Centauro's point-at of wave_and_point/one_visitor from where raise-hand and wave
-leave the arm: G4 (the swivel of MS3, Opt1's optimum over a single angle) is the same for every
-seed, and MS3 stalls on j_arm2_1's lower limit and the RRT spends its 8 s budget; three
-decompositions took 25.9 s, two with the repeat stopped take ~9 s."""
+The case is Centauro's lower-hand of wave_and_point/two_visitors from where show-palm leaves
+the arm (on the plan that points at the lift; the loop then finds a detour): the type IV
+decomposition (Opt2's S and Ow) is the same for every seed, its one segment stalls in the QP
+with j_arm2_5 and j_arm2_7 at their limits and the RRT spends its 8 s budget. Three
+decompositions would take three RRT budgets (~25 s); with the repeat stopped, ~9 s. (The
+case this was first measured on, Centauro's point-at of one_visitor from the other shoulder
+branch, 25.9 -> 9.3 s, now solves: its G4 is sought on the start's IK branch.)"""
 
 from __future__ import annotations
 
@@ -18,12 +21,8 @@ from a2ml_tamp.execution import plan_action
 from a2ml_tamp.execution.action_planner import _NUMBER, _rounded
 from a2ml_tamp.scene import CollisionWorld, Scene
 
-POINT_AT_EXIT = (
-    "{Ow Pw^g(Ow=(f=[0.8320502943378436, -0.5547001962252291, 0], p=[0, 0, -1]), "
-    "Pw=[0.3641339493215623, -0.2427559662143748, 0]) // "
-    "Os^g(r=[0.8320502943378436, -0.5547001962252291, 0], l=[0, 0, 1])}"
-)
-AFTER_THE_WAVE = [-2.52525, -2.53298, 1.46220, -2.32793, 1.20428, 0.55400, -0.81327]
+LOWER_HAND = "{Ow Pw^g(Ow=(f=[0, 0, -1], p=[0, 1, 0]), Pw=[0.058, -0.145, -0.464])}"
+AFTER_SHOW_PALM = [-0.84382, -0.05145, -0.24174, -1.50442, 0.12038, -0.80883, 1.76641]
 
 
 def test_values_are_compared_to_three_decimals() -> None:
@@ -39,14 +38,14 @@ def test_the_same_failing_segment_is_not_refined_again() -> None:
     result = plan_action(
         arm,
         world,
-        np.array(AFTER_THE_WAVE),
-        goal=POINT_AT_EXIT,
-        path="{Os^p(rotation, axis=-z_b), soft}",
-        seed=2,
+        np.array(AFTER_SHOW_PALM),
+        goal=LOWER_HAND,
+        path="{Os theta_e^p(Os=(rotation, axis=l), theta_e=void), hard}",
+        seed=5,
         safety_distance=0.005,
     )
     seconds = time.perf_counter() - began
     assert not result.ok
-    assert "decomposition 2 (seed 7921): segment 3 as in decomposition 1" in result.message
+    assert "decomposition 2 (seed 7924): segment 1 as in decomposition 1" in result.message
     assert result.timings["decompositions"] == 2.0
-    assert seconds < 16.0  # one refinement (its RRT's 8 s budget), not three (25.9 s)
+    assert seconds < 16.0  # one refinement (its RRT's 8 s budget), not three (~25 s)

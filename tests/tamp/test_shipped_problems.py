@@ -124,3 +124,17 @@ def test_two_visitors_solves_on_the_human_arm_within_its_budget() -> None:
     actions = [str(step.action) for step in result.steps]
     assert actions.index("(wave bob)") > actions.index("(wave ada)") + 1  # not in a row
     assert "(show-palm bob)" in actions and actions[-1] == "(lower-hand)"
+
+
+def test_two_visitors_on_centauro_points_at_the_lift() -> None:
+    """Point-at's MS3 holds G1 and turns the swivel to G4; G4 lay on another IK branch than
+    the arm (θ_sw 3.237 rad exists only on the other shoulder branch there), which MS3 cannot
+    reach: the QP stalled on j_arm2_3, the RRT found no way, and the lift was described in
+    words. G4 is now sought on the start's branch first."""
+    result = solve(
+        "wave_and_point", "wave_and_point/two_visitors", robot="centauro_right_arm", timeout_s=60
+    )
+    assert result.status == "solved", result.message
+    assert result.timings["total_s"] < 30.0
+    actions = [str(step.action) for step in result.steps]
+    assert "(point-at ada lift)" in actions and "(describe-way ada lift)" not in actions
