@@ -5,10 +5,17 @@ has a unimodal, bell-shaped speed profile; A²ML gives every primitive the cosin
 eq. 9. For a motion (a segment or an action) the report gives, for the wrist centre W
 (x = P_w [m]) and for the joint vector (x = Q [rad]):
 
-- **unimodal**: the speed |x'(t)| has exactly one peak whose prominence is at least
-  `PEAK_PROMINENCE` (5 %) of the highest speed (zero speed is assumed before and after the
-  samples, so a profile that starts or ends at its maximum counts that maximum as a peak);
-  a quantity whose speed never reaches `HELD_SPEED` (5 mm/s or 5 mrad/s) is held: no peak;
+- **movements**: the motion is split at its internal rests, the samples at which every
+  joint's speed is at most `REST_SPEED` (1 mrad/s: a stop, as at a via state, where eq. 9's
+  bell ends one movement and the next begins; a slow dip of a moving arm is not one). A
+  movement runs rest to rest, as in Flash & Hogan's via-point movements (1985), and the
+  peaks are counted per movement;
+- **unimodal**: in every movement, the speed |x'(t)| has at most one peak whose prominence
+  is at least `PEAK_PROMINENCE` (5 %) of that movement's highest speed (zero speed is
+  assumed before and after the movement's samples, so a profile that starts or ends at its
+  maximum counts that maximum as a peak), and one in some movement; `peaks` is the most
+  peaks of one movement, `movement_peaks` each movement's; a quantity whose speed never
+  reaches `HELD_SPEED` (5 mm/s or 5 mrad/s) within a movement is held there: no peak;
 - **peak speed** [m/s or rad/s] and when it occurs [s, from the motion's start];
 - **normalised jerk** (dimensionless; Hogan & Sternad 2009, "Sensitivity of smoothness
   measures to movement duration, amplitude and arrests"):
@@ -49,6 +56,10 @@ HELD_SPEED = 0.005
 """[m/s or rad/s] a quantity whose highest speed stays below this is held, not moved: no peak
 is counted (a path-held 'void' wrist drifts at a fraction of a mm/s by the QP's feedback
 corrections; eq. 9 gives it no bell, and its wobble is not one)."""
+REST_SPEED = 1e-3
+"""[rad/s] a sample at which every joint's speed is at most this is at rest; the internal
+rests split a motion into movements (module docstring). eq. 9's bell leaves rest like τ²,
+so the few samples around a stop are at rest too; a moving arm's dip is far above this."""
 REST_FRACTION = 1e-6
 """A sample whose speed is below this fraction of the peak speed is at rest."""
 BELL_NORMALISED_JERK = 2.0 * math.pi**2
@@ -57,10 +68,15 @@ MINIMUM_JERK_NORMALISED_JERK = math.sqrt(360.0)
 """NJ of the minimum-jerk profile (Flash & Hogan 1985), the smoothest point-to-point motion."""
 
 DEFINITIONS = {
+    "movements": (
+        "the motion's parts rest to rest: it is split at its internal rests, the samples at "
+        f"which every joint's speed is at most {REST_SPEED:g} rad/s (via stops)"
+    ),
     "unimodal": (
-        f"the speed has exactly one peak of prominence >= {PEAK_PROMINENCE:g} x its maximum "
-        "(zero speed assumed before and after the samples); a speed that never reaches "
-        f"{HELD_SPEED:g} m/s (or rad/s) is held: no peak"
+        f"in every movement the speed has at most one peak of prominence >= {PEAK_PROMINENCE:g}"
+        " x that movement's maximum, and one in some movement (zero speed assumed before and "
+        "after the movement); peaks is the most of one movement; a speed that never reaches "
+        f"{HELD_SPEED:g} m/s (or rad/s) within a movement is held there: no peak"
     ),
     "normalised_jerk": (
         "sqrt(0.5 * integral(|x'''|^2 dt) * T^5 / L^2), dimensionless; x = P_w [m] (wrist) or "
@@ -90,20 +106,29 @@ class SpeedProfile:
     peak_time: float
     """[s] from the start of the motion's samples."""
     peaks: int
-    """Number of peaks (prominence >= PEAK_PROMINENCE x peak_speed)."""
+    """The most peaks of one movement (prominence >= PEAK_PROMINENCE x that movement's
+    highest speed)."""
     path_length: float
     """[m] or [rad]: ∫ speed dt."""
     normalised_jerk: float | None
     """Dimensionless; None when the quantity does not move (or too few samples)."""
+    movement_peaks: tuple[int, ...] = ()
+    """The peaks of each movement (rest to rest), in order."""
 
     @property
     def unimodal(self) -> bool:
         return self.peaks == 1
 
+    @property
+    def movements(self) -> int:
+        return max(1, len(self.movement_peaks))
+
     def to_data(self) -> dict[str, Any]:
         return {
             "unimodal": self.unimodal,
             "peaks": self.peaks,
+            "movements": self.movements,
+            "movement_peaks": list(self.movement_peaks),
             "peak_speed": self.peak_speed,
             "peak_time": self.peak_time,
             "path_length": self.path_length,
@@ -125,9 +150,15 @@ class MotionLikeness:
     max_limit_excess: float
     """[rad] largest excess of a joint beyond its position limits (0 within them)."""
 
+    @property
+    def movements(self) -> int:
+        """The motion's movements, rest to rest (`movement_bounds`)."""
+        return self.joints.movements
+
     def to_data(self) -> dict[str, Any]:
         return {
             "duration_s": self.duration_s,
+            "movements": self.movements,
             "wrist": self.wrist.to_data(),
             "joints": self.joints.to_data(),
             "swivel_range": list(self.swivel_range),
@@ -171,8 +202,41 @@ def count_prominent_peaks(x: np.ndarray, prominence: float) -> int:
     return count
 
 
-def speed_profile(t: np.ndarray, velocity: np.ndarray) -> SpeedProfile:
-    """The profile of a sampled velocity (n,) or (n, k) at strictly increasing times t [s]."""
+def movement_bounds(qd: np.ndarray) -> list[tuple[int, int]]:
+    """The movements of a motion with joint velocities qd (n, k): (first, last) sample
+    indices of each, from the rest sample before it to the rest sample after it (or the
+    motion's ends); a rest is a sample at which every joint's speed is at most
+    `REST_SPEED`. One movement, the whole motion, when no sample moves."""
+    qd = np.asarray(qd, dtype=float)
+    n = qd.shape[0]
+    moving = np.flatnonzero(np.max(np.abs(qd), axis=1) > REST_SPEED) if n else np.array([])
+    if moving.size == 0:
+        return [(0, max(n - 1, 0))]
+    runs = np.split(moving, np.flatnonzero(np.diff(moving) > 1) + 1)
+    return [(max(int(run[0]) - 1, 0), min(int(run[-1]) + 1, n - 1)) for run in runs]
+
+
+def _movement_peaks(speed: np.ndarray, bounds: Sequence[tuple[int, int]]) -> tuple[int, ...]:
+    """The likeness rule's peaks of `speed` within each movement (its own highest speed;
+    none where it stays below `HELD_SPEED`)."""
+    out = []
+    for first, last in bounds:
+        window = speed[first : last + 1]
+        top = float(np.max(window))
+        if top < HELD_SPEED:
+            out.append(0)
+            continue
+        padded = np.concatenate([[0.0], window, [0.0]])
+        out.append(count_prominent_peaks(padded, PEAK_PROMINENCE * top))
+    return tuple(out)
+
+
+def speed_profile(
+    t: np.ndarray, velocity: np.ndarray, bounds: Sequence[tuple[int, int]] | None = None
+) -> SpeedProfile:
+    """The profile of a sampled velocity (n,) or (n, k) at strictly increasing times t [s],
+    its peaks counted in each movement of `bounds` (`movement_bounds`; None: the samples
+    are one movement)."""
     t = np.asarray(t, dtype=float)
     v = np.asarray(velocity, dtype=float)
     v = v[:, None] if v.ndim == 1 else v
@@ -184,12 +248,13 @@ def speed_profile(t: np.ndarray, velocity: np.ndarray) -> SpeedProfile:
     top = int(np.argmax(speed))
     peak = float(speed[top])
     length = float(np.trapezoid(speed, t))
+    movements = [(0, t.shape[0] - 1)] if bounds is None else list(bounds)
     if peak < HELD_SPEED:
-        return SpeedProfile(peak, float(t[top] - t[0]), 0, length, None)
-    peaks = count_prominent_peaks(np.concatenate([[0.0], speed, [0.0]]), PEAK_PROMINENCE * peak)
-    return SpeedProfile(
-        peak, float(t[top] - t[0]), peaks, length, _normalised_jerk(t, v, speed, peak)
-    )
+        held = tuple(0 for _ in movements)
+        return SpeedProfile(peak, float(t[top] - t[0]), 0, length, None, held)
+    each = _movement_peaks(speed, movements)
+    jerk = _normalised_jerk(t, v, speed, peak)
+    return SpeedProfile(peak, float(t[top] - t[0]), max(each), length, jerk, each)
 
 
 def _normalised_jerk(t: np.ndarray, v: np.ndarray, speed: np.ndarray, peak: float) -> float | None:
@@ -211,10 +276,11 @@ def _normalised_jerk(t: np.ndarray, v: np.ndarray, speed: np.ndarray, peak: floa
 def likeness_of_series(arm: Arm, series: KinematicSeries) -> MotionLikeness:
     """The measures of a motion from its task-space series (see `kinematic_series`)."""
     excess = np.maximum(series.q - arm.upper, arm.lower - series.q)
+    bounds = movement_bounds(series.qd)
     return MotionLikeness(
         duration_s=float(series.t[-1] - series.t[0]),
-        wrist=speed_profile(series.t, series.P_w_rate),
-        joints=speed_profile(series.t, series.qd),
+        wrist=speed_profile(series.t, series.P_w_rate, bounds),
+        joints=speed_profile(series.t, series.qd, bounds),
         swivel_range=circular_range(series.theta_sw),
         elbow_range=(float(np.min(series.alpha)), float(np.max(series.alpha))),
         max_limit_excess=float(max(0.0, np.max(excess))),
@@ -234,11 +300,14 @@ def segment_likeness(
     (`variables`: ascii names; eq. 9 gives each one bell), the normalised jerks against the
     minimum-jerk profile's (Flash & Hogan 1985: 1.0 is the smoothest point-to-point motion),
     and the path lengths against the straight distances in joint space [rad] and in the
-    wrist's [m]."""
+    wrist's [m]. Peaks are counted per movement (rest to rest, `movement_bounds`: a via
+    path's movements each have their own bell)."""
     series = kinematic_series(arm, trajectory)
     data = likeness_of_series(arm, series).to_data()
+    bounds = movement_bounds(series.qd)
     data["variables"] = {
-        symbol: speed_profile(series.t, series.speed(symbol)).to_data() for symbol in variables
+        symbol: speed_profile(series.t, series.speed(symbol), bounds).to_data()
+        for symbol in variables
     }
     for key in ("wrist", "joints"):
         jerk = data[key]["normalised_jerk"]

@@ -20,6 +20,8 @@ from a2ml_tamp.outputs.likeness import (
     count_prominent_peaks,
     likeness_table,
     motion_likeness,
+    movement_bounds,
+    segment_likeness,
     speed_profile,
 )
 from a2ml_tamp.scene import CollisionWorld
@@ -102,6 +104,40 @@ def test_a_held_quantity_has_no_peak_however_it_wobbles():
     assert speed_profile(t, 4e-3 * bumps).peaks == 2
 
 
+def _joint_motion(arm, joint_speed, t):
+    """A trajectory from a posture off home whose joints all move along one direction at
+    the given speed profile [rad/s] (positions its integral)."""
+    direction = np.array([1.0, -0.6, 0.5, 0.8, -0.4, 0.3, 0.2])
+    direction /= np.linalg.norm(direction)
+    q0 = np.array(arm.home) + 0.3 * (0.5 * (arm.lower + arm.upper) - np.array(arm.home))
+    travelled = np.concatenate([[0.0], np.cumsum(0.5 * (joint_speed[1:] + joint_speed[:-1]))])
+    travelled *= t[1] - t[0]
+    return JointTrajectory(t, q0 + np.outer(travelled, direction), np.outer(joint_speed, direction))
+
+
+def test_two_rest_to_rest_bells_are_two_movements_of_one_peak_each():
+    """A via stop (every joint at rest for one sample) splits the motion: the likeness rule
+    counts each movement's own peaks; a deep dip that does not stop stays one movement of
+    two peaks."""
+    arm = load_arm("coman_right_arm")
+    t = np.linspace(0.0, 2.0, 401)
+    two = np.where(t < 1.0, _bell(t, 0.3, 1.0), _bell(t - 1.0, 0.2, 1.0))
+    (a, b), (c, d) = movement_bounds(np.outer(two, np.ones(7)))  # the samples near rest out
+    assert 0 <= a < 5 and 195 < b <= 200 <= c < 205 and 395 < d <= 400
+    via = motion_likeness(arm, _joint_motion(arm, two, t))
+    assert via.movements == 2 and via.joints.movement_peaks == (1, 1) and via.joints.unimodal
+    assert via.wrist.movement_peaks == (1, 1) and via.wrist.unimodal
+    data = segment_likeness(arm, _joint_motion(arm, two, t), ["Pw", "Ow"])
+    assert data["movements"] == 2
+    assert data["variables"]["Pw"]["movement_peaks"] == [1, 1]
+    assert data["variables"]["Pw"]["peaks"] == 1
+    dipped = two + 0.01  # the dip at t = 1 s: 0.01 rad/s, deep but no stop
+    dipped[[0, -1]] = 0.0
+    slow = motion_likeness(arm, _joint_motion(arm, dipped, t))
+    assert slow.movements == 1 and slow.joints.peaks == 2 and not slow.joints.unimodal
+    assert slow.wrist.peaks == 2
+
+
 @pytest.fixture(scope="module")
 def qp_and_gpm():
     """The QP (eq. 7) and the GPM baseline (eqs. 15–16) on one free wrist line, COMAN."""
@@ -178,5 +214,7 @@ def test_the_result_reports_likeness_per_segment_action_and_task(tiny_data):
         wrist["peak_speed"], rel=0.02
     )
     task = tiny_data["likeness"]["task"]
-    assert task["wrist"]["peaks"] == 2  # two actions, one bell each
+    # two actions, rest to rest: two movements of one bell each (peaks count per movement)
+    assert task["movements"] == 2 and task["wrist"]["movement_peaks"] == [1, 1]
+    assert task["wrist"]["peaks"] == 1 and task["wrist"]["unimodal"]
     assert "normalised_jerk" in tiny_data["likeness"]["definitions"]
