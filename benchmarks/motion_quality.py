@@ -12,9 +12,12 @@ Per (problem, robot), one solve (seed 0) with the problem's own scene and the ro
   interval ends); and the largest ratio to the arm's acceleration limits (of the exact one);
 - max velocity ratio (|q̇| / limit, the validator's);
 - per segment (the segment's own trajectory, rest to rest): the wrist-speed peaks by the
-  likeness rule (prominence ≥ 5 % of the maximum; a wrist that never reaches 5 mm/s is held,
-  no peak: `outputs.likeness.HELD_SPEED`); "multi-peaked" counts segments with more than
-  one, "worst" is the most peaks of one segment; the same for the segment's goal-directed
+  likeness rule, counted per movement (the segment split at its internal rests, the via
+  stops: `outputs.likeness.movement_bounds`; the most peaks of one movement; prominence
+  ≥ 5 % of that movement's maximum; a wrist that never reaches 5 mm/s in a movement is
+  held there, no peak: `outputs.likeness.HELD_SPEED`), and its via stops (movements − 1);
+  "multi-peaked" counts segments with more than one, "worst" is the most peaks of one
+  segment; the same for the segment's goal-directed
   variables (eq. 9 gives each one bell: a segment counts when any has more than one); and
   the wrist count without the held floor (the rule the "before" figures were measured by);
 - thrashing segments: joint path ∫|q̇|dt > 5 × the straight joint distance |q_end − q_start|
@@ -81,6 +84,7 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
         PEAK_PROMINENCE,
         count_prominent_peaks,
         motion_likeness,
+        movement_bounds,
         segment_likeness,
     )
 
@@ -126,8 +130,13 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
             )
             variables = segment_likeness(arm, own, goals)["variables"]
             wrist = np.linalg.norm(kinematic_series(arm, own).P_w_rate, axis=1)
-            raw = count_prominent_peaks(
-                np.concatenate([[0.0], wrist, [0.0]]), PEAK_PROMINENCE * float(wrist.max())
+            movements = movement_bounds(own.qd)
+            raw = max(
+                count_prominent_peaks(
+                    np.concatenate([[0.0], wrist[a : b + 1], [0.0]]),
+                    PEAK_PROMINENCE * float(wrist[a : b + 1].max()),
+                )
+                for a, b in movements
             )
             path = joint_path_length(own.t, own.qd)
             straight = float(np.linalg.norm(own.q[-1] - own.q[0]))
@@ -137,6 +146,7 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
                     "backend": record.backend,
                     "wrist_peaks": likeness.wrist.peaks,
                     "wrist_peaks_unfloored": raw,
+                    "via_stops": len(movements) - 1,
                     "variable_peaks": {k: v["peaks"] for k, v in variables.items()},
                     "joint_path": path,
                     "joint_straight": straight,
@@ -154,6 +164,7 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
     )
     row["multi_peaked_unfloored"] = sum(s["wrist_peaks_unfloored"] > 1 for s in segments)
     row["thrashing"] = sum(s["thrashing"] for s in segments)
+    row["via_stops"] = sum(s["via_stops"] for s in segments)
     return row
 
 
@@ -181,6 +192,7 @@ COLUMNS = (
     "multi-peaked segments (worst)",
     "goal variables multi-peaked",
     "thrashing",
+    "via stops",
     "median segment wrist NJ",
     "T [s]",
     "solve [s]",
@@ -212,6 +224,7 @@ def table(title: str, rows: dict[str, Any]) -> harness.Table:
             f"{r.get('multi_peaked', 0)} of {segments} ({r.get('worst_peaks', 0)})",
             _cell(r.get("multi_peaked_variables")),
             r.get("thrashing", 0),
+            r.get("via_stops", 0),
             _cell(_median_nj(r), ".1f"),
             _cell(r.get("duration_s"), ".1f"),
             _cell(r.get("solve_s"), ".1f"),
@@ -242,9 +255,10 @@ def totals(rows: dict[str, Any]) -> str:
     acc = max((r.get("max_acc_exact", 0.0) for r in solved), default=0.0)
     peaks = sum(r.get("multi_peaked", 0) for r in solved)
     thrash = sum(r.get("thrashing", 0) for r in solved)
+    stops = sum(r.get("via_stops", 0) for r in solved)
     return (
         f"{len(solved)} of {len(rows)} pairs solve; max |q̈| {acc:.3g} rad/s²; "
-        f"{peaks} multi-peaked segments; {thrash} thrashing segments"
+        f"{peaks} multi-peaked segments; {thrash} thrashing segments; {stops} via stops"
     )
 
 
@@ -303,8 +317,10 @@ def suite_of(rows: dict[str, Any]) -> harness.SuiteResult:
         "Acceleration limits: 20 rad/s² per joint on every arm (the descriptor default). "
         "*q̈ FD* is the largest |Δq̇|/Δt between samples, *exact* the largest |q̈| of the "
         "trajectory's own cubic Hermite curve (both ends of every interval). Multi-peaked: "
-        "segments whose wrist speed has more than one peak of prominence ≥ 5 % (the likeness "
-        "rule; a wrist below 5 mm/s throughout is held: no peak), worst in parentheses; the "
+        "segments whose wrist speed has more than one peak of prominence ≥ 5 % in one "
+        "movement (the likeness rule, per movement: a segment is split at its via stops, "
+        "where every joint rests; a wrist below 5 mm/s throughout is held: no peak), worst "
+        "in parentheses; via stops: the segments' internal rests; the "
         "before figures counted held wrists' drift too. Thrashing: joint path > 5 × "
         "straight + 1 rad. Solve "
         "times are wall times on a shared 2-core machine under load; the smoothing share is "

@@ -87,11 +87,22 @@ class CorridorPath:
 
 class Corridor:
     """The found path's states as functions of the wrist's arc-length fraction s (from
-    configurations of it, in order; FK at each)."""
+    configurations of it, in order; FK at each); `knots`, the states its A²ML path is
+    built at before refinement (a part of a corridor, `via_path`, fewer: as dense in s as
+    the whole's); `values`, the states of the configurations if known already (a part's,
+    from the whole corridor's `values`)."""
 
-    def __init__(self, arm: Arm, q: np.ndarray) -> None:
+    def __init__(
+        self,
+        arm: Arm,
+        q: np.ndarray,
+        knots: int = PATH_POINTS,
+        values: Sequence[Values] | None = None,
+    ) -> None:
+        self.knots = knots
         q = np.asarray(q, dtype=float)
-        values = [state_values(arm, qi) for qi in q]
+        if values is None or len(values) != len(q):
+            values = [state_values(arm, qi) for qi in q]
         wrist = np.array([v[StateVariable.P_W] for v in values])
         steps = np.linalg.norm(np.diff(wrist, axis=0), axis=1)
         if float(np.sum(steps)) < MIN_WRIST_TRAVEL:
@@ -107,6 +118,7 @@ class Corridor:
         self.s = s[keep] / s[-1]
         self.q = q[keep]  # its first and last the found path's own, bit for bit
         kept = [v for v, k in zip(values, keep, strict=True) if k]
+        self.values = kept  # the states of `q`
         self.start, self.end = kept[0], kept[-1]
         # smooth in s (C² splines: a kink of the read-off corridor would be a kink of q(s))
         self._points = CubicSpline(self.s, [v[StateVariable.P_W] for v in kept], axis=0)
@@ -227,7 +239,7 @@ class _PathBuilder:
         self.arm, self.space, self.straight, self.corridor = arm, space, straight, corridor
         self.blend, self.wrist_joints, self.own_rate = blend, wrist_joints, own_rate
         self.first, self.last = corridor.q[0, 4:7], corridor.q[-1, 4:7]
-        self.grid = np.linspace(0.0, 1.0, PATH_POINTS)
+        self.grid = np.linspace(0.0, 1.0, corridor.knots)
         self.on_grid = dict(zip(self.grid.tolist(), self.targets(self.grid), strict=True))
         self.knots: list[float] = [0.0]
         self.points: list[np.ndarray] = [corridor.q[0]]

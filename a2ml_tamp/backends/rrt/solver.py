@@ -22,6 +22,11 @@ time-parameterised with eq. 9's cosine profile along its length, slowed until ev
 stays within `velocity_fraction` of its velocity limit (the executor then stretches it for
 the acceleration limits). The trajectory passes the validator before it is returned as
 reached.
+
+Where the spline's bell is not one per goal variable, the A²ML path through the found
+corridor is tried (`corridor_path`); where no try over the whole corridor passes, the
+corridor is split at via states into movements rest to rest (`via_path`), each part's A²ML
+path timed by its own bell.
 """
 
 from __future__ import annotations
@@ -43,6 +48,7 @@ from a2ml_tamp.backends.rrt import ompl_adapter
 from a2ml_tamp.backends.rrt.corridor_path import (
     CORRIDOR_POINTS,
     Corridor,
+    CorridorPath,
     acting_options,
     bell_goal_peaks,
     corridor_path,
@@ -56,6 +62,7 @@ from a2ml_tamp.backends.rrt.path_timing import (
     time_optimal_duration,
 )
 from a2ml_tamp.backends.rrt.space import ConstrainedSpace, segment_is_all_goal
+from a2ml_tamp.backends.rrt.via_path import ViaPath, via_path, via_trajectory
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Kind, Segment, Space, StateVariable, progress
 from a2ml_tamp.motion.state_values import goal_value, residuals, state_of, state_values
@@ -143,6 +150,10 @@ between IK branches or ended in another one: the goal variables straight where t
 let them (a second try with the orientations on the corridor's own path at a constant rate
 made none more of the shipped push-box and cup-to-shelf problems' 44 RRT segments one bell
 each, and cost half as much smoothing time again)."""
+PART_TRIES = "straight; then tracked by differential IK if its walk failed, else own-rate"
+"""The A²ML paths tried on each part of a via path (`_part_path`), two at most: on the
+shipped problems every part that passes any of `CORRIDOR_TRIES` and `TRACKED_TRIES` passes
+one of these, at under half their cost."""
 _NO_WALK = ("no IK within the limits", "the IK branch jumps", "rad from the corridor's end")
 
 
@@ -217,6 +228,35 @@ def _chosen(
     if tried:
         smoothing["corridor_tried"] = tried
     return chosen.trajectory
+
+
+def _via_chosen(
+    smoothing: dict[str, Any],
+    found: Corridor,
+    path: ViaPath,
+    trajectory: JointTrajectory,
+    times: list[float],
+    tried: list[str],
+) -> None:
+    """The via path's description in `smoothing`: its movements, the via states' times
+    [s] and progress s along the found corridor, the most peaks of each goal variable in
+    one movement, and the whole-corridor tries that failed."""
+    count = path.movements
+    peaks: dict[str, int] = {}
+    for _, _, part in path.parts:
+        for symbol, n in part.peaks.items():
+            peaks[symbol] = max(peaks.get(symbol, 0), n)
+    smoothing.update(
+        corridor=f"A²ML path in {count} movements through {count - 1} via states",
+        duration=trajectory.duration,
+        goal_peaks=peaks,
+        via={
+            "movements": count,
+            "times": times,
+            "s": [float(found.s[first]) for first, _, _ in path.parts[1:]],
+        },
+        corridor_tried=list(tried),
+    )
 
 
 def _try_name(blend: float, wrist_joints: bool, own_rate: bool) -> str:
@@ -526,7 +566,12 @@ class RrtSolver:
             self.name,
             trajectory,
             message=f"path found in {mode} ({checked} configurations)"
-            + (f"; {stats['stretch']}" if "stretch" in stats else ""),
+            + (f"; {stats['stretch']}" if "stretch" in stats else "")
+            + (
+                f"; {smoothing['corridor']}"
+                if "via" in (smoothing := stats.get("smoothing", {}))
+                else ""
+            ),
             residuals=residuals,
             stats=stats,
         )
@@ -1034,8 +1079,103 @@ class RrtSolver:
             if not isinstance(chosen, str):
                 return _chosen(smoothing, name, chosen, tried)
             tried.append(f"{name}: {chosen}")
+        via = self._via_trajectory(arm, world, found, valid, radii, bells, tried, smoothing)
+        if via is not None:
+            return via
         smoothing["corridor"] = "the found path (" + "; ".join(tried) + ")"
         return None
+
+    def _via_trajectory(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        found: Corridor,
+        valid: Callable[[np.ndarray], bool],
+        radii: np.ndarray,
+        bells: _CorridorBells,
+        tried: list[str],
+        smoothing: dict[str, Any],
+    ) -> JointTrajectory | None:
+        """The A²ML path through `found` in movements rest to rest through via states of
+        the corridor (`via_path`), where every whole-corridor try failed (`tried`, the
+        reasons; the first IK walk failure's s is where the corridor is split first, else
+        `via_path` splits at the corridor's turn): validated
+        (stretched for the limits if need be), at most `CORRIDOR_SLOWDOWN` slower in all than
+        the spline's bell (`bells.spline_timing`), and described in `smoothing` (its "via":
+        the via states' times and s, the number of movements); None, the reason appended to
+        `tried`, when no split passes or the time budget is spent."""
+        if not tried or time.perf_counter() > self._deadline:
+            return None
+        named = [r for r in tried if _no_walk(r) and "s = " in r]  # where the walk failed
+        path = via_path(
+            arm, found, lambda part: self._part_path(arm, part, valid, radii), (named or tried)[0]
+        )
+        if isinstance(path, str):
+            tried.append(f"via states: {path}")
+            return None
+        trajectory, times = via_trajectory(arm, found, path, self.dt, self.velocity_fraction)
+        slow = bells.spline_timing
+        if slow is not None and trajectory.duration > CORRIDOR_SLOWDOWN * slow.duration:
+            total = trajectory.duration
+            tried.append(f"via states: {total:.2f} s against the spline's {slow.duration:.2f} s")
+            return None
+        report = validate_trajectory(arm, world, trajectory)
+        stretch = stretched_for_limits(arm, world, trajectory, report)
+        if stretch is not None:
+            trajectory, report = stretch.trajectory, stretch.after
+            times = [stretch.factor * t for t in times]  # the movements start at t = 0
+        if not report.ok:
+            tried.append(f"via states: {report.first_violation}")
+            return None
+        self._validated = (trajectory, report)
+        _via_chosen(smoothing, found, path, trajectory, times, tried)
+        smoothing["duration_bound"] = "stretched" if stretch is not None else "each movement's"
+        return trajectory
+
+    def _part_path(
+        self,
+        arm: Arm,
+        part: Corridor,
+        valid: Callable[[np.ndarray], bool],
+        radii: np.ndarray,
+    ) -> CorridorPath | str:
+        """One part's A²ML path for `_via_trajectory` (no duration test: a part is timed
+        alone): the straight one, then, as `PART_TRIES` says, tracked by differential IK
+        where the IK walk failed, else the orientations at their own rate; or the straight
+        one's reason."""
+        first = self._part_try(arm, part, valid, radii, (0.0, False, False), False)
+        if not isinstance(first, str):
+            return first
+        walk_failed = _no_walk(first)
+        options = (0.0, False, not walk_failed)
+        if not walk_failed and acting_options(
+            self._space, self._goal_variables, *options
+        ) == acting_options(self._space, self._goal_variables, 0.0, False, False):
+            return first  # no goal orientation: the same path as the straight one
+        second = self._part_try(arm, part, valid, radii, options, walk_failed)
+        return first if isinstance(second, str) else second
+
+    def _part_try(
+        self,
+        arm: Arm,
+        part: Corridor,
+        valid: Callable[[np.ndarray], bool],
+        radii: np.ndarray,
+        options: tuple[float, bool, bool],
+        tracked: bool,
+    ) -> CorridorPath | str:
+        return corridor_path(
+            arm,
+            self._space,
+            self._goal_variables,
+            part,
+            valid,
+            radii,
+            self.resolution,
+            *options,
+            deadline=self._deadline,
+            tracked=tracked,
+        )
 
     def _corridor_try(
         self,

@@ -1,0 +1,188 @@
+"""The A²ML path through a corridor in movements rest to rest through via states
+(a2ml_tamp.backends.rrt.via_path): where the straight path over the whole corridor leaves
+it, each part's path is one bell per goal variable, the parts meet at rest at corridor
+configurations, and the recursion stays within its bound."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from a2ml_tamp import load_arm
+from a2ml_tamp.backends.rrt import via_path as via
+from a2ml_tamp.backends.rrt.corridor_path import Corridor, CorridorPath, corridor_path
+from a2ml_tamp.language import Space, StateVariable
+from a2ml_tamp.outputs.likeness import segment_likeness
+from a2ml_tamp.scene import CollisionWorld, Scene, validate_trajectory
+
+GOALS = [StateVariable.P_W, StateVariable.O_W, StateVariable.THETA_SW]
+SYMBOLS = [v.symbol for v in GOALS]
+
+
+@pytest.fixture(scope="module")
+def arm():
+    return load_arm("coman_right_arm")
+
+
+def _swinging_corridor(arm):
+    """A joint path whose hand and elbow swing far out and back on the way."""
+    q0 = np.array(arm.home)
+    q1 = q0 + np.array([-0.5, -0.3, 0.2, -0.4, 0.2, 0.1, -0.2])
+    bump = np.array([0.0, 0.0, 0.8, 0.0, 0.9, 0.0, 0.8])
+    u = np.linspace(0.0, 1.0, 200)[:, None]
+    return q0 + u * (q1 - q0) + np.sin(np.pi * u) * bump
+
+
+def _tube(arm, q, width):
+    """A state check that stands for the obstacles: within `width` [rad] of the corridor."""
+
+    def valid(x):
+        return arm.within_limits(x) and float(np.min(np.linalg.norm(q - x, axis=1))) <= width
+
+    return valid
+
+
+@pytest.mark.parametrize("width", [0.1, 0.2])
+def test_a_swing_out_and_back_gets_one_bell_per_variable_in_each_movement(arm, width):
+    world = CollisionWorld(arm, Scene())
+    radii = world.motion_radii()
+    q = _swinging_corridor(arm)
+    valid = _tube(arm, q, width)
+    found = Corridor(arm, q)
+    whole = corridor_path(arm, Space.CPSA, GOALS, found, valid, radii, 0.005)
+    assert isinstance(whole, str) and "state check" in whole  # straight leaves the tube
+
+    def build(part):
+        return corridor_path(arm, Space.CPSA, GOALS, part, valid, radii, 0.005)
+
+    path = via.via_path(arm, found, build, whole)
+    assert isinstance(path, via.ViaPath), path
+    assert 2 <= path.movements <= via.MAX_MOVEMENTS
+    trajectory, times = via.via_trajectory(arm, found, path, 0.01, 0.9)
+    # exact at the ends and at the via states, which are the corridor's own configurations
+    np.testing.assert_array_equal(trajectory.q[[0, -1]], q[[0, -1]])
+    for (first, _, _), t in zip(path.parts[1:], times, strict=True):
+        k = int(np.argmin(np.abs(trajectory.t - t)))
+        assert trajectory.t[k] == pytest.approx(t)
+        np.testing.assert_array_equal(trajectory.q[k], found.q[first])
+        np.testing.assert_array_equal(trajectory.qd[k], 0.0)  # at rest: C¹ through the via
+    assert all(valid(x) for x in trajectory.q)
+    report = validate_trajectory(arm, world, trajectory)
+    assert report.ok, report
+    assert report.max_acceleration_ratio <= 1.0 and report.max_velocity_ratio <= 1.0
+    likeness = segment_likeness(arm, trajectory, SYMBOLS)
+    assert likeness["movements"] == path.movements
+    for symbol in SYMBOLS:
+        assert likeness["variables"][symbol]["movement_peaks"] == [1] * path.movements
+    assert likeness["wrist"]["movement_peaks"] == [1] * path.movements
+
+
+def test_a_joint_limit_the_whole_path_leaves_is_kept_by_its_parts(arm):
+    """A corridor that runs along a joint's limit and back: the straight states of the
+    whole corridor leave the limit (no IK within it, or the check refuses them); the
+    parts, split where it turns, stay within."""
+    world = CollisionWorld(arm, Scene())
+    radii = world.motion_radii()
+    q = _swinging_corridor(arm)
+    upper = float(np.max(q[:, 2])) - 0.05  # joint 3 may not swing quite as far
+
+    def valid(x):
+        return arm.within_limits(x) and x[2] <= upper + 0.3 and _tube(arm, q, 0.12)(x)
+
+    found = Corridor(arm, q)
+    whole = corridor_path(arm, Space.CPSA, GOALS, found, valid, radii, 0.005)
+    assert isinstance(whole, str)
+    path = via.via_path(
+        arm, found, lambda p: corridor_path(arm, Space.CPSA, GOALS, p, valid, radii, 0.005), whole
+    )
+    assert isinstance(path, via.ViaPath), path
+    trajectory, _ = via.via_trajectory(arm, found, path, 0.01, 0.9)
+    assert validate_trajectory(arm, world, trajectory).ok
+    assert all(valid(x) for x in trajectory.q)
+
+
+def test_the_recursion_never_builds_more_parts_than_allowed(arm):
+    found = Corridor(arm, _swinging_corridor(arm))
+    built = []
+
+    def refuse(part):
+        built.append(len(part.s))
+        return "it fails the state check near s = 0.500"
+
+    for allowed in (1, 2, 4, 6):
+        built.clear()
+        assert isinstance(via.via_path(arm, found, refuse, "peaks", allowed), str)
+        # a split into n parts builds at most 2 (n − 1) of them
+        assert len(built) <= max(0, 2 * (allowed - 1))
+        assert all(n >= via.MIN_PART_POINTS for n in built)
+
+
+def test_parts_are_split_where_the_ik_walk_failed_else_at_the_turn(arm):
+    found = Corridor(arm, _swinging_corridor(arm))
+    at = via.split_index(found, 0, "blend 0: the IK branch jumps at s = 0.300")
+    assert abs(found.s[at] - 0.3) < 0.02
+    turn = via.split_index(found, 0, "it fails the state check near s = 0.040")
+    assert 80 <= turn <= 120  # the swing's turning point, not the named s
+    short = Corridor(arm, _swinging_corridor(arm)[: 2 * via.MIN_PART_POINTS - 1])
+    assert via.split_index(short, 0, "peaks") is None
+
+
+def test_an_accepted_part_is_one_movement(arm):
+    found = Corridor(arm, _swinging_corridor(arm))
+    radii = CollisionWorld(arm, Scene()).motion_radii()
+    calls = []
+
+    def build(part):
+        calls.append(part)
+        path = corridor_path(arm, Space.CPSA, GOALS, part, lambda x: True, radii, 0.005)
+        assert isinstance(path, CorridorPath)
+        return path
+
+    path = via.via_path(arm, found, build, "peaks {'Ow': 2}")
+    assert isinstance(path, via.ViaPath) and path.movements == 2 and len(calls) == 2
+
+
+def test_the_rrt_takes_a_via_path_where_no_whole_corridor_path_passes(arm, monkeypatch):
+    """Every try over the whole corridor refused (as where the corridor changes IK branch):
+    the RRT splits the corridor at via states; the segment's trajectory is the movements
+    rest to rest, validated, one bell per goal variable in each, described in its stats
+    and its message."""
+    from a2ml_tamp.backends.base import SegmentStatus
+    from a2ml_tamp.backends.registry import get_solver
+    from a2ml_tamp.backends.rrt import solver as rrt
+    from a2ml_tamp.backends.rrt.corridor_path import PATH_POINTS
+    from tests.backends.test_corridor_path import _bar_world, _goal_segment
+
+    real = rrt.corridor_path
+
+    def whole_refused(arm_, space, goals, corridor, *args, **kwargs):
+        if corridor.knots == PATH_POINTS:  # the whole corridor, not a part of it
+            return "the IK branch jumps at s = 0.500 (refused by the test)"
+        return real(arm_, space, goals, corridor, *args, **kwargs)
+
+    monkeypatch.setattr(rrt, "corridor_path", whole_refused)
+    world = _bar_world(arm)
+    q0 = arm.home.copy()
+    q_goal = q0.copy()
+    q_goal[0], q_goal[1] = -1.2, -0.6
+    result = get_solver("rrt").solve(
+        arm, world, _goal_segment(arm, q_goal), q0, time_budget=10.0, seed=0
+    )
+    assert result.status is SegmentStatus.REACHED, result.message
+    smoothing = result.stats["smoothing"]
+    via_stats = smoothing["via"]
+    count = via_stats["movements"]
+    assert 2 <= count <= via.MAX_MOVEMENTS
+    assert len(via_stats["times"]) == len(via_stats["s"]) == count - 1
+    assert f"A²ML path in {count} movements through {count - 1} via states" in result.message
+    np.testing.assert_allclose(result.q_final, q_goal, atol=1e-9)
+    trajectory = result.trajectory
+    for t in via_stats["times"]:
+        k = int(np.argmin(np.abs(trajectory.t - trajectory.t[0] - t)))
+        np.testing.assert_array_equal(trajectory.qd[k], 0.0)
+    report = validate_trajectory(arm, world, trajectory)
+    assert report.ok and report.min_clearance > 0.0
+    assert report.max_acceleration_ratio <= 1.0 and report.max_velocity_ratio <= 1.0
+    likeness = segment_likeness(arm, trajectory, SYMBOLS)
+    assert likeness["movements"] == count
+    assert all(v["movement_peaks"] == [1] * count for v in likeness["variables"].values())
