@@ -13,7 +13,12 @@ from a2ml_tamp import load_arm
 from a2ml_tamp.backends.base import SegmentStatus
 from a2ml_tamp.backends.registry import get_solver
 from a2ml_tamp.backends.rrt import solver as rrt
-from a2ml_tamp.backends.rrt.corridor_path import Corridor, CorridorPath, corridor_path
+from a2ml_tamp.backends.rrt.corridor_path import (
+    PATH_POINTS,
+    Corridor,
+    CorridorPath,
+    corridor_path,
+)
 from a2ml_tamp.backends.rrt.path_timing import bell_timed, progress_timed, smooth_path
 from a2ml_tamp.language import Space, StateVariable, parse
 from a2ml_tamp.outputs.likeness import segment_likeness
@@ -309,7 +314,8 @@ def test_tries_that_build_the_same_path_are_run_once(arm, monkeypatch):
     calls = []
 
     def refuse(*args, **kwargs):
-        calls.append(args[7:10])
+        if args[3].knots == PATH_POINTS:  # a try over the whole corridor, not a via part
+            calls.append(args[7:10])
         return "refused by the test"
 
     monkeypatch.setattr(rrt, "corridor_path", refuse)
