@@ -150,11 +150,13 @@ joint space) than the one simplified to collision-free only."""
 MARGIN_SHARE = 0.9
 """The share of the start's or goal's own clearance a path keeps where that is below the
 safety distance."""
-CORRIDOR_TRIES = ((0.0, False, False), (0.0, False, True), (0.0, True, False), (0.5, False, True))
+CORRIDOR_TRIES = ((0.0, False, False), (0.0, False, True))
 """(blend, wrist_joints, own_rate) of the A²ML paths tried in turn (`corridor_path`):
-straight first (O_w by slerp), then the corridor's own orientation path at a constant rate,
-O_w straight in the wrist joints (which keep their limits), and the orientation's own path
-with half the corridor's deviation of the other variables."""
+straight first (O_w by slerp), then the corridor's own orientation path at a constant rate.
+(O_w straight in the wrist joints, and the orientation's own path with half the corridor's
+deviation of the other variables, were tried third and fourth until the via states came:
+over 12 shipped (problem, robot) pairs they failed 31 times of 31 where the first two had,
+each walk ~25 ms, and the via states then passed: dropped, the smoothing 0.3–0.5 s less.)"""
 CORRIDOR_SLOWDOWN = 2.0
 """The A²ML path is taken when its bell is at most this factor slower than the spline's."""
 TRACKED_TRIES = ((0.0, False, False),)
