@@ -135,6 +135,11 @@ def _max_rates(trajectory: JointTrajectory) -> np.ndarray:
     )
 
 
+def _travel(trajectory: JointTrajectory) -> float:
+    """[rad] the joints' path length through the samples."""
+    return float(np.sum(np.linalg.norm(np.diff(np.asarray(trajectory.q), axis=0), axis=1)))
+
+
 def _contact(world: CollisionWorld, q: np.ndarray) -> str:
     """The closest pair at q and its distance [mm] (negative: penetration)."""
     distance, index = world.closest_pair(q)
@@ -159,6 +164,11 @@ over 12 shipped (problem, robot) pairs they failed 31 times of 31 where the firs
 each walk ~25 ms, and the via states then passed: dropped, the smoothing 0.3–0.5 s less.)"""
 CORRIDOR_SLOWDOWN = 2.0
 """The A²ML path is taken when its bell is at most this factor slower than the spline's."""
+VIA_DETOUR = 1.4
+"""A via path is taken when its joints travel at most this factor farther than along the
+smoothed found path: its parts follow the found corridor's own configurations, which the
+smoothing has shortened (Centauro's reach of the can on shelf_pick_place/swap: 12.1 rad by
+via states, 7.8 rad along the smoothed path, for a straight 1.9 rad)."""
 TRACKED_TRIES = ((0.0, False, False),)
 """The options of the A²ML paths tracked by differential IK (`corridor_path(tracked=True)`),
 tried in turn after `CORRIDOR_TRIES` when one of them had no IK within the limits, jumped
@@ -1134,6 +1144,10 @@ class RrtSolver:
         if slow is not None and trajectory.duration > CORRIDOR_SLOWDOWN * slow.duration:
             total = trajectory.duration
             tried.append(f"via states: {total:.2f} s against the spline's {slow.duration:.2f} s")
+            return None
+        if slow is not None and _travel(trajectory) > VIA_DETOUR * _travel(slow.trajectory):
+            travel, smooth = _travel(trajectory), _travel(slow.trajectory)
+            tried.append(f"via states: the joints travel {travel:.2f} rad, {smooth:.2f} smoothed")
             return None
         report = validate_trajectory(arm, world, trajectory)
         stretch = stretched_for_limits(arm, world, trajectory, report)
