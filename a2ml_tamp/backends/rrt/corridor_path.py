@@ -55,7 +55,7 @@ from a2ml_tamp.trajectory import JointTrajectory
 
 CORRIDOR_POINTS = 200
 """Configurations of the found path its corridor is read at (FK at each)."""
-PATH_POINTS = 100
+PATH_POINTS = 200
 """States of the A²ML path (the knots of its spline in s), before refinement."""
 MAX_JOINT_STEP = 0.08
 """[rad] the largest joint change between two knots; more after `REFINEMENTS` halvings of
