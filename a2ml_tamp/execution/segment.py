@@ -20,7 +20,7 @@ from a2ml_tamp.execution.acceptance import (
     slowed_down,
 )
 from a2ml_tamp.execution.soft_holds import accept_soft_holds, relax_soft_holds
-from a2ml_tamp.execution.soft_paths import followed_in_one_bell
+from a2ml_tamp.execution.soft_paths import followed_in_one_bell, reached_in_one_bell
 from a2ml_tamp.execution.solver_choice import SolverCache
 from a2ml_tamp.language import Segment
 from a2ml_tamp.scene import CollisionWorld
@@ -149,4 +149,6 @@ def _judged(task: SegmentTask, name: str, target: Segment, result: SegmentResult
         )
         result = followed_in_one_bell(arm, world, result, timed, task.q_start)
     result = on_target_or_stalled(result, timed, soft)
+    if name == "qp":  # a damper that took hold mid-way: the realised path in one bell
+        result = reached_in_one_bell(arm, world, result, timed)
     return not_thrashing(arm, world, result)

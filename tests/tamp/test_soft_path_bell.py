@@ -71,3 +71,50 @@ def test_the_flagship_raise_hand_soft_path_is_one_bell(robot: str) -> None:
         assert all(peaks[g]["peaks"] == 1 for g in goals), (robot, peaks)
         assert "one_bell" in record.result.stats and "first speed dip" in record.result.message
     assert result.verification["ok"] is True  # the whole plan, in its scene
+
+
+def _two_surges(arm, rest: bool):
+    """A QP-like REACHED result along a bent joint path whose speed has two bells (a brake
+    half-way, as when a collision damper takes hold, and the catch-up), or one."""
+    from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
+    from a2ml_tamp.trajectory import JointTrajectory
+
+    t = np.linspace(0.0, 2.0, 201)
+    rate = _bells(t, [0.6, 1.4]) if rest else _bells(t, [1.0])
+    s = np.concatenate([[0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) * np.diff(t))])
+    s, rate = s / s[-1], rate / s[-1]
+    direction = np.array([0.5, -0.3, 0.4, 0.5, 0.0, 0.2, -0.3])
+    bend = np.array([0.0, 0.1, 0.0, 0.0, 0.1, 0.0, 0.0])
+    q = arm.home + s[:, None] * direction + np.sin(math.pi * s)[:, None] * bend
+    qd = rate[:, None] * (direction + math.pi * np.cos(math.pi * s)[:, None] * bend)
+    return SegmentResult(
+        status=SegmentStatus.REACHED,
+        backend="qp",
+        trajectory=JointTrajectory(t, q, qd),
+        message="reached",
+        residuals={"Pw": 0.0},
+        stats={},
+    )
+
+
+def test_a_reached_segment_braked_mid_way_is_re_timed_in_one_bell() -> None:
+    """The wrist's two bells become one along the same path, from the same start to the same
+    end, no faster than it was, validated; one bell already is left as it is."""
+    from a2ml_tamp.execution.soft_paths import reached_in_one_bell
+    from a2ml_tamp.language import parse
+    from a2ml_tamp.motion.kinematic_series import kinematic_series
+    from a2ml_tamp.scene import CollisionWorld, validate_trajectory
+
+    arm = load_arm("human_right_arm")
+    world = CollisionWorld(arm)
+    segment = parse("Pw^g([0.2, -0.2, -0.3], T=2) +Pa Pw^-p(void, T=2)")
+    braked = _two_surges(arm, rest=True)
+    assert first_dip(kinematic_series(arm, braked.trajectory).wrist_speed) is not None
+    timed = reached_in_one_bell(arm, world, braked, segment)
+    assert timed is not braked and "one bell" in timed.message
+    assert first_dip(kinematic_series(arm, timed.trajectory).wrist_speed) is None
+    np.testing.assert_allclose(timed.trajectory.q[[0, -1]], braked.trajectory.q[[0, -1]], atol=1e-9)
+    assert timed.trajectory.duration >= braked.trajectory.duration - 1e-9
+    assert validate_trajectory(arm, world, timed.trajectory).ok
+    smooth = _two_surges(arm, rest=False)
+    assert reached_in_one_bell(arm, world, smooth, segment) is smooth

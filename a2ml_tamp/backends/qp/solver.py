@@ -10,10 +10,13 @@ At every control step (fixed rate 1/dt) it solves
 
 - J = J_cs or J_tr (eq. 8) of the segment's space, at the current configuration;
 - Vᵗ = V_ref(t) + K e(t): V_ref from the cosine profiles of the segment's primitives (eq. 9,
-  `SegmentReference`, evaluated once on the step grid) plus feedback on the state error e
-  between the reference and the actual state (velocity-based kinematic control, ref. [55]:
-  the real path converges to the planned one). e: positions x_ref − x [m], orientations the
-  rotation vector of R_ref Rᵀ, θ_sw wrapped to (−π, π], θ_e plain [rad]; K = `gain` [1/s];
+  `SegmentReference`, evaluated once on the step grid; where its configurations would take
+  a wrist joint beyond its limits, O_w's reference is blended inside them over the whole
+  segment, `within_wrist_limits`, instead of the QP braking against the limit mid-way) plus
+  feedback on the state error e between the reference and the actual state (velocity-based
+  kinematic control, ref. [55]: the real path converges to the planned one). e: positions
+  x_ref − x [m], orientations the rotation vector of R_ref Rᵀ, θ_sw wrapped to (−π, π],
+  θ_e plain [rad]; K = `gain` [1/s];
 - W diagonal with the paper's schedule (`WeightSchedule`): path-constrained primitives
   constant, goal-directed ones equal at start and end and lower in between;
 - f_min, f_max: for each joint, max(−q'_max, −κ_q (q̃ − q_min)) and min(q'_max,
@@ -81,6 +84,7 @@ from a2ml_tamp.backends.qp.result import (
     within_tolerance,
 )
 from a2ml_tamp.backends.qp.weights import WeightSchedule
+from a2ml_tamp.backends.qp.wrist_reference import within_wrist_limits
 from a2ml_tamp.errors import A2mlError
 from a2ml_tamp.language import Segment, SegmentReference, Space, SpaceState
 from a2ml_tamp.scene import CollisionWorld
@@ -273,6 +277,12 @@ class _Run:
         times = dt * np.arange(self.track_steps + 1)
         reference = SegmentReference(segment, SpaceState.from_states(*arm.states(q_start)))
         states, velocities = reference_on_grid(reference, times)
+        replanned = within_wrist_limits(
+            arm, self.space, states, velocities, q_start, times, duration
+        )
+        self.wrist_blend: dict[str, float] = {}
+        if replanned is not None:  # O_w's reference kept within the wrist joints' limits
+            states, velocities, self.wrist_blend = replanned
         self.states = states.tolist()
         self.velocities = velocities.tolist()
         self.end_state = reference_on_grid(reference, np.array([duration]))[0][0].tolist()
@@ -457,6 +467,7 @@ class _Run:
             "qp_failures": self.backend.failures,
             "max_tracking_error": _max_errors(self.space, tracking),
             "acceleration_bound_share": self.clipped_share,
+            "wrist_reference_blend": self.wrist_blend,
             "solve_s": perf_counter() - clock,
         }
         return conclude(
