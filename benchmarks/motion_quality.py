@@ -13,9 +13,9 @@ Per (problem, robot), one solve (seed 0) with the problem's own scene and the ro
 - max velocity ratio (|q̇| / limit, the validator's);
 - per segment (the segment's own trajectory, rest to rest): the wrist-speed peaks by the
   likeness rule, counted per movement (the segment split at its internal rests, the via
-  stops: `outputs.likeness.movement_bounds`; the most peaks of one movement; prominence
+  stops: `motion.movements.movement_bounds`; the most peaks of one movement; prominence
   ≥ 5 % of that movement's maximum; a wrist that never reaches 5 mm/s in a movement is
-  held there, no peak: `outputs.likeness.HELD_SPEED`), and its via stops (movements − 1);
+  held there, no peak: `motion.movements.HELD_SPEED`), and its via stops (movements − 1);
   "multi-peaked" counts segments with more than one, "worst" is the most peaks of one
   segment; the same for the segment's goal-directed
   variables (eq. 9 gives each one bell: a segment counts when any has more than one); and
@@ -79,14 +79,9 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
     """One solve's figures (module docstring)."""
     from a2ml_tamp.facade import solve
     from a2ml_tamp.language import Kind
-    from a2ml_tamp.motion.kinematic_series import kinematic_series
-    from a2ml_tamp.outputs.likeness import (
-        PEAK_PROMINENCE,
-        count_prominent_peaks,
-        motion_likeness,
-        movement_bounds,
-        segment_likeness,
-    )
+    from a2ml_tamp.motion.kinematic_series import PEAK_PROMINENCE, kinematic_series
+    from a2ml_tamp.motion.movements import count_prominent_peaks, movement_bounds
+    from a2ml_tamp.outputs.likeness import motion_likeness, segment_likeness
 
     domain = domain_problem.split("/")[0]
     began = time.perf_counter()

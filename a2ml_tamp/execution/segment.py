@@ -1,7 +1,8 @@
 """One segment refined: its solvers tried in turn within the time left, each answer judged
 (stretched for timing faults, soft holds accepted, a soft path followed, ends within the
-tolerances, no thrashing), a thrashing search given other seeds, a QP stalled against its
-soft holds tried again with them given way, until one finishes it."""
+tolerances, no thrashing; a reached QP motion whose variables progress unevenly rebuilt
+as the A²ML path through its own path), a thrashing search given other seeds, a QP
+stalled against its soft holds tried again with them given way, until one finishes it."""
 
 from __future__ import annotations
 
@@ -19,6 +20,7 @@ from a2ml_tamp.execution.acceptance import (
     on_target_or_stalled,
     slowed_down,
 )
+from a2ml_tamp.execution.qp_as_corridor import qp_as_corridor
 from a2ml_tamp.execution.soft_holds import accept_soft_holds, relax_soft_holds
 from a2ml_tamp.execution.soft_paths import followed_in_one_bell, reached_in_one_bell
 from a2ml_tamp.execution.solver_choice import SolverCache
@@ -85,7 +87,7 @@ def solve_segment(task: SegmentTask, order: list[str], solvers: SolverCache) -> 
             seed=task.seed + task.index + reseed * RESEED,
         )
         used = name
-        result = _judged(task, name, target, result)
+        result = _judged(task, name, target, result, solvers)
         attempts.append((name, result.status.value, result.message))
         if result.done:
             break
@@ -134,7 +136,9 @@ def _target(
     return relaxed, frozenset()
 
 
-def _judged(task: SegmentTask, name: str, target: Segment, result: SegmentResult) -> SegmentResult:
+def _judged(
+    task: SegmentTask, name: str, target: Segment, result: SegmentResult, solvers: SolverCache
+) -> SegmentResult:
     """A solver's answer as the action sees it (see the module docstring)."""
     arm, world, timed, soft = task.arm, task.world, task.segment, task.soft
     result = slowed_down(arm, world, result, target, soft)
@@ -151,4 +155,7 @@ def _judged(task: SegmentTask, name: str, target: Segment, result: SegmentResult
     result = on_target_or_stalled(result, timed, soft)
     if name == "qp":  # a damper that took hold mid-way: the realised path in one bell
         result = reached_in_one_bell(arm, world, result, timed)
+        remaining = min(task.deadline - time.perf_counter(), task.segment_budget)
+        rrt = solvers.get("rrt", frozenset())  # its A²ML path through the QP's path
+        result = qp_as_corridor(arm, world, result, target, rrt, max(0.0, remaining))
     return not_thrashing(arm, world, result)

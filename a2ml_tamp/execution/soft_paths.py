@@ -80,7 +80,7 @@ def bell_timed(arm: Arm, q: np.ndarray, at_least: float, dt: float) -> JointTraj
     return progress_timed(arm, path, at_least, dt, PEAK_RATIO, ends=(q[0], q[-1])).trajectory
 
 
-def _tracked_symbols(segment: Segment) -> set[str]:
+def tracked_symbols(segment: Segment) -> set[str]:
     """The variables whose speed a segment's bell is judged by: its goals, its paths (not
     the holds) and the wrist."""
     tracked = {
@@ -106,12 +106,12 @@ def reached_in_one_bell(
     series = kinematic_series(arm, trajectory)
     if first_dip(series.wrist_speed) is None or _wrist_travel(series) < MIN_WRIST_TRAVEL:
         return result
-    dipped = {v for v in _tracked_symbols(segment) if first_dip(series.speed(v)) is not None}
+    dipped = {v for v in tracked_symbols(segment) if first_dip(series.speed(v)) is not None}
     stepped = hand_in_step(arm, segment, trajectory.q)
     for q, how in ((stepped, ", its hand in step with the wrist"), (trajectory.q, "")):
         if q is None:
             continue
-        timed = _one_bell(arm, world, q, trajectory, _tracked_symbols(segment) - dipped)
+        timed = _one_bell(arm, world, q, trajectory, tracked_symbols(segment) - dipped)
         if timed is None:
             continue
         stats = {**result.stats, "wrist_bell": {"duration_s": timed.duration, "hand": bool(how)}}
@@ -167,7 +167,7 @@ def followed_in_one_bell(
         return result
     series = kinematic_series(arm, trajectory)
     dips = [
-        k for k in (first_dip(series.speed(v)) for v in _tracked_symbols(segment)) if k is not None
+        k for k in (first_dip(series.speed(v)) for v in tracked_symbols(segment)) if k is not None
     ]
     if not dips:
         return result

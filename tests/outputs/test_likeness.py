@@ -13,14 +13,13 @@ from a2ml_tamp import load_arm
 from a2ml_tamp.backends.base import SegmentStatus
 from a2ml_tamp.backends.registry import get_solver
 from a2ml_tamp.language import parse
+from a2ml_tamp.motion.movements import count_prominent_peaks, movement_bounds
 from a2ml_tamp.outputs.likeness import (
     BELL_NORMALISED_JERK,
     MINIMUM_JERK_NORMALISED_JERK,
     circular_range,
-    count_prominent_peaks,
     likeness_table,
     motion_likeness,
-    movement_bounds,
     segment_likeness,
     speed_profile,
 )

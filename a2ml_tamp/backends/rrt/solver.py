@@ -1111,6 +1111,39 @@ class RrtSolver:
         smoothing["corridor"] = "the found path (" + "; ".join(tried) + ")"
         return None
 
+    def through_path(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        segment: Segment,
+        q_path: np.ndarray,
+        time_budget: float,
+    ) -> tuple[JointTrajectory | None, dict[str, Any]]:
+        """The segment's A²ML path through another solver's collision-free joint path
+        `q_path` (m, 7) — a QP's whose goal variables progress unevenly — made as this
+        solver makes one through its own found path (`_corridor_trajectory`: the wrist
+        follows the path, the other goal variables move straight in step with it, via
+        states where one movement does not pass), from the same start to the same end,
+        validated, within `time_budget` [s], or None where none passes; and its description
+        (`stats["smoothing"]`: how it was built, or why none passed). The caller judges its
+        duration and travel."""
+        started = time.perf_counter()
+        self._begin(world, segment, started + time_budget)
+        radii = world.motion_radii()
+
+        def valid(q: np.ndarray) -> bool:
+            return arm.within_limits(q) and not world.in_collision(q)
+
+        stats: dict[str, Any] = {"smoothing": {"spline": False}}
+        corridor = _polyline(list(np.asarray(q_path, dtype=float)), CORRIDOR_POINTS)
+        nominal = float(segment.duration)  # type: ignore[arg-type]  # complete: a number
+        trajectory = self._corridor_trajectory(
+            arm, world, corridor, valid, radii, nominal, None, stats
+        )
+        smoothing: dict[str, Any] = stats["smoothing"]
+        smoothing["seconds"] = time.perf_counter() - started
+        return trajectory, smoothing
+
     def _via_trajectory(
         self,
         arm: Arm,
