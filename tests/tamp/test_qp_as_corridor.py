@@ -121,3 +121,27 @@ def test_a_rebuilt_path_whose_joints_travel_too_far_is_refused(arm, monkeypatch)
     kept = rebuild.qp_as_corridor(arm, world, result, segment, RrtSolver(), 20.0)
     assert kept.trajectory is result.trajectory
     assert "by the QP" in kept.stats["a2ml_path"]["refused"]
+
+
+@pytest.mark.slow
+def test_the_shelf_retreats_of_centauro_are_rebuilt_with_fewer_peaks():
+    """shelf_pick_place/cup_to_shelf on Centauro: the retreat's QP motion (the wrist's
+    orientation and position swinging out and back, three peaks each) is rebuilt in
+    movements with fewer peaks, and the plan still verifies."""
+    from a2ml_tamp.facade import solve
+
+    result = solve("shelf_pick_place", "shelf_pick_place/cup_to_shelf", robot="centauro_right_arm")
+    assert result.status == "solved", result.message
+    rebuilt = [
+        record.result
+        for step in result.steps
+        if step.result is not None
+        for record in step.result.segments
+        if "peaks" in record.result.stats.get("a2ml_path", {})
+    ]
+    assert rebuilt, "no QP segment was rebuilt: revisit this test"
+    for segment in rebuilt:
+        tried = segment.stats["a2ml_path"]
+        assert rebuild._excess(tried["peaks"]) < rebuild._excess(tried["peaks_before"])
+        assert "rebuilt as the A²ML path" in segment.message
+    assert result.verification["ok"] is True
