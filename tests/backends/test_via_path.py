@@ -186,3 +186,18 @@ def test_the_rrt_takes_a_via_path_where_no_whole_corridor_path_passes(arm, monke
     likeness = segment_likeness(arm, trajectory, SYMBOLS)
     assert likeness["movements"] == count
     assert all(v["movement_peaks"] == [1] * count for v in likeness["variables"].values())
+
+
+def test_a_via_path_is_split_at_the_turn_where_tracking_passed_the_walk_failure():
+    """The first split: where the IK walk failed, unless a try tracked past the failure by
+    differential IK failed by its peaks only (then at the corridor's turn: `split_index`
+    of a peaks reason); with `at_turn` False always where the walk failed."""
+    from a2ml_tamp.backends.rrt.solver import _split_reason
+
+    walk = "blend 0: no IK within the limits at s = 0.023"
+    tracked = "blend 0, tracked by differential IK: peaks {'theta_sw': 1, 'Pw': 2}"
+    assert _split_reason([walk, tracked], True) == "peaks {'theta_sw': 1, 'Pw': 2}"
+    assert _split_reason([walk, tracked], False) == walk
+    ended = "blend 0, tracked by differential IK: the tracked path ends 2.95 rad from the end"
+    assert _split_reason([walk, ended], True) == walk  # tracking did not pass it
+    assert _split_reason(["blend 0: peaks {'Ow': 2}"], True) == "blend 0: peaks {'Ow': 2}"

@@ -188,6 +188,22 @@ def _no_walk(reason: str) -> bool:
     return any(text in reason for text in _NO_WALK)
 
 
+def _tracked_too_many_peaks(reason: str) -> bool:
+    """Whether a try tracked by differential IK (past the walk's failure) failed by peaks."""
+    return reason.startswith("peaks ")
+
+
+def _split_reason(tried: list[str], at_turn: bool) -> str:
+    """The whole-corridor tries' reason a via path is split by (`via_path`): where the IK
+    walk failed, unless `at_turn` and a try tracked past it by differential IK failed by
+    peaks only (the corridor's turn is then where to split), else the first try's."""
+    tracked = [r for r in tried if "tracked by differential IK" in r]
+    if at_turn and any(_tracked_too_many_peaks(r.split(": ", 1)[-1]) for r in tracked):
+        return tracked[-1].split(": ", 1)[-1]
+    named = [r for r in tried if _no_walk(r) and "s = " in r]  # where the walk failed
+    return (named or tried)[0]
+
+
 class _CorridorBells:
     """eq. 9's bell on an A²ML path's spline (`progress_timed`, ending at the found path's
     own `ends`), and the duration test `corridor_path` runs before its state check: the
@@ -407,6 +423,7 @@ class RrtSolver:
             b.variable for b in segment.basics if b.kind is Kind.GOAL
         ]
         self._margin = self._path_margin = 0.0  # the checks' margin [m], the path's
+        self._split_at_turn = True  # a via part tracked past its walk's failure: at the turn
 
     def _problem(
         self,
@@ -1123,25 +1140,38 @@ class RrtSolver:
         `q_path` (m, 7) — a QP's whose goal variables progress unevenly — made as this
         solver makes one through its own found path (`_corridor_trajectory`: the wrist
         follows the path, the other goal variables move straight in step with it, via
-        states where one movement does not pass), from the same start to the same end,
+        states where one movement does not pass; a wrist the segment holds is checked for one
+        bell too, and if no path passes so, not), from the same start to the same end,
         validated, within `time_budget` [s], or None where none passes; and its description
         (`stats["smoothing"]`: how it was built, or why none passed). The caller judges its
         duration and travel."""
         started = time.perf_counter()
         self._begin(world, segment, started + time_budget)
+        goals = self._goal_variables
         radii = world.motion_radii()
 
         def valid(q: np.ndarray) -> bool:
             return arm.within_limits(q) and not world.in_collision(q)
 
-        stats: dict[str, Any] = {"smoothing": {"spline": False}}
         corridor = _polyline(list(np.asarray(q_path, dtype=float)), CORRIDOR_POINTS)
         nominal = float(segment.duration)  # type: ignore[arg-type]  # complete: a number
-        trajectory = self._corridor_trajectory(
-            arm, world, corridor, valid, radii, nominal, None, stats
-        )
-        smoothing: dict[str, Any] = stats["smoothing"]
+        checks = [[*goals, StateVariable.P_W], goals] if StateVariable.P_W not in goals else [goals]
+        refused: list[str] = []
+        for checked in checks:  # a held wrist's one bell checked too, then not
+            self._goal_variables = checked
+            stats: dict[str, Any] = {"smoothing": {"spline": False}}
+            trajectory = self._corridor_trajectory(
+                arm, world, corridor, valid, radii, nominal, None, stats
+            )
+            smoothing: dict[str, Any] = stats["smoothing"]
+            if trajectory is not None or time.perf_counter() > self._deadline:
+                break
+            refused.append(str(smoothing.get("corridor")))
         smoothing["seconds"] = time.perf_counter() - started
+        if refused:
+            smoothing["refused_with_the_wrist_checked" if trajectory else "corridor"] = "; ".join(
+                refused
+            )
         return trajectory, smoothing
 
     def _via_trajectory(
@@ -1157,43 +1187,66 @@ class RrtSolver:
     ) -> JointTrajectory | None:
         """The A²ML path through `found` in movements rest to rest through via states of
         the corridor (`via_path`), where every whole-corridor try failed (`tried`, the
-        reasons; the first IK walk failure's s is where the corridor is split first, else
-        `via_path` splits at the corridor's turn): validated
+        reasons; the corridor is split first at its turn where a try tracked past the IK
+        walk's failure failed by peaks only, and if that via path is refused, at the first
+        walk failure's s; else `via_path` splits at the corridor's turn): validated
         (stretched for the limits if need be), at most `CORRIDOR_SLOWDOWN` slower in all than
         the spline's bell (`bells.spline_timing`), and described in `smoothing` (its "via":
         the via states' times and s, the number of movements); None, the reason appended to
         `tried`, when no split passes or the time budget is spent."""
         if not tried or time.perf_counter() > self._deadline:
             return None
-        named = [r for r in tried if _no_walk(r) and "s = " in r]  # where the walk failed
-        path = via_path(
-            arm, found, lambda part: self._part_path(arm, part, valid, radii), (named or tried)[0]
-        )
+        refused: list[str] = []
+        for at_turn in (True, False):  # past a walk failure that tracking passed: the turn
+            self._split_at_turn = at_turn
+            reason = _split_reason(tried, at_turn)
+            if not at_turn and reason == _split_reason(tried, True) and refused:
+                break  # the same splits as the try before
+            chosen = self._via_checked(arm, world, found, valid, radii, bells, reason)
+            if isinstance(chosen, str):
+                refused.append(chosen)
+                if time.perf_counter() > self._deadline:
+                    break
+                continue
+            trajectory, path, times, stretched = chosen
+            _via_chosen(smoothing, found, path, trajectory, times, tried + refused)
+            smoothing["duration_bound"] = "stretched" if stretched else "each movement's"
+            return trajectory
+        tried.extend(f"via states: {r}" for r in dict.fromkeys(refused))
+        return None
+
+    def _via_checked(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        found: Corridor,
+        valid: Callable[[np.ndarray], bool],
+        radii: np.ndarray,
+        bells: _CorridorBells,
+        reason: str,
+    ) -> tuple[JointTrajectory, ViaPath, list[float], bool] | str:
+        """`_via_trajectory`'s via path split first by `reason`, its trajectory, the via
+        states' times and whether it was stretched, validated and kept as validated; or
+        why it is refused."""
+        path = via_path(arm, found, lambda part: self._part_path(arm, part, valid, radii), reason)
         if isinstance(path, str):
-            tried.append(f"via states: {path}")
-            return None
+            return path
         trajectory, times = via_trajectory(arm, found, path, self.dt, self.velocity_fraction)
         slow = bells.spline_timing
         if slow is not None and trajectory.duration > CORRIDOR_SLOWDOWN * slow.duration:
-            total = trajectory.duration
-            tried.append(f"via states: {total:.2f} s against the spline's {slow.duration:.2f} s")
-            return None
+            return f"{trajectory.duration:.2f} s against the spline's {slow.duration:.2f} s"
         if slow is not None and _travel(trajectory) > VIA_DETOUR * _travel(slow.trajectory):
             travel, smooth = _travel(trajectory), _travel(slow.trajectory)
-            tried.append(f"via states: the joints travel {travel:.2f} rad, {smooth:.2f} smoothed")
-            return None
+            return f"the joints travel {travel:.2f} rad, {smooth:.2f} smoothed"
         report = validate_trajectory(arm, world, trajectory)
         stretch = stretched_for_limits(arm, world, trajectory, report)
         if stretch is not None:
             trajectory, report = stretch.trajectory, stretch.after
             times = [stretch.factor * t for t in times]  # the movements start at t = 0
         if not report.ok:
-            tried.append(f"via states: {report.first_violation}")
-            return None
+            return str(report.first_violation)
         self._validated = (trajectory, report)
-        _via_chosen(smoothing, found, path, trajectory, times, tried)
-        smoothing["duration_bound"] = "stretched" if stretch is not None else "each movement's"
-        return trajectory
+        return trajectory, path, times, stretch is not None
 
     def _part_path(
         self,
@@ -1216,7 +1269,10 @@ class RrtSolver:
         ) == acting_options(self._space, self._goal_variables, 0.0, False, False):
             return first  # no goal orientation: the same path as the straight one
         second = self._part_try(arm, part, valid, radii, options, walk_failed)
-        return first if isinstance(second, str) else second
+        if isinstance(second, str):  # split where the walk failed, or where tracking passed it
+            at_turn = self._split_at_turn and walk_failed and _tracked_too_many_peaks(second)
+            return second if at_turn else first
+        return second
 
     def _part_try(
         self,
