@@ -82,6 +82,7 @@ from a2ml_tamp.backends.qp.result import (
     within_tolerance,
 )
 from a2ml_tamp.backends.qp.weights import WeightSchedule
+from a2ml_tamp.backends.qp.wrist_reference import within_wrist_limits
 from a2ml_tamp.errors import A2mlError
 from a2ml_tamp.language import Segment, SegmentReference, Space, SpaceState
 from a2ml_tamp.scene import CollisionWorld
@@ -274,6 +275,12 @@ class _Run:
         times = dt * np.arange(self.track_steps + 1)
         reference = SegmentReference(segment, SpaceState.from_states(*arm.states(q_start)))
         states, velocities = reference_on_grid(reference, times)
+        replanned = within_wrist_limits(
+            arm, self.space, states, velocities, q_start, times, duration
+        )
+        self.wrist_blend: dict[str, float] = {}
+        if replanned is not None:  # O_w's reference kept within the wrist joints' limits
+            states, velocities, self.wrist_blend = replanned
         self.states = states.tolist()
         self.velocities = velocities.tolist()
         self.end_state = reference_on_grid(reference, np.array([duration]))[0][0].tolist()
@@ -458,6 +465,7 @@ class _Run:
             "qp_failures": self.backend.failures,
             "max_tracking_error": _max_errors(self.space, tracking),
             "acceleration_bound_share": self.clipped_share,
+            "wrist_reference_blend": self.wrist_blend,
             "solve_s": perf_counter() - clock,
         }
         return conclude(
