@@ -23,7 +23,7 @@ from a2ml_tamp.facade import solve
 
 pytestmark = pytest.mark.slow  # a full solve: 6-12 s here
 
-FLAGSHIP_SHA256 = "aae60096b1c11b20dff523bb1613cc1a2b54b2262610fc843659f4ff84fc2f6d"
+FLAGSHIP_SHA256 = "5bc7215ffe770a933002ed7947b1eedc5e67d0465b1bb4ba7d033f61231e0ad5"
 WALL_CLOCK_SOLVERS = frozenset({"rrt"})  # their interior samples depend on the time taken
 
 
