@@ -352,22 +352,34 @@ class AnalyticIk:
         return out
 
     def nearest(
-        self, r: Vec, l: Vec, alpha: float, hand: Mat, seed: np.ndarray, margin: float = 0.0
+        self,
+        r: Vec,
+        l: Vec,
+        alpha: float,
+        hand: Mat,
+        seed: np.ndarray,
+        margin: float = 0.0,
+        within: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> np.ndarray | None:
         """The solution within the limits nearest `seed` (the first of `candidates(...,
         within_limits_only=True)`), or None: branch and bound, the shoulder–elbow branches
         taken nearest first, and a branch's wrist left unsolved once its q1..q4 alone lie
         farther from the seed than the best whole solution found. With `margin`, the first
-        of those candidates that also keeps `margin` from every limit."""
+        of those candidates that also keeps `margin` from every limit; with `within` (low,
+        high), per joint, the first that also lies between those instead."""
         lower, upper = self.lower, self.upper
+        if within is None:
+            low = [x + margin for x in lower]
+            high = [x - margin for x in upper]
+        else:
+            low, high = within[0].tolist(), within[1].tolist()
+        narrowed = within is not None or margin > 0.0
         seed_values = seed.tolist()
         arms = []
         for arm_values, _, rotation4, _, _ in self.arm_candidates(
             r, l, alpha, seed, within_limits_only=True
         ):
-            if margin > 0.0 and any(
-                not lower[j] + margin <= arm_values[j] <= upper[j] - margin for j in range(4)
-            ):
+            if narrowed and any(not low[j] <= arm_values[j] <= high[j] for j in range(4)):
                 continue
             partial = sum((arm_values[j] - seed_values[j]) ** 2 for j in range(4))
             arms.append((partial, arm_values, rotation4))
@@ -385,9 +397,7 @@ class AnalyticIk:
                     values[4 + j], excess = wrap_into_limits(
                         wrist_angles[j], lower[4 + j], upper[4 + j], seed_values[4 + j]
                     )
-                    if excess > 0.0 or not (
-                        lower[4 + j] + margin <= values[4 + j] <= upper[4 + j] - margin
-                    ):
+                    if excess > 0.0 or not low[4 + j] <= values[4 + j] <= high[4 + j]:
                         break
                     distance += (values[4 + j] - seed_values[4 + j]) ** 2
                 else:

@@ -538,14 +538,16 @@ class Arm:
         state: CpsaState | HatState,
         q_seed: np.ndarray | list[float] | None = None,
         margin: float = 0.0,
+        within: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> np.ndarray | None:
         """The solution nearest the seed that keeps `margin` [rad] from every limit, or None:
         the first of `ik_branches` inside the narrowed limits, found without solving every
-        branch (the optimisers' inner loop)."""
+        branch (the optimisers' inner loop). `within` (low, high) [rad], per joint inside
+        the limits, narrows them instead of `margin`."""
         seed = self._seed(q_seed)
         if isinstance(state, CpsaState):
-            return self._ik.nearest(*self._cpsa_problem(state), seed, margin)
-        return self._ik.nearest(*self._hat_problem(state), seed, margin)
+            return self._ik.nearest(*self._cpsa_problem(state), seed, margin, within)
+        return self._ik.nearest(*self._hat_problem(state), seed, margin, within)
 
     def ik_arm_joints(
         self, state: CpsaState | HatState, q_seed: np.ndarray | list[float] | None = None

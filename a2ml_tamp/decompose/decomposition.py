@@ -204,8 +204,11 @@ class _Decomposer:
         return primitive_space(self.g1, g2 if g2 is not None else self.path.primitive)
 
     def search(self, seed_q: np.ndarray) -> ConfigurationSearch:
-        """A configuration search for one optimiser, seeded at `seed_q`."""
-        return ConfigurationSearch(self.arm, self.clearance, self.safety_distance, seed_q)
+        """A configuration search for one optimiser, seeded at `seed_q`, for a motion from
+        the action's start (a joint the start has within the limit margin may stay there)."""
+        return ConfigurationSearch(
+            self.arm, self.clearance, self.safety_distance, seed_q, start=self.q_start
+        )
 
     def infeasible(self, reason: str, search: ConfigurationSearch) -> _Infeasible:
         """The stop of an optimiser that found nothing, with the search's cause kind."""

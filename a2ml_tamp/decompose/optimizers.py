@@ -57,7 +57,11 @@ from a2ml_tamp.motion.state_values import (
 from a2ml_tamp.rotations import rotvec_matrix
 
 POSITION_SCALE = 0.1  # [m] that count like 1 rad in the error
-LIMIT_MARGIN = 0.005  # [rad] a computed goal keeps this far inside every joint limit
+LIMIT_MARGIN = 0.005  # [rad] a computed goal keeps this far inside every limit (`narrowed_limits`)
+ROUND_OFF = 1e-9
+"""[rad] How much closer to a limit than the motion's start a computed goal may come where
+the start lies within `LIMIT_MARGIN` of it: the IK's round-off on a joint the motion does not
+move (`narrowed_limits`)."""
 INFEASIBLE = 1e3  # added to the error of an infeasible candidate
 
 ClearanceFunction = Callable[[np.ndarray], float]
@@ -65,6 +69,24 @@ ClearanceFunction = Callable[[np.ndarray], float]
 
 def scaled(variable: StateVariable, error: float) -> float:
     return error / POSITION_SCALE if variable is StateVariable.P_W else error
+
+
+def narrowed_limits(arm: Arm, start: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """(low, high) [rad] per joint a computed configuration must lie between: the limits
+    narrowed by `LIMIT_MARGIN`, but never past the motion's `start` (None: no start). A
+    joint the start already has within the margin may end as close to its limit as it
+    starts (less `ROUND_OFF`), no closer: where the motion cannot move that joint (a
+    retract's shoulder turning about the vertical leaves the Panda's panda_joint2 where it
+    is), the margin alone would rule out every end, the start's own included, for a
+    configuration the arm is in."""
+    low = arm.lower + LIMIT_MARGIN
+    high = arm.upper - LIMIT_MARGIN
+    if start is None:
+        return low, high
+    start = np.asarray(start, dtype=float)
+    low = np.minimum(low, np.maximum(arm.lower, start - ROUND_OFF))
+    high = np.maximum(high, np.minimum(arm.upper, start + ROUND_OFF))
+    return low, high
 
 
 @dataclass
@@ -81,6 +103,14 @@ class ConfigurationSearch:
     )  # of the candidates so far: 2 reach, 1 limits, ≥0.5 clearance
     branch: tuple[int, int, int] | None = None
     """The IK branch (`Arm.branch_of`) every configuration must lie on; None: any."""
+    start: np.ndarray | None = None
+    """The configuration the motion starts from (`narrowed_limits`); None: the margin alone."""
+    low: np.ndarray = field(init=False, repr=False)
+    high: np.ndarray = field(init=False, repr=False)
+    """The limits every configuration keeps within (`narrowed_limits`)."""
+
+    def __post_init__(self) -> None:
+        self.low, self.high = narrowed_limits(self.arm, self.start)
 
     @property
     def infeasibility_kind(self) -> str:
@@ -120,12 +150,10 @@ class ConfigurationSearch:
         if worst >= self.safety_distance:
             return nearest, 0.0
         # the nearest collides: the other solutions inside the limits, nearest first
-        lower = self.arm.lower + LIMIT_MARGIN
-        upper = self.arm.upper - LIMIT_MARGIN
         others = [
             c.q
             for c in self.arm.ik_branches(state, self.seed)
-            if np.all(c.q >= lower) and np.all(c.q <= upper) and not np.array_equal(c.q, nearest)
+            if self._inside(c.q) and not np.array_equal(c.q, nearest)
         ]
         for q in others:
             gap = self.clearance(q)
@@ -134,16 +162,16 @@ class ConfigurationSearch:
             worst = max(worst, gap)
         return None, 0.5 + max(0.0, self.safety_distance - worst)
 
+    def _inside(self, q: np.ndarray) -> bool:
+        return bool(np.all(q >= self.low) and np.all(q <= self.high))
+
     def _nearest(self, state: CpsaState | HatState) -> np.ndarray | None:
-        """The IK solution nearest the seed LIMIT_MARGIN inside every limit (on `branch`)."""
+        """The IK solution nearest the seed within `low`..`high` (on `branch`)."""
         if self.branch is None:
-            return self.arm.ik_nearest(state, self.seed, LIMIT_MARGIN)
-        lower = self.arm.lower + LIMIT_MARGIN
-        upper = self.arm.upper - LIMIT_MARGIN
+            return self.arm.ik_nearest(state, self.seed, within=(self.low, self.high))
         for candidate in self.arm.ik_branches(state, self.seed):
-            q = candidate.q
-            if candidate.branch == self.branch and np.all(q >= lower) and np.all(q <= upper):
-                return q
+            if candidate.branch == self.branch and self._inside(candidate.q):
+                return candidate.q
         return None
 
 
