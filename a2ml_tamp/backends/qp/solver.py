@@ -10,7 +10,9 @@ At every control step (fixed rate 1/dt) it solves
 
 - J = J_cs or J_tr (eq. 8) of the segment's space, at the current configuration;
 - Vᵗ = V_ref(t) + K e(t): V_ref from the cosine profiles of the segment's primitives (eq. 9,
-  `SegmentReference`, evaluated once on the step grid) plus
+  `SegmentReference`, evaluated once on the step grid; where its configurations would take
+  a wrist joint beyond its limits, O_w's reference is blended inside them over the whole
+  segment, `within_wrist_limits`, instead of the QP braking against the limit mid-way) plus
   feedback on the state error e between the reference and the actual state (velocity-based
   kinematic control, ref. [55]: the real path converges to the planned one). e: positions
   x_ref − x [m], orientations the rotation vector of R_ref Rᵀ, θ_sw wrapped to (−π, π],
