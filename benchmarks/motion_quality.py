@@ -24,8 +24,10 @@ Per (problem, robot), one solve (seed 0) with the problem's own scene and the ro
   + 1 rad;
 - the median over the segments of the wrist's normalised jerk (Hogan & Sternad; eq. 9's bell
   19.74, minimum jerk 18.97) and the trajectory's duration [s];
-- the time the sampling backend's smoothing took (`stats["smoothing"]["seconds"]` of the
-  segments: spline, state checks, bell timing) and its share of the solve time.
+- the time the smoothing took (`stats["smoothing"]["seconds"]` of the RRT segments: spline,
+  A²ML path, via states, state checks, bell timing; and `stats["a2ml_path"]["seconds"]` of
+  the QP segments rebuilt as the A²ML path through their own path, or tried) and its share
+  of the solve time.
 
 The "before" figures (this script on the tree before acceleration limits, smoothing and the
 thrashing checks) are kept in benchmarks/motion_quality_before.json; the suite prints both.
@@ -116,6 +118,7 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
             own = record.result.trajectory
             stats = record.result.stats
             smoothing += float((stats.get("smoothing") or {}).get("seconds", 0.0))
+            smoothing += float((stats.get("a2ml_path") or {}).get("seconds") or 0.0)
             stretched += stats.get("stretched_by") is not None
             if len(own) < 2:
                 continue
@@ -330,7 +333,7 @@ def suite_of(rows: dict[str, Any]) -> harness.SuiteResult:
             if r.get("smoothing_s") is not None:
                 suite.rows.append(
                     harness.Row(
-                        f"motion quality: RRT smoothing within that solve ({label})",
+                        f"motion quality: smoothing within that solve ({label})",
                         harness.Timing.of([r["smoothing_s"]]),
                         note=f"{100 * r['smoothing_s'] / r['solve_s']:.0f} % of the solve",
                     )
