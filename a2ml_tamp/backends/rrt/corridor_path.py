@@ -65,6 +65,7 @@ END_TOLERANCE = 1e-4
 """[rad] how close the path's last configuration must come to the corridor's."""
 
 Values = dict[StateVariable, object]
+_ROTATIONS = (StateVariable.O_W, StateVariable.O_S)
 
 
 @dataclass(frozen=True)
@@ -122,14 +123,9 @@ class Corridor:
         self.start, self.end = kept[0], kept[-1]
         # smooth in s (C² splines: a kink of the read-off corridor would be a kink of q(s))
         self._points = CubicSpline(self.s, [v[StateVariable.P_W] for v in kept], axis=0)
-        self._rotations = {
-            variable: RotationSpline(self.s, Rotation.from_matrix([v[variable] for v in kept]))
-            for variable in (StateVariable.O_W, StateVariable.O_S)
-        }
-        self._own = {}  # each rotation's own arc-length fraction along the corridor
-        for variable in self._rotations:
-            turned = path_length(variable, kept)
-            self._own[variable] = turned / turned[-1] if turned[-1] > 1e-3 else self.s
+        # built when first asked for (a try that moves a rotation straight needs neither)
+        self._rotations: dict[StateVariable, RotationSpline] = {}
+        self._own: dict[StateVariable, np.ndarray] = {}  # a rotation's own arc-length fraction
         swivel = np.unwrap([float(v[StateVariable.THETA_SW]) for v in kept])  # type: ignore[arg-type]
         elbow = np.array([float(v[StateVariable.THETA_E]) for v in kept])  # type: ignore[arg-type]
         self._angles = {
@@ -137,25 +133,35 @@ class Corridor:
             StateVariable.THETA_E: CubicSpline(self.s, elbow),
         }
 
+    def _rotation(self, variable: StateVariable) -> RotationSpline:
+        """The corridor's rotation spline of O_w or O_s in s."""
+        if variable not in self._rotations:
+            rotations = Rotation.from_matrix([v[variable] for v in self.values])
+            self._rotations[variable] = RotationSpline(self.s, rotations)
+        return self._rotations[variable]
+
     def value(self, variable: StateVariable, s: np.ndarray) -> np.ndarray:
         """The corridor's values of `variable` at the progresses s (n,): (n, 3) points,
         (n, 3, 3) rotations or (n,) angles."""
         if variable is StateVariable.P_W:
             return np.asarray(self._points(s))
-        if variable in self._rotations:
-            return self._rotations[variable](s).as_matrix()
+        if variable in _ROTATIONS:
+            return self._rotation(variable)(s).as_matrix()
         return np.asarray(self._angles[variable](s))
 
     def at_own_rate(self, variable: StateVariable, s: np.ndarray) -> np.ndarray:
         """The corridor's own values of a rotation where it has turned the fractions s of
         its whole turn: the corridor's orientation path at a constant rate in s."""
+        if variable not in self._own:
+            turned = path_length(variable, self.values)
+            self._own[variable] = turned / turned[-1] if turned[-1] > 1e-3 else self.s
         return self.value(variable, np.interp(s, self._own[variable], self.s))
 
     def straight(self, variable: StateVariable, s: np.ndarray) -> np.ndarray:
         """eq. 9's interpolation of `variable` from the corridor's start to its end value
         (rotations by slerp: a constant angular velocity; θ_sw the short way round)."""
         a, b = self.start[variable], self.end[variable]
-        if variable in self._rotations:
+        if variable in _ROTATIONS:
             turn = Rotation.from_matrix(np.asarray(b) @ np.asarray(a).T).as_rotvec()
             return Rotation.from_rotvec(np.outer(s, turn)).as_matrix() @ np.asarray(a)
         change = float(b) - float(a)  # type: ignore[arg-type]
@@ -169,7 +175,7 @@ class Corridor:
         if blend == 0.0:
             return straight
         own = self.value(variable, s)
-        if variable in self._rotations:
+        if variable in _ROTATIONS:
             deviation = Rotation.from_matrix(np.einsum("nji,njk->nik", straight, own))
             turn = Rotation.from_rotvec(blend * deviation.as_rotvec()).as_matrix()
             return np.einsum("nij,njk->nik", straight, turn)
@@ -327,18 +333,28 @@ def _walked(
 
 
 def _tracked(
-    builder: _PathBuilder, variables: Sequence[StateVariable], deadline: float | None
+    builder: _PathBuilder,
+    variables: Sequence[StateVariable],
+    deadline: float | None,
+    state_is_valid: Callable[[np.ndarray], bool],
 ) -> tuple[np.ndarray, np.ndarray, dict[str, int]] | str:
     """The knots (s, q) of the A²ML path by differential IK (`tracked_path.tracked_knots`
     on the grid in s: the joint limits bound it, the goal variables deviate from straight
-    where one binds, the joints are pulled towards the corridor's) and its goal peaks, or
-    why there are none."""
+    where one binds, the joints are pulled towards the corridor's; a knot that fails
+    `state_is_valid` ends it) and its goal peaks, or why there are none."""
     corridor, grid = builder.corridor, builder.grid
     postures = np.column_stack([np.interp(grid, corridor.s, corridor.q[:, k]) for k in range(7)])
     postures[0], postures[-1] = corridor.q[0], corridor.q[-1]
     targets = [builder.on_grid[s] for s in grid.tolist()]
     tracked = tracked_knots(
-        builder.arm, builder.space, builder.straight, targets, postures, TRACK_VARIANT, deadline
+        builder.arm,
+        builder.space,
+        builder.straight,
+        targets,
+        postures,
+        TRACK_VARIANT,
+        deadline,
+        state_is_valid,
     )
     if isinstance(tracked, str):
         return tracked
@@ -382,7 +398,10 @@ def corridor_path(
         space, goal_variables, blend, wrist_joints, own_rate
     )
     builder = _PathBuilder(arm, space, straight, corridor, blend, wrist_joints, own_rate)
-    knots = (_tracked if tracked else _walked)(builder, goal_variables, deadline)
+    if tracked:
+        knots = _tracked(builder, goal_variables, deadline, state_is_valid)
+    else:
+        knots = _walked(builder, goal_variables, deadline)
     if isinstance(knots, str):
         return knots
     s, q, peaks = knots
@@ -392,7 +411,7 @@ def corridor_path(
     refusal = None if refuse is None else refuse(spline)
     if refusal is not None:
         return refusal
-    failing = failing_pieces(spline, s, state_is_valid, radii, resolution)
+    failing = failing_pieces(spline, s, state_is_valid, radii, resolution, first_only=True)
     if failing:
         return f"it fails the state check near s = {s[failing[0]]:.3f}"
     return CorridorPath(spline, blend, wrist_joints, own_rate, peaks, tracked)

@@ -84,25 +84,76 @@ def _distinct(points: Sequence[np.ndarray]) -> np.ndarray:
     return array[keep]
 
 
+class BoundedCheck:
+    """A state check in two parts: joint bounds, which `failing_pieces` tests for all its
+    states at once, and the rest (`rest`, e.g. the collision check), asked only of the
+    states within them. Called on one state, it is the whole check."""
+
+    def __init__(
+        self, lower: np.ndarray, upper: np.ndarray, rest: Callable[[np.ndarray], bool]
+    ) -> None:
+        self.lower, self.upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
+        self.rest = rest
+
+    def within(self, states: np.ndarray) -> np.ndarray:
+        """Whether each row of `states` (n, dof) lies within the bounds."""
+        return np.all((states >= self.lower) & (states <= self.upper), axis=1)
+
+    def __call__(self, q: np.ndarray) -> bool:
+        return bool(self.within(np.asarray(q, dtype=float)[None])[0]) and self.rest(q)
+
+
+PROBE_POINTS = 33
+"""Points per spline piece its largest point speed is estimated at."""
+
+
+def _piece_states(
+    spline: CubicSpline, knots: np.ndarray, radii: np.ndarray, resolution: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """The states the state check of every piece [knots[k], knots[k+1]] looks at (its end,
+    not its start, and dense enough that no point moves more than `resolution` between two),
+    all pieces' in order, and the index where each piece's begin (one more: the end)."""
+    knots = np.asarray(knots, dtype=float)
+    widths = np.diff(knots)
+    fractions = np.linspace(0.0, 1.0, PROBE_POINTS)
+    probe = knots[:-1, None] + widths[:, None] * fractions  # (pieces, PROBE_POINTS)
+    speed = np.abs(spline.derivative()(probe.ravel())) @ radii  # [m] per unit of u
+    rate = speed.reshape(probe.shape).max(axis=1)
+    reach = rate * widths * 1.1  # margin for the probe's coarseness
+    counts = np.maximum(2, np.ceil(reach / resolution).astype(int) + 1) - 1
+    starts = np.concatenate([[0], np.cumsum(counts)])
+    u = np.concatenate(
+        [knots[k] + widths[k] * np.arange(1, n + 1) / n for k, n in enumerate(counts.tolist())]
+    )
+    u[starts[1:] - 1] = knots[1:]  # each piece's end exactly at its knot
+    return np.asarray(spline(u)), starts
+
+
 def failing_pieces(
     spline: CubicSpline,
     knots: np.ndarray,
     state_is_valid: Callable[[np.ndarray], bool],
     radii: np.ndarray,
     resolution: float,
+    first_only: bool = False,
 ) -> list[int]:
     """The indices k of the spline pieces [knots[k], knots[k+1]] that fail the state check
-    (checked no coarser than `resolution` of point motion)."""
-    derivative = spline.derivative()
+    (checked no coarser than `resolution` of point motion); with `first_only`, the first of
+    them only (the later pieces are not checked). A `BoundedCheck` has its bounds tested
+    for every state at once, its `rest` asked of those within them."""
+    states, starts = _piece_states(spline, knots, radii, resolution)
+    check = state_is_valid
+    if isinstance(state_is_valid, BoundedCheck):
+        within = state_is_valid.within(states)
+        check = state_is_valid.rest
+    else:
+        within = np.ones(len(states), dtype=bool)
     failing = []
     for k in range(len(knots) - 1):
-        probe = np.linspace(knots[k], knots[k + 1], 33)
-        rate = float(np.max(np.abs(derivative(probe)) @ radii))  # [m] per unit of u
-        reach = rate * (knots[k + 1] - knots[k]) * 1.1  # margin for the probe's coarseness
-        count = max(2, math.ceil(reach / resolution) + 1)
-        for q in spline(np.linspace(knots[k], knots[k + 1], count)[1:]):
-            if not state_is_valid(q):
-                failing.append(k)
+        a, b = int(starts[k]), int(starts[k + 1])
+        if not within[a:b].all() or not all(check(q) for q in states[a:b]):
+            failing.append(k)
+            if first_only:
                 break
     return failing
 

@@ -56,6 +56,7 @@ from a2ml_tamp.backends.rrt.corridor_path import (
 from a2ml_tamp.backends.rrt.path_smoothing import linear, round_corners, shortcut
 from a2ml_tamp.backends.rrt.path_timing import (
     BellTiming,
+    BoundedCheck,
     bell_timed,
     progress_timed,
     smooth_path,
@@ -914,7 +915,7 @@ class RrtSolver:
             arm,
             world,
             points[np.unique(np.linspace(0, len(points) - 1, CORRIDOR_POINTS).astype(int))],
-            lambda q: arm.within_limits(q) and self._clear(world, q),
+            BoundedCheck(arm.lower, arm.upper, lambda q: self._clear(world, q)),
             world.motion_radii(),
             nominal,
             None,
@@ -983,9 +984,8 @@ class RrtSolver:
         polyline does (the polyline is then timed as before)."""
         began = time.perf_counter()
 
-        def valid(q: np.ndarray) -> bool:
-            return arm.within_limits(q) and bool(problem.is_valid(q))
-
+        # the joint limits tested for many states at once, then the search's own check
+        valid = BoundedCheck(arm.lower, arm.upper, lambda q: bool(problem.is_valid(q)))
         spline = self._joint_spline(path, valid, radii, stats)
         world = self._world
         if spline is None:

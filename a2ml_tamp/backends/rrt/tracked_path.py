@@ -32,7 +32,7 @@ import ctypes
 import itertools
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import daqp
 import numpy as np
@@ -112,6 +112,7 @@ class _Tracker:
     def __init__(self, arm: Arm, space: Space, weights: np.ndarray, posture: float) -> None:
         self.evaluator = arm.evaluator("cpsa" if space is Space.CPSA else "hat")
         self.weights, self.posture = weights, posture
+        self._weight_list = weights.tolist()
         self.lower = arm.lower
         self.upper = arm.upper
         self._no_rows = np.zeros((0, 7))
@@ -123,7 +124,7 @@ class _Tracker:
         """One QP step δq from q towards the flat `target` state, pulled to `posture`, to
         within `margin` of the joint limits."""
         evaluator = self.evaluator
-        evaluator.update(q, self.weights.tolist())
+        evaluator.update(q, self._weight_list)
         jacobian = evaluator.jacobian  # W J
         error = self.weights * np.asarray(evaluator.error(target))
         hessian = jacobian.T @ jacobian + (self.posture + DAMPING) * np.eye(7)
@@ -164,11 +165,14 @@ def tracked_knots(
     postures: np.ndarray,
     variant: tuple[float, float],
     deadline: float | None = None,
+    state_is_valid: Callable[[np.ndarray], bool] | None = None,
 ) -> np.ndarray | str:
     """The joints (n, 7) tracking the n `targets` (module docstring) from `postures[0]`, the
     corridor's configurations at the same progresses (its first and last the corridor's
     own), the last exactly `postures[-1]`, with the pull μ and triangle weight a of
-    `variant`; or why not: past `deadline` (perf_counter), or the tracked end more than
+    `variant`; or why not: past `deadline` (perf_counter), an inner knot's joints fail
+    `state_is_valid` (checked as each is found: a path through them fails the state check
+    there, so the knots after it are not tracked), or the tracked end more than
     `END_TOLERANCE` from the corridor's end configuration."""
     posture, triangle_weight = variant
     tracker = _Tracker(arm, space, row_weights(space, straight, triangle_weight), posture)
@@ -179,6 +183,8 @@ def tracked_knots(
             return f"the time budget ran out tracking at knot {k} of {last}"
         target = flat_state(space, targets[k])
         points.append(tracker.settle(points[-1], target, postures[k], k == last))
+        if state_is_valid is not None and k < last and not state_is_valid(points[-1]):
+            return f"it fails the state check at its knot {k} of {last}"
     miss = float(np.max(np.abs(points[-1] - postures[-1])))
     if miss > END_TOLERANCE:
         return f"the tracked path ends {miss:.3g} rad from the corridor's end configuration"
