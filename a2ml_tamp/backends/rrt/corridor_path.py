@@ -55,8 +55,15 @@ from a2ml_tamp.trajectory import JointTrajectory
 
 CORRIDOR_POINTS = 200
 """Configurations of the found path its corridor is read at (FK at each)."""
-PATH_POINTS = 200
-"""States of the A²ML path (the knots of its spline in s), before refinement."""
+PATH_POINTS = 100
+"""States of the A²ML path (the knots of its spline in s), before refinement. (200 until
+the peaks were also counted on the spline between its knots, `BETWEEN_KNOTS`: the IK walk
+was the largest part of the smoothing.)"""
+BETWEEN_KNOTS = 4
+"""The spline q(s) of a path that passes every other check is evaluated this many times
+per knot interval (its knots among them), and each goal variable's peaks counted there
+again: a second peak between two knots (a swivel angle swinging out and back within one
+interval) refuses it as one at the knots does."""
 MAX_JOINT_STEP = 0.08
 """[rad] the largest joint change between two knots; more after `REFINEMENTS` halvings of
 the step in s is a jump between IK branches."""
@@ -185,13 +192,28 @@ class Corridor:
         return straight + blend * difference
 
 
+_CPSA = {StateVariable.P_W, StateVariable.O_W, StateVariable.THETA_SW}
+
+
+def _cpsa_values(arm: Arm, q: np.ndarray) -> Values:
+    """The CPSA variables at q (`state_values` less the HAT's: one pass fewer)."""
+    cpsa = arm.cpsa(q)
+    return {
+        StateVariable.P_W: cpsa.P_w,
+        StateVariable.O_W: cpsa.O_w,
+        StateVariable.THETA_SW: float(cpsa.theta_sw),
+    }
+
+
 def goal_peaks(
     arm: Arm, q: np.ndarray, s: np.ndarray, variables: Sequence[StateVariable]
 ) -> dict[str, int]:
     """The speed peaks under eq. 9's bell along s of each of `variables` (configurations q
     at s; the likeness rule's prominence), a held variable (below 1 mrad or 1 mm of travel)
     none."""
-    values = [state_values(arm, qi) for qi in q]
+    values = [_cpsa_values(arm, qi) for qi in q] if set(variables) <= _CPSA else None
+    if values is None:
+        values = [state_values(arm, qi) for qi in q]
     out = {}
     for variable in variables:
         length = path_length(variable, values)
@@ -414,4 +436,16 @@ def corridor_path(
     failing = failing_pieces(spline, s, state_is_valid, radii, resolution, first_only=True)
     if failing:
         return f"it fails the state check near s = {s[failing[0]]:.3f}"
+    dense = between_knots(s)
+    peaks = goal_peaks(arm, spline(dense), dense, goal_variables)
+    if any(p > 1 for p in peaks.values()):
+        return f"peaks between the knots {peaks}"
     return CorridorPath(spline, blend, wrist_joints, own_rate, peaks, tracked)
+
+
+def between_knots(s: np.ndarray) -> np.ndarray:
+    """The progresses s with `BETWEEN_KNOTS` − 1 more, evenly, in each interval."""
+    s = np.asarray(s, dtype=float)
+    fractions = np.arange(BETWEEN_KNOTS) / BETWEEN_KNOTS
+    inner = s[:-1, None] + np.diff(s)[:, None] * fractions
+    return np.concatenate([inner.ravel(), s[-1:]])

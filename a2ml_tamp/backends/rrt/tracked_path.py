@@ -29,7 +29,6 @@ within `END_TOLERANCE` of it.
 from __future__ import annotations
 
 import ctypes
-import itertools
 import math
 import time
 from collections.abc import Callable, Sequence
@@ -195,17 +194,18 @@ def tracked_knots(
 def path_length(variable: StateVariable, values: Sequence[Values]) -> np.ndarray:
     """The cumulative path length of one variable along states [m or rad]: the wrist's
     distance, a rotation's angle, an angle's change (θ_sw the short way round)."""
-    steps = []
-    for a, b in itertools.pairwise(values):
-        x, y = a[variable], b[variable]
-        if variable is StateVariable.P_W:
-            steps.append(float(np.linalg.norm(np.asarray(y) - np.asarray(x))))
-        elif variable in (StateVariable.O_W, StateVariable.O_S):
-            relative = np.asarray(x).T @ np.asarray(y)
-            steps.append(math.acos(max(-1.0, min(1.0, 0.5 * (float(np.trace(relative)) - 1.0)))))
-        else:
-            difference = float(y) - float(x)  # type: ignore[arg-type]
-            if variable is StateVariable.THETA_SW:
-                difference = math.remainder(difference, 2.0 * math.pi)
-            steps.append(abs(difference))
+    column = np.asarray([values_k[variable] for values_k in values], dtype=float)
+    if len(column) < 2:
+        return np.zeros(len(column))
+    if variable is StateVariable.P_W:
+        steps = np.linalg.norm(np.diff(column, axis=0), axis=1)
+    elif variable in (StateVariable.O_W, StateVariable.O_S):
+        # the angle of R_aᵀ R_b: its trace is the sum of the elementwise products
+        trace = np.einsum("nij,nij->n", column[:-1], column[1:])
+        steps = np.arccos(np.clip(0.5 * (trace - 1.0), -1.0, 1.0))
+    else:
+        steps = np.diff(column)
+        if variable is StateVariable.THETA_SW:  # math.remainder's: to the nearest turn
+            steps = steps - 2.0 * math.pi * np.round(steps / (2.0 * math.pi))
+        steps = np.abs(steps)
     return np.concatenate([[0.0], np.cumsum(steps)])
