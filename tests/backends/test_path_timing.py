@@ -70,3 +70,40 @@ def test_the_wrist_speed_is_one_bell(arm):
     assert timing.bound == "nominal" and timing.duration == 2.0
     likeness = motion_likeness(arm, timing.trajectory)
     assert likeness.wrist.unimodal and likeness.joints.unimodal
+
+
+def test_a_bounded_check_tests_the_bounds_of_every_state_first_and_asks_the_rest_within(arm):
+    """`failing_pieces` with a `BoundedCheck`: the same pieces fail as with the whole check
+    asked state by state, the rest is never asked of a state outside the bounds, and with
+    `first_only` nothing after the first failing piece is checked."""
+    from scipy.interpolate import CubicSpline
+
+    from a2ml_tamp.backends.rrt.path_timing import BoundedCheck, failing_pieces
+
+    world = CollisionWorld(arm, Scene())
+    radii = world.motion_radii()
+    knots = np.linspace(0.0, 1.0, 6)
+    q0 = np.array(arm.home)
+    swing = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
+    points = [q0 + 0.1 * k * swing for k in range(6)]
+    spline = CubicSpline(knots, points, axis=0)
+    upper = arm.upper.copy()
+    upper[3] = q0[3] + 0.25  # the pieces past 0.25 rad of joint 4 leave the bounds
+    asked: list[np.ndarray] = []
+
+    def rest(q):
+        asked.append(q)
+        return bool(q[0] < 1e9)
+
+    def whole(q):
+        return bool(np.all(q >= arm.lower) and np.all(q <= upper)) and rest(q)
+
+    expected = failing_pieces(spline, knots, whole, radii, 0.005)
+    asked.clear()
+    check = BoundedCheck(arm.lower, upper, rest)
+    assert failing_pieces(spline, knots, check, radii, 0.005) == expected == [2, 3, 4]
+    assert asked and all(q[3] <= upper[3] for q in asked)
+    asked.clear()
+    assert failing_pieces(spline, knots, check, radii, 0.005, first_only=True) == [2]
+    assert all(q[3] <= q0[3] + 0.2 + 1e-12 for q in asked)  # pieces 0 and 1 only
+    assert check(points[1]) and not check(points[4])
