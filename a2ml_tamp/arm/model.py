@@ -384,6 +384,33 @@ class Arm:
         """The CPSA state (P_w, O_w, θ_sw) at q (eq. 10; θ_sw conventions: `swivel`)."""
         return self._cpsa_of(self.pose(q))
 
+    def cpsa_along(self, qs: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """P_w (n, 3), O_w (n, 3, 3) and θ_sw (n,) at the configurations qs (n, 7): `cpsa` of
+        each, with the links' frame products done for all of them at once (a path's
+        variables, where one `cpsa` call per configuration would cost several times more)."""
+        qs = np.asarray(qs, dtype=float).reshape(-1, 7)
+        frames = np.empty((3, len(qs), 4, 4))
+        model, data = self.model, self.data
+        for k, q in enumerate(qs):
+            pin.forwardKinematics(model, data, q)
+            frames[0, k] = data.oMi[3].homogeneous
+            frames[1, k] = data.oMi[4].homogeneous
+            frames[2, k] = data.oMi[7].homogeneous
+        link3 = frames[0] @ self._link3_vectors
+        wrist = (frames[1] @ self._wrist_in_4)[:, 0:3]
+        O_w = (frames[2] @ self._hand_in_7)[:, 0:3, 4:7]
+        P_w = wrist - link3[:, 0:3, 4]
+        theta_sw = np.empty(len(qs))
+        for k, q4 in enumerate(qs[:, 3].tolist()):
+            _, c_z, c_y, _, _ = self._triangle.at(q4)
+            elbow_axis = link3[k, 0:3, 2]
+            if c_y == 0.0:
+                l_axis = -elbow_axis if c_z < 0.0 else elbow_axis
+            else:
+                l_axis = c_z * elbow_axis + c_y * link3[k, 0:3, 3]
+            theta_sw[k] = swivel_angle(P_w[k], l_axis)
+        return P_w, O_w, theta_sw
+
     def hat(self, q: np.ndarray | list[float]) -> HatState:
         """The HAT state (r, l, α, f, p) at q."""
         return self._hat_of(self.pose(q))

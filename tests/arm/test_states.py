@@ -163,3 +163,16 @@ def test_states_are_frozen_and_validated():
     with pytest.raises(ValueError):
         state.P_w[0] = 1.0
     np.testing.assert_allclose(state.O_w[:, 2], [0, 0, 1])
+
+
+def test_the_cpsa_along_a_path_is_each_configurations_cpsa(arm):
+    """`Arm.cpsa_along` (the frame products for many configurations at once) gives every
+    configuration's P_w, O_w and θ_sw exactly as `Arm.cpsa` of it alone."""
+    qs = random_configurations(arm, 64, seed=3)
+    P_w, O_w, theta_sw = arm.cpsa_along(qs)
+    assert P_w.shape == (64, 3) and O_w.shape == (64, 3, 3) and theta_sw.shape == (64,)
+    for k, q in enumerate(qs):
+        state = arm.cpsa(q)
+        np.testing.assert_allclose(P_w[k], state.P_w, rtol=0.0, atol=1e-14)
+        np.testing.assert_allclose(O_w[k], state.O_w, rtol=0.0, atol=1e-14)
+        assert abs(theta_sw[k] - state.theta_sw) <= 1e-14

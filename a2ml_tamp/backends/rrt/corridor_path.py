@@ -47,7 +47,12 @@ from scipy.spatial.transform import Rotation, RotationSpline
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.rrt.path_timing import MIN_WRIST_TRAVEL, failing_pieces, wrist_peaks
-from a2ml_tamp.backends.rrt.tracked_path import TRACK_VARIANT, path_length, tracked_knots
+from a2ml_tamp.backends.rrt.tracked_path import (
+    TRACK_VARIANT,
+    column_length,
+    path_length,
+    tracked_knots,
+)
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Space, StateVariable
 from a2ml_tamp.motion.state_values import state_of, state_values
@@ -133,6 +138,7 @@ class Corridor:
         # built when first asked for (a try that moves a rotation straight needs neither)
         self._rotations: dict[StateVariable, RotationSpline] = {}
         self._own: dict[StateVariable, np.ndarray] = {}  # a rotation's own arc-length fraction
+        self._turns: dict[StateVariable, np.ndarray] = {}  # a rotation's start to end
         swivel = np.unwrap([float(v[StateVariable.THETA_SW]) for v in kept])  # type: ignore[arg-type]
         elbow = np.array([float(v[StateVariable.THETA_E]) for v in kept])  # type: ignore[arg-type]
         self._angles = {
@@ -169,7 +175,10 @@ class Corridor:
         (rotations by slerp: a constant angular velocity; θ_sw the short way round)."""
         a, b = self.start[variable], self.end[variable]
         if variable in _ROTATIONS:
-            turn = Rotation.from_matrix(np.asarray(b) @ np.asarray(a).T).as_rotvec()
+            if variable not in self._turns:  # the start-to-end rotation vector, once
+                turn = Rotation.from_matrix(np.asarray(b) @ np.asarray(a).T).as_rotvec()
+                self._turns[variable] = turn
+            turn = self._turns[variable]
             return Rotation.from_rotvec(np.outer(s, turn)).as_matrix() @ np.asarray(a)
         change = float(b) - float(a)  # type: ignore[arg-type]
         if variable is StateVariable.THETA_SW:
@@ -195,28 +204,21 @@ class Corridor:
 _CPSA = {StateVariable.P_W, StateVariable.O_W, StateVariable.THETA_SW}
 
 
-def _cpsa_values(arm: Arm, q: np.ndarray) -> Values:
-    """The CPSA variables at q (`state_values` less the HAT's: one pass fewer)."""
-    cpsa = arm.cpsa(q)
-    return {
-        StateVariable.P_W: cpsa.P_w,
-        StateVariable.O_W: cpsa.O_w,
-        StateVariable.THETA_SW: float(cpsa.theta_sw),
-    }
-
-
 def goal_peaks(
     arm: Arm, q: np.ndarray, s: np.ndarray, variables: Sequence[StateVariable]
 ) -> dict[str, int]:
     """The speed peaks under eq. 9's bell along s of each of `variables` (configurations q
     at s; the likeness rule's prominence), a held variable (below 1 mrad or 1 mm of travel)
     none."""
-    values = [_cpsa_values(arm, qi) for qi in q] if set(variables) <= _CPSA else None
-    if values is None:
+    if set(variables) <= _CPSA:  # one pass along the configurations
+        P_w, O_w, theta_sw = arm.cpsa_along(q)
+        columns = {StateVariable.P_W: P_w, StateVariable.O_W: O_w, StateVariable.THETA_SW: theta_sw}
+    else:
         values = [state_values(arm, qi) for qi in q]
+        columns = {v: np.asarray([x[v] for x in values], dtype=float) for v in variables}
     out = {}
     for variable in variables:
-        length = path_length(variable, values)
+        length = column_length(variable, columns[variable])
         out[variable.symbol] = 0 if length[-1] < 1e-3 else wrist_peaks(s, length)
     return out
 

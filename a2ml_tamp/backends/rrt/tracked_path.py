@@ -194,7 +194,12 @@ def tracked_knots(
 def path_length(variable: StateVariable, values: Sequence[Values]) -> np.ndarray:
     """The cumulative path length of one variable along states [m or rad]: the wrist's
     distance, a rotation's angle, an angle's change (θ_sw the short way round)."""
-    column = np.asarray([values_k[variable] for values_k in values], dtype=float)
+    return column_length(variable, np.asarray([v[variable] for v in values], dtype=float))
+
+
+def column_length(variable: StateVariable, column: np.ndarray) -> np.ndarray:
+    """`path_length` of one variable's values in order: (n, 3) points, (n, 3, 3) rotations
+    or (n,) angles."""
     if len(column) < 2:
         return np.zeros(len(column))
     if variable is StateVariable.P_W:
