@@ -216,6 +216,14 @@ def _alias_results(geometry_data: pin.GeometryData) -> np.ndarray | None:
     return view
 
 
+ADVANCE_TOLERANCE = 1e-6
+"""[m] taken off the computed distances before `CollisionWorld.clear_along` proves states
+clear by them (coal's distances are exact to its GJK/EPA tolerance, at most this)."""
+_ADVANCE_CHUNK = 8
+"""States `CollisionWorld.clear_along` bounds at once past a reference state (then four
+times as many while all of them are proven clear)."""
+
+
 class CollisionWorld:
     """Distances between an arm and a scene (and the arm and itself), in the base frame.
 
@@ -645,6 +653,69 @@ class CollisionWorld:
             if fraction >= 1.0:
                 return True
             fraction = min(1.0, fraction + max(float((distance / bound).min()), least))
+
+    def clear_along(
+        self, states: np.ndarray, margin: float = 0.0, stop: bool = False
+    ) -> np.ndarray:
+        """Whether each configuration of `states` (n, 7), in order, keeps every watched pair
+        farther apart than `margin` [m] (at 0: not in collision, `in_collision` deciding
+        where a distance is not positive), as `clearance(q) > margin` (`in_collision(q)` at
+        0) of each would say, by conservative advancement: from the distances d_k computed at
+        a state, a later state q is provably clear when d_k − margin − `ADVANCE_TOLERANCE` >
+        b_k for every pair k, with `free_motion`'s bound b_k = Σ_i R_i |q_i − q_ref,i| over
+        the joints that move one body of the pair and not the other; the distances are
+        computed at the first state not proven so, which becomes the reference. With `stop`,
+        the states after the first that is not clear are reported not clear, unchecked. A
+        world whose distances are culled (`closest_pair` on meshes) checks every state."""
+        states = np.asarray(states, dtype=float).reshape(-1, 7)
+        if not self._pairs:
+            return np.ones(len(states), dtype=bool)
+        if self._culled:
+            return self._clear_each(states, margin, stop)
+        if self._radii is None:
+            self._radii = self.motion_radii()
+        bounds = self._radii[:, None] * self._joint_masks.T  # (7, P): b = |Δq| @ bounds
+        model, data, geometry, geometry_data = (
+            self._model,
+            self._data,
+            self._geometry,
+            self._geometry_data,
+        )
+        out = np.zeros(len(states), dtype=bool)
+        k = 0
+        while k < len(states):
+            q = states[k]
+            pin.computeDistances(model, data, geometry, geometry_data, q)
+            distances = np.array(self._results()[:, 0])
+            least = float(distances.min())
+            if margin > 0.0:  # `clearance(q) > margin`
+                out[k] = least > margin
+            else:  # apart by more than the distances' tolerance, or coal's collision test
+                out[k] = least > ADVANCE_TOLERANCE or not self.in_collision(q)
+            slack = distances - (margin + ADVANCE_TOLERANCE)
+            if not out[k] and stop:
+                break
+            k += 1
+            chunk = _ADVANCE_CHUNK
+            while k < len(states) and least - margin > ADVANCE_TOLERANCE:  # proven clear
+                ahead = states[k : k + chunk]
+                proven = (np.abs(ahead - q) @ bounds < slack).all(axis=1)
+                count = len(proven) if proven.all() else int(proven.argmin())
+                out[k : k + count] = True
+                k += count
+                if count < len(proven):
+                    break
+                chunk *= 4
+        return out
+
+    def _clear_each(self, states: np.ndarray, margin: float, stop: bool) -> np.ndarray:
+        """`clear_along` state by state (`clearance` or `in_collision` of each)."""
+        out = np.zeros(len(states), dtype=bool)
+        for k, q in enumerate(states):
+            out[k] = self.clearance(q) > margin if margin > 0.0 else not self.in_collision(q)
+            if not out[k] and stop:
+                break
+        return out
 
     def motion_radii(self) -> np.ndarray:
         """R_i [m] (7,): no point of a moving body (arm link or held object) is farther than

@@ -450,3 +450,42 @@ def test_free_motion_finds_a_thin_obstacle_that_coarse_steps_skip(arm):
     assert not world.free_motion(q1, q2)
     clear = _world_with(arm)  # nothing in the way: the motion is free
     assert clear.free_motion(q1, q2)
+
+
+@pytest.mark.parametrize("margin", [0.0, 0.03])
+def test_clear_along_a_path_says_what_each_states_own_check_says(arm, margin):
+    """`clear_along` (conservative advancement from the states whose distances it computes)
+    gives every state of a dense path through and past a box the verdict of its own check
+    (`clearance > margin`, `in_collision` at 0), computes far fewer distances than states,
+    and with `stop` reports the first failing state and none clear after it."""
+    home = np.array(arm.home)
+    hand = hand_capsule(arm, home)
+    box = Obstacle(
+        "box", Box((0.1, 0.1, 0.1)), Pose(tuple(hand.centre + np.array([0.0, 0.0, -0.12])))
+    )
+    world = _world_with(arm, box)
+    lower, upper = np.array(arm.lower) + 0.05, np.array(arm.upper) - 0.05
+    turns = np.linspace(0.0, 1.0, 400)[:, None]
+    states = np.clip(home + turns * np.array([0.9, -0.6, 0.5, 0.8, 0.4, 0.6, 0.3]), lower, upper)
+    own = np.array(
+        [world.clearance(q) > margin if margin > 0.0 else not world.in_collision(q) for q in states]
+    )
+    assert own.any() and not own.all(), "the path must pass some states and fail others"
+    computed = []
+    compute = collision_module.pin.computeDistances
+
+    def counted(*args):
+        computed.append(1)
+        return compute(*args)
+
+    collision_module.pin.computeDistances = counted
+    try:
+        along = world.clear_along(states, margin)
+        stopped = world.clear_along(states, margin, stop=True)
+    finally:
+        collision_module.pin.computeDistances = compute
+    np.testing.assert_array_equal(along, own)
+    first = int(np.argmin(own))
+    np.testing.assert_array_equal(stopped[: first + 1], own[: first + 1])
+    assert not stopped[first:].any()
+    assert len(computed) < 0.5 * (len(states) + first + 1)

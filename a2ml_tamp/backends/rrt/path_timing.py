@@ -87,13 +87,20 @@ def _distinct(points: Sequence[np.ndarray]) -> np.ndarray:
 class BoundedCheck:
     """A state check in two parts: joint bounds, which `failing_pieces` tests for all its
     states at once, and the rest (`rest`, e.g. the collision check), asked only of the
-    states within them. Called on one state, it is the whole check."""
+    states within them. Called on one state, it is the whole check. With `along`, the
+    rest of a sequence of states in order at once (whether each passes `rest`, by
+    conservative advancement: `CollisionWorld.clear_along`; with its second argument, the
+    states after the first that fails may be reported failing unchecked)."""
 
     def __init__(
-        self, lower: np.ndarray, upper: np.ndarray, rest: Callable[[np.ndarray], bool]
+        self,
+        lower: np.ndarray,
+        upper: np.ndarray,
+        rest: Callable[[np.ndarray], bool],
+        along: Callable[[np.ndarray, bool], np.ndarray] | None = None,
     ) -> None:
         self.lower, self.upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
-        self.rest = rest
+        self.rest, self.along = rest, along
 
     def within(self, states: np.ndarray) -> np.ndarray:
         """Whether each row of `states` (n, dof) lies within the bounds."""
@@ -143,15 +150,22 @@ def failing_pieces(
     for every state at once, its `rest` asked of those within them."""
     states, starts = _piece_states(spline, knots, radii, resolution)
     check = state_is_valid
+    passed: np.ndarray | None = None  # every state's result, where known at once
     if isinstance(state_is_valid, BoundedCheck):
         within = state_is_valid.within(states)
         check = state_is_valid.rest
+        if state_is_valid.along is not None:
+            passed = within & state_is_valid.along(states, first_only)
     else:
         within = np.ones(len(states), dtype=bool)
     failing = []
     for k in range(len(knots) - 1):
         a, b = int(starts[k]), int(starts[k + 1])
-        if not within[a:b].all() or not all(check(q) for q in states[a:b]):
+        if passed is not None:
+            fails = not passed[a:b].all()
+        else:
+            fails = not within[a:b].all() or not all(check(q) for q in states[a:b])
+        if fails:
             failing.append(k)
             if first_only:
                 break

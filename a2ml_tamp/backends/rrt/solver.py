@@ -915,7 +915,12 @@ class RrtSolver:
             arm,
             world,
             points[np.unique(np.linspace(0, len(points) - 1, CORRIDOR_POINTS).astype(int))],
-            BoundedCheck(arm.lower, arm.upper, lambda q: self._clear(world, q)),
+            BoundedCheck(
+                arm.lower,
+                arm.upper,
+                lambda q: self._clear(world, q),
+                lambda states, stop: world.clear_along(states, self._margin, stop),
+            ),
             world.motion_radii(),
             nominal,
             None,
@@ -984,10 +989,17 @@ class RrtSolver:
         polyline does (the polyline is then timed as before)."""
         began = time.perf_counter()
 
-        # the joint limits tested for many states at once, then the search's own check
-        valid = BoundedCheck(arm.lower, arm.upper, lambda q: bool(problem.is_valid(q)))
-        spline = self._joint_spline(path, valid, radii, stats)
         world = self._world
+        # the joint limits tested for many states at once, then the search's own check
+        # (the joint problem's is `_clear`: its margin, by conservative advancement along
+        # a spline's states)
+        valid = BoundedCheck(
+            arm.lower,
+            arm.upper,
+            lambda q: bool(problem.is_valid(q)),
+            lambda states, stop: world.clear_along(states, self._margin, stop),
+        )
+        spline = self._joint_spline(path, valid, radii, stats)
         if spline is None:
             stats["smoothing"] = {"spline": False}
             corridor = self._corridor_trajectory(
