@@ -45,9 +45,11 @@ MIN_PART_POINTS = 12
 """The fewest corridor configurations of one part (a split leaves at least this many on
 either side)."""
 
-MIN_PART_KNOTS = 24
+MIN_PART_KNOTS = 12
 """The fewest states a part's A²ML path is built at before refinement (otherwise as many
-as its share of the found corridor's configurations of the whole's: as dense in s)."""
+as its share of the found corridor's configurations of the whole's: as dense in s). (24
+until the goal peaks were also counted between the knots, `corridor_path.BETWEEN_KNOTS`:
+most of a via path's parts were built at the floor, twice as dense as the whole.)"""
 
 _FAILING_S = re.compile(r"s = (-?[0-9.]+)")
 IK_FAILURES = ("no IK within the limits", "the IK branch jumps")
