@@ -324,6 +324,9 @@ class _PathBuilder:
             if q is None:
                 return f"no IK within the limits at s = {s_b:.3f}"
             return f"the IK branch jumps at s = {s_b:.3f}"
+        if depth == 0:  # the states of every refinement of this step, in one evaluation
+            inner = _midpoints(s_a, s_b, 0)
+            self.on_grid.update(zip(inner, self.targets(np.array(inner)), strict=True))
         middle = 0.5 * (s_a + s_b)
         return self.reach(s_a, middle, depth + 1) or self.reach(middle, s_b, depth + 1)
 
@@ -336,6 +339,15 @@ class _PathBuilder:
             if failure is not None:
                 return failure
         return None
+
+
+def _midpoints(s_a: float, s_b: float, depth: int) -> list[float]:
+    """The progresses `_PathBuilder.reach` may refine the step s_a → s_b at, from `depth`
+    on (its halvings, the same floats)."""
+    if depth >= REFINEMENTS:
+        return []
+    middle = 0.5 * (s_a + s_b)
+    return [middle, *_midpoints(s_a, middle, depth + 1), *_midpoints(middle, s_b, depth + 1)]
 
 
 def _walked(
