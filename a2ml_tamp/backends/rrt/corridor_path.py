@@ -60,10 +60,12 @@ from a2ml_tamp.trajectory import JointTrajectory
 
 CORRIDOR_POINTS = 200
 """Configurations of the found path its corridor is read at (FK at each)."""
-PATH_POINTS = 100
+PATH_POINTS = 64
 """States of the A²ML path (the knots of its spline in s), before refinement. (200 until
 the peaks were also counted on the spline between its knots, `BETWEEN_KNOTS`: the IK walk
-was the largest part of the smoothing.)"""
+was the largest part of the smoothing. The shipped flagship corridors move their fastest
+joint 1.9-3.5 rad, 0.03-0.06 rad per knot at 64, under `MAX_JOINT_STEP`; where a step
+is more, the walk refines it.)"""
 BETWEEN_KNOTS = 4
 """The spline q(s) of a path that passes every other check is evaluated this many times
 per knot interval (its knots among them), and each goal variable's peaks counted there
