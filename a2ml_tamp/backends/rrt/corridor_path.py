@@ -137,16 +137,11 @@ class Corridor:
         self.start, self.end = kept[0], kept[-1]
         # smooth in s (C² splines: a kink of the read-off corridor would be a kink of q(s))
         self._points = CubicSpline(self.s, [v[StateVariable.P_W] for v in kept], axis=0)
-        # built when first asked for (a try that moves a rotation straight needs neither)
+        # built when first asked for (a try that moves a variable straight needs none)
         self._rotations: dict[StateVariable, RotationSpline] = {}
         self._own: dict[StateVariable, np.ndarray] = {}  # a rotation's own arc-length fraction
         self._turns: dict[StateVariable, np.ndarray] = {}  # a rotation's start to end
-        swivel = np.unwrap([float(v[StateVariable.THETA_SW]) for v in kept])  # type: ignore[arg-type]
-        elbow = np.array([float(v[StateVariable.THETA_E]) for v in kept])  # type: ignore[arg-type]
-        self._angles = {
-            StateVariable.THETA_SW: CubicSpline(self.s, swivel),
-            StateVariable.THETA_E: CubicSpline(self.s, elbow),
-        }
+        self._angles: dict[StateVariable, CubicSpline] = {}  # θ_sw (unwrapped) and θ_e
 
     def _rotation(self, variable: StateVariable) -> RotationSpline:
         """The corridor's rotation spline of O_w or O_s in s."""
@@ -162,7 +157,16 @@ class Corridor:
             return np.asarray(self._points(s))
         if variable in _ROTATIONS:
             return self._rotation(variable)(s).as_matrix()
-        return np.asarray(self._angles[variable](s))
+        return np.asarray(self._angle(variable)(s))
+
+    def _angle(self, variable: StateVariable) -> CubicSpline:
+        """The corridor's spline of θ_sw (unwrapped) or θ_e in s."""
+        if variable not in self._angles:
+            angles = [float(v[variable]) for v in self.values]  # type: ignore[arg-type]
+            if variable is StateVariable.THETA_SW:
+                angles = np.unwrap(angles).tolist()
+            self._angles[variable] = CubicSpline(self.s, angles)
+        return self._angles[variable]
 
     def at_own_rate(self, variable: StateVariable, s: np.ndarray) -> np.ndarray:
         """The corridor's own values of a rotation where it has turned the fractions s of

@@ -209,7 +209,7 @@ def _bell_parameter(
     u = np.linspace(0.0, 1.0, PARAMETER_POINTS)
     q = spline(u)
     joint_length = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(q, axis=0), axis=1))])
-    wrist = np.array([arm.pose(qi).P_w for qi in q])
+    wrist = arm.cpsa_along(q)[0]
     wrist_length = np.concatenate(
         [[0.0], np.cumsum(np.linalg.norm(np.diff(wrist, axis=0), axis=1))]
     )
