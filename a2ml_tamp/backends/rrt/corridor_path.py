@@ -23,8 +23,10 @@ is a branch jump, and no path); the cubic spline q(s) through them must end at t
 corridor's end and pass the planner's own state check no coarser than `resolution` of point
 motion (`path_timing.failing_pieces`), and each goal variable's speed under the bell must
 have one peak by the likeness rule (`path_timing.wrist_peaks` on the variable's path length
-along s): the straight variables have by construction, and P_w moves at a constant rate;
-what is checked is that the IK realised them smoothly.
+along s), at the knots (first, the cheap test) and again on the spline between them
+(`BETWEEN_KNOTS` points per interval, last, once every other check passed): the straight
+variables have by construction, and P_w moves at a constant rate; what is checked is that
+the IK realised them smoothly, and that the spline through the knots did.
 
 Where the walk finds no IK within the limits (a joint starts at its limit and the straight
 state leaves it), jumps between branches or ends in another one, the same states can be
