@@ -23,8 +23,10 @@ is a branch jump, and no path); the cubic spline q(s) through them must end at t
 corridor's end and pass the planner's own state check no coarser than `resolution` of point
 motion (`path_timing.failing_pieces`), and each goal variable's speed under the bell must
 have one peak by the likeness rule (`path_timing.wrist_peaks` on the variable's path length
-along s): the straight variables have by construction, and P_w moves at a constant rate;
-what is checked is that the IK realised them smoothly.
+along s), at the knots (first, the cheap test) and again on the spline between them
+(`BETWEEN_KNOTS` points per interval, last, once every other check passed): the straight
+variables have by construction, and P_w moves at a constant rate; what is checked is that
+the IK realised them smoothly, and that the spline through the knots did.
 
 Where the walk finds no IK within the limits (a joint starts at its limit and the straight
 state leaves it), jumps between branches or ends in another one, the same states can be
@@ -47,7 +49,12 @@ from scipy.spatial.transform import Rotation, RotationSpline
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.rrt.path_timing import MIN_WRIST_TRAVEL, failing_pieces, wrist_peaks
-from a2ml_tamp.backends.rrt.tracked_path import TRACK_VARIANT, path_length, tracked_knots
+from a2ml_tamp.backends.rrt.tracked_path import (
+    TRACK_VARIANT,
+    column_length,
+    path_length,
+    tracked_knots,
+)
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Space, StateVariable
 from a2ml_tamp.motion.state_values import state_of, state_values
@@ -55,8 +62,17 @@ from a2ml_tamp.trajectory import JointTrajectory
 
 CORRIDOR_POINTS = 200
 """Configurations of the found path its corridor is read at (FK at each)."""
-PATH_POINTS = 200
-"""States of the A²ML path (the knots of its spline in s), before refinement."""
+PATH_POINTS = 64
+"""States of the A²ML path (the knots of its spline in s), before refinement. (200 until
+the peaks were also counted on the spline between its knots, `BETWEEN_KNOTS`: the IK walk
+was the largest part of the smoothing. The shipped flagship corridors move their fastest
+joint 1.9-3.5 rad, 0.03-0.06 rad per knot at 64, under `MAX_JOINT_STEP`; where a step
+is more, the walk refines it.)"""
+BETWEEN_KNOTS = 4
+"""The spline q(s) of a path that passes every other check is evaluated this many times
+per knot interval (its knots among them), and each goal variable's peaks counted there
+again: a second peak between two knots (a swivel angle swinging out and back within one
+interval) refuses it as one at the knots does."""
 MAX_JOINT_STEP = 0.08
 """[rad] the largest joint change between two knots; more after `REFINEMENTS` halvings of
 the step in s is a jump between IK branches."""
@@ -65,6 +81,7 @@ END_TOLERANCE = 1e-4
 """[rad] how close the path's last configuration must come to the corridor's."""
 
 Values = dict[StateVariable, object]
+_ROTATIONS = (StateVariable.O_W, StateVariable.O_S)
 
 
 @dataclass(frozen=True)
@@ -122,41 +139,54 @@ class Corridor:
         self.start, self.end = kept[0], kept[-1]
         # smooth in s (C² splines: a kink of the read-off corridor would be a kink of q(s))
         self._points = CubicSpline(self.s, [v[StateVariable.P_W] for v in kept], axis=0)
-        self._rotations = {
-            variable: RotationSpline(self.s, Rotation.from_matrix([v[variable] for v in kept]))
-            for variable in (StateVariable.O_W, StateVariable.O_S)
-        }
-        self._own = {}  # each rotation's own arc-length fraction along the corridor
-        for variable in self._rotations:
-            turned = path_length(variable, kept)
-            self._own[variable] = turned / turned[-1] if turned[-1] > 1e-3 else self.s
-        swivel = np.unwrap([float(v[StateVariable.THETA_SW]) for v in kept])  # type: ignore[arg-type]
-        elbow = np.array([float(v[StateVariable.THETA_E]) for v in kept])  # type: ignore[arg-type]
-        self._angles = {
-            StateVariable.THETA_SW: CubicSpline(self.s, swivel),
-            StateVariable.THETA_E: CubicSpline(self.s, elbow),
-        }
+        # built when first asked for (a try that moves a variable straight needs none)
+        self._rotations: dict[StateVariable, RotationSpline] = {}
+        self._own: dict[StateVariable, np.ndarray] = {}  # a rotation's own arc-length fraction
+        self._turns: dict[StateVariable, np.ndarray] = {}  # a rotation's start to end
+        self._angles: dict[StateVariable, CubicSpline] = {}  # θ_sw (unwrapped) and θ_e
+
+    def _rotation(self, variable: StateVariable) -> RotationSpline:
+        """The corridor's rotation spline of O_w or O_s in s."""
+        if variable not in self._rotations:
+            rotations = Rotation.from_matrix([v[variable] for v in self.values])
+            self._rotations[variable] = RotationSpline(self.s, rotations)
+        return self._rotations[variable]
 
     def value(self, variable: StateVariable, s: np.ndarray) -> np.ndarray:
         """The corridor's values of `variable` at the progresses s (n,): (n, 3) points,
         (n, 3, 3) rotations or (n,) angles."""
         if variable is StateVariable.P_W:
             return np.asarray(self._points(s))
-        if variable in self._rotations:
-            return self._rotations[variable](s).as_matrix()
-        return np.asarray(self._angles[variable](s))
+        if variable in _ROTATIONS:
+            return self._rotation(variable)(s).as_matrix()
+        return np.asarray(self._angle(variable)(s))
+
+    def _angle(self, variable: StateVariable) -> CubicSpline:
+        """The corridor's spline of θ_sw (unwrapped) or θ_e in s."""
+        if variable not in self._angles:
+            angles = [float(v[variable]) for v in self.values]  # type: ignore[arg-type]
+            if variable is StateVariable.THETA_SW:
+                angles = np.unwrap(angles).tolist()
+            self._angles[variable] = CubicSpline(self.s, angles)
+        return self._angles[variable]
 
     def at_own_rate(self, variable: StateVariable, s: np.ndarray) -> np.ndarray:
         """The corridor's own values of a rotation where it has turned the fractions s of
         its whole turn: the corridor's orientation path at a constant rate in s."""
+        if variable not in self._own:
+            turned = path_length(variable, self.values)
+            self._own[variable] = turned / turned[-1] if turned[-1] > 1e-3 else self.s
         return self.value(variable, np.interp(s, self._own[variable], self.s))
 
     def straight(self, variable: StateVariable, s: np.ndarray) -> np.ndarray:
         """eq. 9's interpolation of `variable` from the corridor's start to its end value
         (rotations by slerp: a constant angular velocity; θ_sw the short way round)."""
         a, b = self.start[variable], self.end[variable]
-        if variable in self._rotations:
-            turn = Rotation.from_matrix(np.asarray(b) @ np.asarray(a).T).as_rotvec()
+        if variable in _ROTATIONS:
+            if variable not in self._turns:  # the start-to-end rotation vector, once
+                turn = Rotation.from_matrix(np.asarray(b) @ np.asarray(a).T).as_rotvec()
+                self._turns[variable] = turn
+            turn = self._turns[variable]
             return Rotation.from_rotvec(np.outer(s, turn)).as_matrix() @ np.asarray(a)
         change = float(b) - float(a)  # type: ignore[arg-type]
         if variable is StateVariable.THETA_SW:
@@ -169,7 +199,7 @@ class Corridor:
         if blend == 0.0:
             return straight
         own = self.value(variable, s)
-        if variable in self._rotations:
+        if variable in _ROTATIONS:
             deviation = Rotation.from_matrix(np.einsum("nji,njk->nik", straight, own))
             turn = Rotation.from_rotvec(blend * deviation.as_rotvec()).as_matrix()
             return np.einsum("nij,njk->nik", straight, turn)
@@ -179,16 +209,24 @@ class Corridor:
         return straight + blend * difference
 
 
+_CPSA = {StateVariable.P_W, StateVariable.O_W, StateVariable.THETA_SW}
+
+
 def goal_peaks(
     arm: Arm, q: np.ndarray, s: np.ndarray, variables: Sequence[StateVariable]
 ) -> dict[str, int]:
     """The speed peaks under eq. 9's bell along s of each of `variables` (configurations q
     at s; the likeness rule's prominence), a held variable (below 1 mrad or 1 mm of travel)
     none."""
-    values = [state_values(arm, qi) for qi in q]
+    if set(variables) <= _CPSA:  # one pass along the configurations
+        P_w, O_w, theta_sw = arm.cpsa_along(q)
+        columns = {StateVariable.P_W: P_w, StateVariable.O_W: O_w, StateVariable.THETA_SW: theta_sw}
+    else:
+        values = [state_values(arm, qi) for qi in q]
+        columns = {v: np.asarray([x[v] for x in values], dtype=float) for v in variables}
     out = {}
     for variable in variables:
-        length = path_length(variable, values)
+        length = column_length(variable, columns[variable])
         out[variable.symbol] = 0 if length[-1] < 1e-3 else wrist_peaks(s, length)
     return out
 
@@ -294,6 +332,9 @@ class _PathBuilder:
             if q is None:
                 return f"no IK within the limits at s = {s_b:.3f}"
             return f"the IK branch jumps at s = {s_b:.3f}"
+        if depth == 0:  # the states of every refinement of this step, in one evaluation
+            inner = _midpoints(s_a, s_b, 0)
+            self.on_grid.update(zip(inner, self.targets(np.array(inner)), strict=True))
         middle = 0.5 * (s_a + s_b)
         return self.reach(s_a, middle, depth + 1) or self.reach(middle, s_b, depth + 1)
 
@@ -306,6 +347,15 @@ class _PathBuilder:
             if failure is not None:
                 return failure
         return None
+
+
+def _midpoints(s_a: float, s_b: float, depth: int) -> list[float]:
+    """The progresses `_PathBuilder.reach` may refine the step s_a → s_b at, from `depth`
+    on (its halvings, the same floats)."""
+    if depth >= REFINEMENTS:
+        return []
+    middle = 0.5 * (s_a + s_b)
+    return [middle, *_midpoints(s_a, middle, depth + 1), *_midpoints(middle, s_b, depth + 1)]
 
 
 def _walked(
@@ -327,18 +377,28 @@ def _walked(
 
 
 def _tracked(
-    builder: _PathBuilder, variables: Sequence[StateVariable], deadline: float | None
+    builder: _PathBuilder,
+    variables: Sequence[StateVariable],
+    deadline: float | None,
+    state_is_valid: Callable[[np.ndarray], bool],
 ) -> tuple[np.ndarray, np.ndarray, dict[str, int]] | str:
     """The knots (s, q) of the A²ML path by differential IK (`tracked_path.tracked_knots`
     on the grid in s: the joint limits bound it, the goal variables deviate from straight
-    where one binds, the joints are pulled towards the corridor's) and its goal peaks, or
-    why there are none."""
+    where one binds, the joints are pulled towards the corridor's; a knot that fails
+    `state_is_valid` ends it) and its goal peaks, or why there are none."""
     corridor, grid = builder.corridor, builder.grid
     postures = np.column_stack([np.interp(grid, corridor.s, corridor.q[:, k]) for k in range(7)])
     postures[0], postures[-1] = corridor.q[0], corridor.q[-1]
     targets = [builder.on_grid[s] for s in grid.tolist()]
     tracked = tracked_knots(
-        builder.arm, builder.space, builder.straight, targets, postures, TRACK_VARIANT, deadline
+        builder.arm,
+        builder.space,
+        builder.straight,
+        targets,
+        postures,
+        TRACK_VARIANT,
+        deadline,
+        state_is_valid,
     )
     if isinstance(tracked, str):
         return tracked
@@ -382,7 +442,10 @@ def corridor_path(
         space, goal_variables, blend, wrist_joints, own_rate
     )
     builder = _PathBuilder(arm, space, straight, corridor, blend, wrist_joints, own_rate)
-    knots = (_tracked if tracked else _walked)(builder, goal_variables, deadline)
+    if tracked:
+        knots = _tracked(builder, goal_variables, deadline, state_is_valid)
+    else:
+        knots = _walked(builder, goal_variables, deadline)
     if isinstance(knots, str):
         return knots
     s, q, peaks = knots
@@ -392,7 +455,19 @@ def corridor_path(
     refusal = None if refuse is None else refuse(spline)
     if refusal is not None:
         return refusal
-    failing = failing_pieces(spline, s, state_is_valid, radii, resolution)
+    failing = failing_pieces(spline, s, state_is_valid, radii, resolution, first_only=True)
     if failing:
         return f"it fails the state check near s = {s[failing[0]]:.3f}"
+    dense = between_knots(s)
+    peaks = goal_peaks(arm, spline(dense), dense, goal_variables)
+    if any(p > 1 for p in peaks.values()):
+        return f"peaks between the knots {peaks}"
     return CorridorPath(spline, blend, wrist_joints, own_rate, peaks, tracked)
+
+
+def between_knots(s: np.ndarray) -> np.ndarray:
+    """The progresses s with `BETWEEN_KNOTS` − 1 more, evenly, in each interval."""
+    s = np.asarray(s, dtype=float)
+    fractions = np.arange(BETWEEN_KNOTS) / BETWEEN_KNOTS
+    inner = s[:-1, None] + np.diff(s)[:, None] * fractions
+    return np.concatenate([inner.ravel(), s[-1:]])

@@ -29,10 +29,9 @@ within `END_TOLERANCE` of it.
 from __future__ import annotations
 
 import ctypes
-import itertools
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import daqp
 import numpy as np
@@ -112,6 +111,7 @@ class _Tracker:
     def __init__(self, arm: Arm, space: Space, weights: np.ndarray, posture: float) -> None:
         self.evaluator = arm.evaluator("cpsa" if space is Space.CPSA else "hat")
         self.weights, self.posture = weights, posture
+        self._weight_list = weights.tolist()
         self.lower = arm.lower
         self.upper = arm.upper
         self._no_rows = np.zeros((0, 7))
@@ -123,7 +123,7 @@ class _Tracker:
         """One QP step δq from q towards the flat `target` state, pulled to `posture`, to
         within `margin` of the joint limits."""
         evaluator = self.evaluator
-        evaluator.update(q, self.weights.tolist())
+        evaluator.update(q, self._weight_list)
         jacobian = evaluator.jacobian  # W J
         error = self.weights * np.asarray(evaluator.error(target))
         hessian = jacobian.T @ jacobian + (self.posture + DAMPING) * np.eye(7)
@@ -164,11 +164,14 @@ def tracked_knots(
     postures: np.ndarray,
     variant: tuple[float, float],
     deadline: float | None = None,
+    state_is_valid: Callable[[np.ndarray], bool] | None = None,
 ) -> np.ndarray | str:
     """The joints (n, 7) tracking the n `targets` (module docstring) from `postures[0]`, the
     corridor's configurations at the same progresses (its first and last the corridor's
     own), the last exactly `postures[-1]`, with the pull μ and triangle weight a of
-    `variant`; or why not: past `deadline` (perf_counter), or the tracked end more than
+    `variant`; or why not: past `deadline` (perf_counter), an inner knot's joints fail
+    `state_is_valid` (checked as each is found: a path through them fails the state check
+    there, so the knots after it are not tracked), or the tracked end more than
     `END_TOLERANCE` from the corridor's end configuration."""
     posture, triangle_weight = variant
     tracker = _Tracker(arm, space, row_weights(space, straight, triangle_weight), posture)
@@ -179,6 +182,8 @@ def tracked_knots(
             return f"the time budget ran out tracking at knot {k} of {last}"
         target = flat_state(space, targets[k])
         points.append(tracker.settle(points[-1], target, postures[k], k == last))
+        if state_is_valid is not None and k < last and not state_is_valid(points[-1]):
+            return f"it fails the state check at its knot {k} of {last}"
     miss = float(np.max(np.abs(points[-1] - postures[-1])))
     if miss > END_TOLERANCE:
         return f"the tracked path ends {miss:.3g} rad from the corridor's end configuration"
@@ -189,17 +194,23 @@ def tracked_knots(
 def path_length(variable: StateVariable, values: Sequence[Values]) -> np.ndarray:
     """The cumulative path length of one variable along states [m or rad]: the wrist's
     distance, a rotation's angle, an angle's change (θ_sw the short way round)."""
-    steps = []
-    for a, b in itertools.pairwise(values):
-        x, y = a[variable], b[variable]
-        if variable is StateVariable.P_W:
-            steps.append(float(np.linalg.norm(np.asarray(y) - np.asarray(x))))
-        elif variable in (StateVariable.O_W, StateVariable.O_S):
-            relative = np.asarray(x).T @ np.asarray(y)
-            steps.append(math.acos(max(-1.0, min(1.0, 0.5 * (float(np.trace(relative)) - 1.0)))))
-        else:
-            difference = float(y) - float(x)  # type: ignore[arg-type]
-            if variable is StateVariable.THETA_SW:
-                difference = math.remainder(difference, 2.0 * math.pi)
-            steps.append(abs(difference))
+    return column_length(variable, np.asarray([v[variable] for v in values], dtype=float))
+
+
+def column_length(variable: StateVariable, column: np.ndarray) -> np.ndarray:
+    """`path_length` of one variable's values in order: (n, 3) points, (n, 3, 3) rotations
+    or (n,) angles."""
+    if len(column) < 2:
+        return np.zeros(len(column))
+    if variable is StateVariable.P_W:
+        steps = np.linalg.norm(np.diff(column, axis=0), axis=1)
+    elif variable in (StateVariable.O_W, StateVariable.O_S):
+        # the angle of R_aᵀ R_b: its trace is the sum of the elementwise products
+        trace = np.einsum("nij,nij->n", column[:-1], column[1:])
+        steps = np.arccos(np.clip(0.5 * (trace - 1.0), -1.0, 1.0))
+    else:
+        steps = np.diff(column)
+        if variable is StateVariable.THETA_SW:  # math.remainder's: to the nearest turn
+            steps = steps - 2.0 * math.pi * np.round(steps / (2.0 * math.pi))
+        steps = np.abs(steps)
     return np.concatenate([[0.0], np.cumsum(steps)])
