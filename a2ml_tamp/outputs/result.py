@@ -127,11 +127,14 @@ def _segment(arm: Arm, step: Any, record: Any) -> dict[str, Any]:
         ),
         "stretched_by": record.result.stats.get("stretched_by"),
         "smoothing": _smoothing(record.result.stats.get("smoothing")),
+        "a2ml_path": _smoothing(record.result.stats.get("a2ml_path")),
     }
 
 
 def _smoothing(stats: Any) -> dict[str, Any] | None:
-    """What the sampling backend's smoothing did (`backends.path_timing`), or None."""
+    """What the sampling backend's smoothing did (`backends.path_timing`), or what a QP
+    motion's rebuild as the A²ML path through its own path did (`execution.qp_as_corridor`),
+    or None."""
     if not isinstance(stats, dict):
         return None
     return {key: _finite(v) if isinstance(v, float) else v for key, v in stats.items()}

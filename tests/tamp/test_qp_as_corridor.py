@@ -124,13 +124,13 @@ def test_a_rebuilt_path_whose_joints_travel_too_far_is_refused(arm, monkeypatch)
 
 
 @pytest.mark.slow
-def test_the_shelf_retreats_of_centauro_are_rebuilt_with_fewer_peaks():
-    """shelf_pick_place/cup_to_shelf on Centauro: the retreat's QP motion (the wrist's
-    orientation and position swinging out and back, three peaks each) is rebuilt in
-    movements with fewer peaks, and the plan still verifies."""
+def test_centauro_raising_its_hand_is_rebuilt_with_one_bell_each():
+    """wave_and_point/one_visitor on Centauro: raise-hand's QP motion (the wrist speeds up
+    twice) is rebuilt with one bell per variable, the plan still verifies, and the result
+    JSON carries the rebuild."""
     from a2ml_tamp.facade import solve
 
-    result = solve("shelf_pick_place", "shelf_pick_place/cup_to_shelf", robot="centauro_right_arm")
+    result = solve("wave_and_point", "wave_and_point/one_visitor", robot="centauro_right_arm")
     assert result.status == "solved", result.message
     rebuilt = [
         record.result
@@ -142,6 +142,18 @@ def test_the_shelf_retreats_of_centauro_are_rebuilt_with_fewer_peaks():
     assert rebuilt, "no QP segment was rebuilt: revisit this test"
     for segment in rebuilt:
         tried = segment.stats["a2ml_path"]
-        assert rebuild._excess(tried["peaks"]) < rebuild._excess(tried["peaks_before"])
+        assert rebuild._excess(tried["peaks_before"]) > 0 == rebuild._excess(tried["peaks"])
         assert "rebuilt as the A²ML path" in segment.message
     assert result.verification["ok"] is True
+    from a2ml_tamp.outputs.result import result_to_json, validate
+
+    data = result_to_json(result)
+    validate(data)
+    exported = [
+        segment["a2ml_path"]
+        for action in data["plan"]
+        for segment in action["segments"]
+        if segment["a2ml_path"] is not None and "peaks" in segment["a2ml_path"]
+    ]
+    assert len(exported) == len(rebuilt)
+    assert all(e["peaks_before"] and e["peaks"] for e in exported)
