@@ -73,6 +73,78 @@ THRASH_FACTOR, THRASH_SLACK = 5.0, 1.0  # the issue's measure: > 5 × straight +
 TIMEOUT_S = 120.0
 
 
+FIGURE = Path(__file__).resolve().parent / "figures" / "motion_limits.png"
+CURVES: dict[str, dict[str, np.ndarray]] = {}
+"""Per (problem @ robot) of the last `measure`s: the ratios to the limits over time, for
+`plot_limits` (kept out of the rows: the JSON stays small)."""
+
+
+def limit_curves(arm: Any, traj: Any, steps: Any) -> dict[str, np.ndarray]:
+    """The trajectory's highest |q̇_i| / q̇max_i at each sample and highest |q̈_i| / q̈max_i of
+    its own cubic Hermite curve at both ends of each interval (on an interval q̈ is linear,
+    so these are its extremes), and the times the segments start."""
+    t = np.asarray(traj.t)
+    velocity = np.max(np.abs(np.asarray(traj.qd)) / np.asarray(arm.velocity_limit), axis=1)
+    exact = np.abs(hermite_accelerations(t, traj.q, traj.qd)) / np.asarray(arm.acceleration_limit)
+    starts = [
+        step.t_start + record.t_start
+        for step in steps
+        if step.result is not None
+        for record in step.result.segments
+    ]
+    return {
+        "t": t,
+        "velocity": velocity,
+        "t_acceleration": np.column_stack([t[:-1], t[1:]]).ravel(),
+        "acceleration": np.max(exact, axis=2).ravel(),
+        "starts": np.asarray(starts, dtype=float),
+    }
+
+
+def plot_limits(curves: dict[str, dict[str, np.ndarray]], path: Path) -> Path | None:
+    """One panel per (problem, robot): the highest joint velocity and acceleration against
+    their limits over the whole plan, the segments' starts as grey lines."""
+    if not curves:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    robots = [r for r in ROBOTS if any(k.endswith(r) for k in curves)]
+    problems = [p for p in PROBLEMS if any(k.startswith(p + " @") for k in curves)]
+    figure, axes = plt.subplots(
+        len(problems), len(robots), figsize=(4.6 * len(robots), 2.1 * len(problems)), squeeze=False
+    )
+    for i, problem in enumerate(problems):
+        for j, robot in enumerate(robots):
+            ax = axes[i][j]
+            curve = curves.get(f"{problem} @ {robot}")
+            ax.set_title(f"{problem} @ {robot.replace('_right_arm', '')}", fontsize=8)
+            ax.set_ylim(0.0, 1.1)
+            ax.tick_params(labelsize=7)
+            if curve is None:
+                continue
+            for start in curve["starts"]:
+                ax.axvline(start, color="0.88", linewidth=0.6, zorder=0)
+            ax.axhline(1.0, color="k", linestyle="--", linewidth=0.7)
+            ax.plot(curve["t"], curve["velocity"], linewidth=0.8, label="max |q̇| / limit")
+            ax.plot(
+                curve["t_acceleration"],
+                curve["acceleration"],
+                linewidth=0.6,
+                label="max |q̈| / limit",
+            )
+    axes[0][0].legend(fontsize=7, loc="upper right")
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]", fontsize=8)
+    figure.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(path, dpi=80)
+    plt.close(figure)
+    return path
+
+
 def joint_path_length(t: np.ndarray, qd: np.ndarray) -> float:
     return float(np.trapezoid(np.linalg.norm(qd, axis=1), t)) if len(t) > 1 else 0.0
 
@@ -107,6 +179,7 @@ def measure(domain_problem: str, robot: str) -> dict[str, Any]:
         )
         row["duration_s"] = traj.duration
         row["wrist_nj"] = motion_likeness(arm, traj).wrist.normalised_jerk
+        CURVES[f"{domain_problem} @ {robot}"] = limit_curves(arm, traj, result.steps)
     row["max_velocity_ratio"] = result.verification.get("max_velocity_ratio")
     segments = []
     smoothing = 0.0
@@ -344,7 +417,11 @@ def suite_of(rows: dict[str, Any]) -> harness.SuiteResult:
 def run(quick: bool, count: int = 1) -> harness.SuiteResult:
     rows = measure_all(ROBOTS, PROBLEMS)
     AFTER.write_text(json.dumps(rows, indent=1, default=float) + "\n")
-    return suite_of(rows)
+    suite = suite_of(rows)
+    figure = plot_limits(CURVES, FIGURE)
+    if figure is not None:
+        suite.figures.append(figure)
+    return suite
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -352,10 +429,15 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--robot", nargs="*", default=list(ROBOTS))
     parser.add_argument("--problem", nargs="*", default=list(PROBLEMS))
     parser.add_argument("--json", type=Path, default=None, help="write the rows here")
+    parser.add_argument(
+        "--figure", type=Path, default=None, help="plot q̇ and q̈ against the limits here"
+    )
     args = parser.parse_args(argv)
     rows = measure_all(tuple(args.robot), tuple(args.problem))
     if args.json is not None:
         args.json.write_text(json.dumps(rows, indent=1, default=float) + "\n")
+    if args.figure is not None:
+        plot_limits(CURVES, args.figure)
     result = table("motion quality", rows)
     print(harness.markdown_table(result.columns, result.rows))
     print(totals(rows))
