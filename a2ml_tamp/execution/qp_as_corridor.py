@@ -44,12 +44,12 @@ def peaks(arm: Arm, trajectory: JointTrajectory, segment: Segment) -> dict[str, 
     return {v: most_peaks(series.speed(v), series.qd) for v in sorted(tracked_symbols(segment))}
 
 
-def _excess(counts: dict[str, int]) -> int:
+def excess_peaks(counts: dict[str, int]) -> int:
     """The peaks beyond one bell per variable."""
     return sum(max(0, n - 1) for n in counts.values())
 
 
-def _travel(trajectory: JointTrajectory) -> float:
+def joint_travel(trajectory: JointTrajectory) -> float:
     """[rad] the joints' path length."""
     return float(np.sum(np.linalg.norm(np.diff(np.asarray(trajectory.q), axis=0), axis=1)))
 
@@ -72,7 +72,7 @@ def qp_as_corridor(
     if len(trajectory) < MIN_SAMPLES or not isinstance(solver, RrtSolver):
         return result
     before = peaks(arm, trajectory, segment)
-    if _excess(before) == 0:
+    if excess_peaks(before) == 0:
         return result
     path, smoothing = solver.through_path(
         arm, world, segment, np.asarray(trajectory.q), time_budget
@@ -83,11 +83,12 @@ def qp_as_corridor(
     if path.duration > CORRIDOR_SLOWDOWN * max(trajectory.duration, 1e-9):
         slow = f"{path.duration:.2f} s against the QP's {trajectory.duration:.2f} s"
         return _kept(result, {**tried, "refused": slow})
-    if _travel(path) > VIA_DETOUR * _travel(trajectory):
-        far = f"the joints travel {_travel(path):.2f} rad, {_travel(trajectory):.2f} by the QP"
+    if joint_travel(path) > VIA_DETOUR * joint_travel(trajectory):
+        travel, own = joint_travel(path), joint_travel(trajectory)
+        far = f"the joints travel {travel:.2f} rad, {own:.2f} by the QP"
         return _kept(result, {**tried, "refused": far})
     after = peaks(arm, path, segment)
-    if _excess(after) >= _excess(before) or any(after[v] > before[v] for v in after):
+    if excess_peaks(after) >= excess_peaks(before) or any(after[v] > before[v] for v in after):
         # the checks at the path's knots passed, its samples did not
         return _kept(result, {**tried, "refused": f"its samples' peaks {after}"})
     movements = int(smoothing.get("via", {}).get("movements", 1))

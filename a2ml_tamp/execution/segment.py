@@ -1,7 +1,8 @@
 """One segment refined: its solvers tried in turn within the time left, each answer judged
 (stretched for timing faults, soft holds accepted, a soft path followed, ends within the
 tolerances, no thrashing; a reached QP motion whose variables progress unevenly rebuilt
-as the A²ML path through its own path), a thrashing search given other seeds, a QP
+as the A²ML path through its own path, else as two movements through where a collision
+damper let go of it), a thrashing search given other seeds, a QP
 stalled against its soft holds tried again with them given way, until one finishes it."""
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from a2ml_tamp.execution.acceptance import (
     on_target_or_stalled,
     slowed_down,
 )
+from a2ml_tamp.execution.contact_exit import through_contact_exit
 from a2ml_tamp.execution.qp_as_corridor import qp_as_corridor
 from a2ml_tamp.execution.soft_holds import accept_soft_holds, relax_soft_holds
 from a2ml_tamp.execution.soft_paths import followed_in_one_bell, reached_in_one_bell
@@ -158,4 +160,7 @@ def _judged(
         remaining = min(task.deadline - time.perf_counter(), task.segment_budget)
         rrt = solvers.get("rrt", frozenset())  # its A²ML path through the QP's path
         result = qp_as_corridor(arm, world, result, target, rrt, max(0.0, remaining))
+        remaining = min(task.deadline - time.perf_counter(), task.segment_budget)
+        qp = solvers.get("qp", frozenset())  # a damper let go: two movements through there
+        result = through_contact_exit(arm, world, result, target, qp, max(0.0, remaining))
     return not_thrashing(arm, world, result)

@@ -142,6 +142,6 @@ def test_the_shelf_retreats_of_centauro_are_rebuilt_with_fewer_peaks():
     assert rebuilt, "no QP segment was rebuilt: revisit this test"
     for segment in rebuilt:
         tried = segment.stats["a2ml_path"]
-        assert rebuild._excess(tried["peaks"]) < rebuild._excess(tried["peaks_before"])
+        assert rebuild.excess_peaks(tried["peaks"]) < rebuild.excess_peaks(tried["peaks_before"])
         assert "rebuilt as the A²ML path" in segment.message
     assert result.verification["ok"] is True
