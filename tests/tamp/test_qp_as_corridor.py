@@ -142,7 +142,8 @@ def test_centauro_raising_its_hand_is_rebuilt_with_one_bell_each():
     assert rebuilt, "no QP segment was rebuilt: revisit this test"
     for segment in rebuilt:
         tried = segment.stats["a2ml_path"]
-        assert rebuild._excess(tried["peaks_before"]) > 0 == rebuild._excess(tried["peaks"])
+        before, after = tried["peaks_before"], tried["peaks"]
+        assert rebuild.excess_peaks(before) > 0 == rebuild.excess_peaks(after)
         assert "rebuilt as the A²ML path" in segment.message
     assert result.verification["ok"] is True
     from a2ml_tamp.outputs.result import result_to_json, validate
