@@ -96,3 +96,22 @@ class SegmentSolver(Protocol):
         seed: int = 0,
     ) -> SegmentResult:
         """The segment's joint trajectory from `q_start`, within `time_budget` seconds."""
+
+
+@runtime_checkable
+class CorridorRebuilder(Protocol):
+    """A solver that can make a segment's motion again as the A²ML path through another
+    solver's motion (the RRT's `through_path`: the wrist follows it, the other goal
+    variables move straight in step with the wrist, via states where need be)."""
+
+    def through_path(
+        self,
+        arm: Arm,
+        world: Any,
+        segment: Segment,
+        reference: JointTrajectory,
+        time_budget: float,
+    ) -> tuple[JointTrajectory | None, dict[str, Any]]:
+        """The A²ML path through `reference`, from its start to its end, validated and not
+        much slower or longer than it; or None; and how it was made or why it was refused."""
+        ...

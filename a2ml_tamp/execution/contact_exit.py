@@ -18,10 +18,10 @@ the segment again as two segments of its own, each timed by eq. 9 from its start
 distance D): from the start to the via state's values of the segment's goal variables, and
 from there to the segment's goals. Both are straight motions, one bell each, where the
 straight motion of the whole was not. They replace the motion, from the same start to the
-same end, when both are reached, the joined motion validates, takes no longer and its joints
-travel no farther than the QP's, and counted on its samples by the likeness rule (per
-movement) no variable has more peaks than before and the peaks beyond one per variable are
-fewer."""
+same end, when both are reached, the joined motion validates, takes at most `MAX_SLOWDOWN`
+times as long and its joints travel no farther than the QP's, and counted on its samples
+by the likeness rule (per movement) no variable has more peaks than before and the peaks
+beyond one per variable are fewer."""
 
 from __future__ import annotations
 
@@ -32,16 +32,17 @@ import numpy as np
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentSolver, SegmentStatus
-from a2ml_tamp.backends.qp.solver import QpSolver
 from a2ml_tamp.execution.qp_as_corridor import excess_peaks, joint_travel, peaks
-
-__all__ = ["CONTACT_BAND", "contact_exit", "excess_peaks", "peaks", "through_contact_exit"]
 from a2ml_tamp.language import Primitive, Segment
 from a2ml_tamp.motion.state_values import goal_primitive, state_values
 from a2ml_tamp.motion.timing import initial_state, segment_duration
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.trajectory import JointTrajectory
 
+MAX_SLOWDOWN = 2.0
+"""The two movements may take at most this many times as long as the QP's motion (as the
+A²ML path through it may: one bell per variable is worth a slower motion, within reason;
+Centauro's retreat of swap: 17.2 s → 5.3 s, faster; COMAN's: 3.33 s → 4.19 s, slower)."""
 CONTACT_BAND = 2e-3
 """[m] A link within the safety distance plus this of an obstacle is held by its damper (the
 QP reports such a pair as what stopped the arm)."""
@@ -87,13 +88,16 @@ def through_contact_exit(
     trajectory = result.trajectory
     if result.status is not SegmentStatus.REACHED or result.backend != "qp":
         return result
-    if not isinstance(solver, QpSolver) or not segment.all_goal or len(trajectory) < 2:
+    safety = getattr(solver, "safety_distance", None)  # the QP's dampers' distance [m]
+    if solver.name != "qp" or not isinstance(safety, float) or not segment.all_goal:
+        return result
+    if len(trajectory) < 2:
         return result
     before = peaks(arm, trajectory, segment)
     if excess_peaks(before) == 0:
         return result
     q = np.asarray(trajectory.q)
-    via_index = contact_exit(q, world, solver.safety_distance)
+    via_index = contact_exit(q, world, safety)
     if via_index is None:
         return result
     deadline = time.perf_counter() + time_budget
@@ -107,8 +111,8 @@ def through_contact_exit(
     joined = first.trajectory.then(second.trajectory)
     after = peaks(arm, joined, segment)
     fewer = excess_peaks(after) < excess_peaks(before) and all(after[v] <= before[v] for v in after)
-    no_slower = joined.duration <= trajectory.duration
-    if not (fewer and no_slower and joint_travel(joined) <= joint_travel(trajectory)):
+    slow_enough = joined.duration <= MAX_SLOWDOWN * trajectory.duration
+    if not (fewer and slow_enough and joint_travel(joined) <= joint_travel(trajectory)):
         return result
     if not validate_trajectory(arm, world, joined).ok:
         return result
@@ -118,7 +122,7 @@ def through_contact_exit(
 def _solved(
     arm: Arm,
     world: CollisionWorld,
-    solver: QpSolver,
+    solver: SegmentSolver,
     segment: Segment,
     q_start: np.ndarray,
     deadline: float,

@@ -11,10 +11,10 @@ path: the RRT's A²ML path through it (`RrtSolver.through_path`: the wrist follo
 other goal variable moves straight in step with the wrist, in movements rest to rest through
 via states of the path where one movement does not pass; each movement one bell per goal
 variable by construction, checked at the path's knots) replaces the motion, from the same
-start to the same end, when it validates, takes at most `CORRIDOR_SLOWDOWN` times as long,
-its joints travel at most `VIA_DETOUR` times as far as the QP's, and counted on its samples
-by the likeness rule (per movement) no variable has more peaks than before and the peaks
-beyond one per variable are fewer."""
+start to the same end, when it validates, takes at most twice as long, its joints travel
+at most 1.4 times as far as the QP's (the RRT's `CORRIDOR_SLOWDOWN`, `VIA_DETOUR`), and
+counted on its samples by the likeness rule (per movement) no variable has more peaks than
+before and the peaks beyond one per variable are fewer."""
 
 from __future__ import annotations
 
@@ -24,8 +24,12 @@ from typing import Any
 import numpy as np
 
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.backends.base import SegmentResult, SegmentSolver, SegmentStatus
-from a2ml_tamp.backends.rrt.solver import CORRIDOR_SLOWDOWN, VIA_DETOUR, RrtSolver
+from a2ml_tamp.backends.base import (
+    CorridorRebuilder,
+    SegmentResult,
+    SegmentSolver,
+    SegmentStatus,
+)
 from a2ml_tamp.execution.soft_paths import tracked_symbols
 from a2ml_tamp.language import Segment
 from a2ml_tamp.motion.kinematic_series import kinematic_series
@@ -64,29 +68,21 @@ def qp_as_corridor(
 ) -> SegmentResult:
     """A REACHED QP `result` with a variable of several peaks in one movement (`peaks`) as
     the A²ML path through its own path (module docstring), its stats under "a2ml_path";
-    `result` itself when every variable has one bell or `solver` is no RRT; with why in
-    its stats when no rebuilt path is accepted."""
+    `result` itself when every variable has one bell or `solver` cannot rebuild it (no
+    `CorridorRebuilder`: the RRT is one); with why in its stats when no rebuilt path is
+    accepted."""
     trajectory = result.trajectory
     if result.status is not SegmentStatus.REACHED or result.backend != "qp":
         return result
-    if len(trajectory) < MIN_SAMPLES or not isinstance(solver, RrtSolver):
+    if len(trajectory) < MIN_SAMPLES or not isinstance(solver, CorridorRebuilder):
         return result
     before = peaks(arm, trajectory, segment)
     if excess_peaks(before) == 0:
         return result
-    path, smoothing = solver.through_path(
-        arm, world, segment, np.asarray(trajectory.q), time_budget
-    )
+    path, smoothing = solver.through_path(arm, world, segment, trajectory, time_budget)
     tried = {"peaks_before": before, "seconds": smoothing.get("seconds")}
     if path is None:
-        return _kept(result, {**tried, "refused": smoothing.get("corridor", "no A²ML path")})
-    if path.duration > CORRIDOR_SLOWDOWN * max(trajectory.duration, 1e-9):
-        slow = f"{path.duration:.2f} s against the QP's {trajectory.duration:.2f} s"
-        return _kept(result, {**tried, "refused": slow})
-    if joint_travel(path) > VIA_DETOUR * joint_travel(trajectory):
-        travel, own = joint_travel(path), joint_travel(trajectory)
-        far = f"the joints travel {travel:.2f} rad, {own:.2f} by the QP"
-        return _kept(result, {**tried, "refused": far})
+        return _kept(result, {**tried, "refused": smoothing.get("refused", "no A²ML path")})
     after = peaks(arm, path, segment)
     if excess_peaks(after) >= excess_peaks(before) or any(after[v] > before[v] for v in after):
         # the checks at the path's knots passed, its samples did not

@@ -28,12 +28,12 @@ from scipy.interpolate import CubicSpline
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
-from a2ml_tamp.backends.rrt.path_timing import bell_timed as wrist_bell_timed
-from a2ml_tamp.backends.rrt.path_timing import progress_timed
 from a2ml_tamp.execution.hand_in_step import hand_in_step
 from a2ml_tamp.language import Kind, Segment, StateVariable, Void
 from a2ml_tamp.language.features import path_unit
 from a2ml_tamp.motion.kinematic_series import PEAK_PROMINENCE, KinematicSeries, kinematic_series
+from a2ml_tamp.motion.path_timing import bell_timed as wrist_bell_timed
+from a2ml_tamp.motion.path_timing import progress_timed
 from a2ml_tamp.motion.state_values import goal_value, moved_value, residuals, state_values
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.trajectory import JointTrajectory

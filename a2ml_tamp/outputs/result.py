@@ -132,7 +132,7 @@ def _segment(arm: Arm, step: Any, record: Any) -> dict[str, Any]:
 
 
 def _smoothing(stats: Any) -> dict[str, Any] | None:
-    """What the sampling backend's smoothing did (`backends.path_timing`), or what a QP
+    """What the sampling backend's smoothing did (`motion.path_timing`), or what a QP
     motion's rebuild as the A²ML path through its own path did (`execution.qp_as_corridor`),
     or None."""
     if not isinstance(stats, dict):

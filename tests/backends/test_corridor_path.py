@@ -19,8 +19,8 @@ from a2ml_tamp.backends.rrt.corridor_path import (
     CorridorPath,
     corridor_path,
 )
-from a2ml_tamp.backends.rrt.path_timing import bell_timed, progress_timed, smooth_path
 from a2ml_tamp.language import Space, StateVariable, parse
+from a2ml_tamp.motion.path_timing import bell_timed, progress_timed, smooth_path
 from a2ml_tamp.outputs.likeness import segment_likeness
 from a2ml_tamp.scene import CollisionWorld, Scene, scene_from_data, validate_trajectory
 

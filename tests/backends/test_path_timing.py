@@ -1,4 +1,4 @@
-"""A sampled path made executable (a2ml_tamp.backends.path_timing): the spline passes the state
+"""A sampled path made executable (a2ml_tamp.motion.path_timing): the spline passes the state
 check the planner used, its bell timing stays within the velocity and acceleration limits (the
 validator says so, independently), is never faster than toppra's time-optimal timing of the
 same path, and gives the wrist one bell."""
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from a2ml_tamp import load_arm
-from a2ml_tamp.backends.rrt.path_timing import bell_timed, smooth_path, time_optimal_duration
+from a2ml_tamp.motion.path_timing import bell_timed, smooth_path, time_optimal_duration
 from a2ml_tamp.outputs.likeness import motion_likeness
 from a2ml_tamp.scene import CollisionWorld, Scene, validate_trajectory
 
@@ -78,7 +78,7 @@ def test_a_bounded_check_tests_the_bounds_of_every_state_first_and_asks_the_rest
     `first_only` nothing after the first failing piece is checked."""
     from scipy.interpolate import CubicSpline
 
-    from a2ml_tamp.backends.rrt.path_timing import BoundedCheck, failing_pieces
+    from a2ml_tamp.motion.path_timing import BoundedCheck, failing_pieces
 
     world = CollisionWorld(arm, Scene())
     radii = world.motion_radii()

@@ -1,6 +1,6 @@
 """A reached QP motion that a collision damper deflected is made again as two QP movements
 rest to rest through where the damper let go (a2ml_tamp.execution.contact_exit): one bell
-per goal variable in each, validated, no slower; and left alone where no damper held it,
+per goal variable in each, validated, at most twice as slow; and left alone where no damper held it,
 it is not reached, it is no QP's or its segment has a path constraint."""
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.backends.qp.solver import QpSolver
 from a2ml_tamp.backends.rrt.solver import RrtSolver
 from a2ml_tamp.execution import contact_exit as via
+from a2ml_tamp.execution.qp_as_corridor import excess_peaks, peaks
 from a2ml_tamp.execution.soft_paths import bell_timed
 from a2ml_tamp.language import Segment, StateVariable, parse
 from a2ml_tamp.motion.state_values import state_values
@@ -58,7 +59,7 @@ def _swinging(arm) -> tuple[SegmentResult, Segment]:
 def test_no_damper_held_the_motion_then_it_is_left_as_it_is(arm):
     world = CollisionWorld(arm, Scene())
     result, segment = _swinging(arm)
-    assert via.excess_peaks(via.peaks(arm, result.trajectory, segment)) > 0
+    assert excess_peaks(peaks(arm, result.trajectory, segment)) > 0
     assert via.contact_exit(np.asarray(result.trajectory.q), world, 0.005) is None
     assert via.through_contact_exit(arm, world, result, segment, QpSolver(), 20.0) is result
 
@@ -100,9 +101,9 @@ def test_centauros_retreats_of_swap_become_one_bell_per_goal_variable():
     arm = load_arm("centauro_right_arm")
     for record in made.values():
         tried = record.result.stats["contact_exit"]
-        assert via.excess_peaks(tried["peaks"]) < via.excess_peaks(tried["peaks_before"])
+        assert excess_peaks(tried["peaks"]) < excess_peaks(tried["peaks_before"])
         assert record.result.trajectory.duration <= tried["duration_before"]
         goals = {b.variable.symbol for b in record.segment.basics if b.kind.value == "g"}
-        own = via.peaks(arm, record.result.trajectory, record.segment)
+        own = peaks(arm, record.result.trajectory, record.segment)
         assert all(own[v] == 1 for v in goals), own
     assert result.verification["ok"] is True

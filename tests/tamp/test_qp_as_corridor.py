@@ -12,6 +12,7 @@ import pytest
 
 from a2ml_tamp import load_arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
+from a2ml_tamp.backends.rrt import solver as rrt_solver
 from a2ml_tamp.backends.rrt.solver import RrtSolver
 from a2ml_tamp.execution import qp_as_corridor as rebuild
 from a2ml_tamp.execution.soft_paths import bell_timed
@@ -79,7 +80,7 @@ def test_a_swinging_qp_motion_becomes_one_bell_per_variable_with_the_same_ends(a
     assert rebuilt.stats["a2ml_path"]["peaks_before"] == before
     assert rebuilt.stats["a2ml_path"]["peaks"] == after
     assert rebuilt.backend == "qp" and rebuilt.status is SegmentStatus.REACHED
-    assert path.duration <= rebuild.CORRIDOR_SLOWDOWN * result.trajectory.duration
+    assert path.duration <= rrt_solver.CORRIDOR_SLOWDOWN * result.trajectory.duration
 
 
 def test_a_motion_not_reached_or_without_the_rrt_is_left_as_it_is(arm):
@@ -108,19 +109,19 @@ def test_one_bell_already_is_left_as_it_is(arm):
 def test_a_rebuilt_path_slower_than_allowed_is_refused(arm, monkeypatch):
     world = CollisionWorld(arm, Scene())
     result, segment = _swinging_result(arm)
-    monkeypatch.setattr(rebuild, "CORRIDOR_SLOWDOWN", 0.1)  # any rebuilt path is too slow
+    monkeypatch.setattr(rrt_solver, "CORRIDOR_SLOWDOWN", 0.1)  # any rebuilt path is too slow
     kept = rebuild.qp_as_corridor(arm, world, result, segment, RrtSolver(), 20.0)
     assert kept.trajectory is result.trajectory and kept.message == result.message
-    assert "against the QP's" in kept.stats["a2ml_path"]["refused"]
+    assert "against the other solver's" in kept.stats["a2ml_path"]["refused"]
 
 
 def test_a_rebuilt_path_whose_joints_travel_too_far_is_refused(arm, monkeypatch):
     world = CollisionWorld(arm, Scene())
     result, segment = _swinging_result(arm)
-    monkeypatch.setattr(rebuild, "VIA_DETOUR", 0.1)  # any rebuilt path travels too far
+    monkeypatch.setattr(rrt_solver, "VIA_DETOUR", 0.1)  # any rebuilt path travels too far
     kept = rebuild.qp_as_corridor(arm, world, result, segment, RrtSolver(), 20.0)
     assert kept.trajectory is result.trajectory
-    assert "by the QP" in kept.stats["a2ml_path"]["refused"]
+    assert "by the other solver" in kept.stats["a2ml_path"]["refused"]
 
 
 @pytest.mark.slow

@@ -48,7 +48,6 @@ from scipy.interpolate import CubicSpline
 from scipy.spatial.transform import Rotation, RotationSpline
 
 from a2ml_tamp.arm import Arm
-from a2ml_tamp.backends.rrt.path_timing import MIN_WRIST_TRAVEL, failing_pieces, wrist_peaks
 from a2ml_tamp.backends.rrt.tracked_path import (
     TRACK_VARIANT,
     column_length,
@@ -57,6 +56,7 @@ from a2ml_tamp.backends.rrt.tracked_path import (
 )
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Space, StateVariable
+from a2ml_tamp.motion.path_timing import MIN_WRIST_TRAVEL, failing_pieces, wrist_peaks
 from a2ml_tamp.motion.state_values import state_of, state_values
 from a2ml_tamp.trajectory import JointTrajectory
 

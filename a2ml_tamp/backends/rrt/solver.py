@@ -54,7 +54,11 @@ from a2ml_tamp.backends.rrt.corridor_path import (
     corridor_path,
 )
 from a2ml_tamp.backends.rrt.path_smoothing import linear, round_corners, shortcut
-from a2ml_tamp.backends.rrt.path_timing import (
+from a2ml_tamp.backends.rrt.space import ConstrainedSpace, segment_is_all_goal
+from a2ml_tamp.backends.rrt.via_path import ViaPath, via_path, via_trajectory
+from a2ml_tamp.errors import A2mlError, UnreachableError
+from a2ml_tamp.language import Kind, Segment, Space, StateVariable, progress
+from a2ml_tamp.motion.path_timing import (
     BellTiming,
     BoundedCheck,
     bell_timed,
@@ -62,10 +66,6 @@ from a2ml_tamp.backends.rrt.path_timing import (
     smooth_path,
     time_optimal_duration,
 )
-from a2ml_tamp.backends.rrt.space import ConstrainedSpace, segment_is_all_goal
-from a2ml_tamp.backends.rrt.via_path import ViaPath, via_path, via_trajectory
-from a2ml_tamp.errors import A2mlError, UnreachableError
-from a2ml_tamp.language import Kind, Segment, Space, StateVariable, progress
 from a2ml_tamp.motion.state_values import goal_value, residuals, state_of, state_values
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.scene.validate import ValidationReport, stretched_for_limits
@@ -187,6 +187,18 @@ _NO_WALK = ("no IK within the limits", "the IK branch jumps", "rad from the corr
 def _no_walk(reason: str) -> bool:
     """Whether a try's reason is the analytic IK walk's: no IK, a branch jump, another end."""
     return any(text in reason for text in _NO_WALK)
+
+
+def _longer_than(trajectory: JointTrajectory, reference: JointTrajectory) -> str | None:
+    """Why `trajectory` may not replace another solver's `reference`: more than
+    `CORRIDOR_SLOWDOWN` times as long, or its joints travel more than `VIA_DETOUR` times as
+    far; or None."""
+    if trajectory.duration > CORRIDOR_SLOWDOWN * max(reference.duration, 1e-9):
+        return f"{trajectory.duration:.2f} s against the other solver's {reference.duration:.2f} s"
+    if _travel(trajectory) > VIA_DETOUR * _travel(reference):
+        travel, theirs = _travel(trajectory), _travel(reference)
+        return f"the joints travel {travel:.2f} rad, {theirs:.2f} by the other solver"
+    return None
 
 
 def _tracked_too_many_peaks(reason: str) -> bool:
@@ -1145,18 +1157,18 @@ class RrtSolver:
         arm: Arm,
         world: CollisionWorld,
         segment: Segment,
-        q_path: np.ndarray,
+        reference: JointTrajectory,
         time_budget: float,
     ) -> tuple[JointTrajectory | None, dict[str, Any]]:
-        """The segment's A²ML path through another solver's collision-free joint path
-        `q_path` (m, 7) — a QP's whose goal variables progress unevenly — made as this
-        solver makes one through its own found path (`_corridor_trajectory`: the wrist
-        follows the path, the other goal variables move straight in step with it, via
-        states where one movement does not pass; a wrist the segment holds is checked for one
-        bell too, and if no path passes so, not), from the same start to the same end,
-        validated, within `time_budget` [s], or None where none passes; and its description
-        (`stats["smoothing"]`: how it was built, or why none passed). The caller judges its
-        duration and travel."""
+        """The segment's A²ML path through another solver's collision-free motion
+        `reference` — a QP's whose goal variables progress unevenly — made as this solver
+        makes one through its own found path (`_corridor_trajectory`: the wrist follows the
+        path, the other goal variables move straight in step with it, via states where one
+        movement does not pass; a wrist the segment holds is checked for one bell too, and
+        if no path passes so, not), from the same start to the same end, validated, at most
+        `CORRIDOR_SLOWDOWN` times as long as `reference` and its joints travelling at most
+        `VIA_DETOUR` times as far, within `time_budget` [s]; or None. And its description
+        (`stats["smoothing"]`: how it was built, or why none passed: "refused")."""
         started = time.perf_counter()
         self._begin(world, segment, started + time_budget)
         goals = self._goal_variables
@@ -1165,7 +1177,7 @@ class RrtSolver:
         def valid(q: np.ndarray) -> bool:
             return arm.within_limits(q) and not world.in_collision(q)
 
-        corridor = _polyline(list(np.asarray(q_path, dtype=float)), CORRIDOR_POINTS)
+        corridor = _polyline(list(np.asarray(reference.q, dtype=float)), CORRIDOR_POINTS)
         nominal = float(segment.duration)  # type: ignore[arg-type]  # complete: a number
         checks = [[*goals, StateVariable.P_W], goals] if StateVariable.P_W not in goals else [goals]
         refused: list[str] = []
@@ -1180,10 +1192,15 @@ class RrtSolver:
                 break
             refused.append(str(smoothing.get("corridor")))
         smoothing["seconds"] = time.perf_counter() - started
+        if trajectory is None:
+            smoothing["refused"] = "; ".join(refused)
+            return None, smoothing
         if refused:
-            smoothing["refused_with_the_wrist_checked" if trajectory else "corridor"] = "; ".join(
-                refused
-            )
+            smoothing["refused_with_the_wrist_checked"] = refused[0]
+        why = _longer_than(trajectory, reference)
+        if why is not None:
+            smoothing["refused"] = why
+            return None, smoothing
         return trajectory, smoothing
 
     def _via_trajectory(

@@ -33,7 +33,7 @@ import numpy as np
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.rrt.corridor_path import Corridor, CorridorPath
-from a2ml_tamp.backends.rrt.path_timing import progress_timed
+from a2ml_tamp.motion.path_timing import progress_timed
 from a2ml_tamp.trajectory import JointTrajectory
 
 MAX_MOVEMENTS = 8
