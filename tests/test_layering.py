@@ -105,3 +105,19 @@ def test_coal_and_ompl_have_one_importer_each():
             root = name.split(".")[0]
             if root in ONLY_IMPORTER:
                 assert relative == ONLY_IMPORTER[root], f"{relative} imports {root}"
+
+
+def test_a_segment_solver_is_private_to_its_subpackage():
+    """Above the backends layer only `backends.base` and `backends.registry` are imported
+    (docs/ARCHITECTURE.md): a solver is reached by name through the registry and by the
+    protocols of `backends.base`, never by its own classes or modules."""
+    problems = []
+    for path, _, top in _modules():
+        if top == "backends":
+            continue
+        for name in _imports(path):
+            parts = name.split(".")
+            inside = parts[:2] == ["a2ml_tamp", "backends"] and len(parts) > 2
+            if inside and parts[2] not in ("base", "registry"):
+                problems.append(f"{path.relative_to(PACKAGE.parent)} imports {name}")
+    assert not problems, "\n".join(problems)
