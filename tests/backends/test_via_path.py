@@ -201,3 +201,47 @@ def test_a_via_path_is_split_at_the_turn_where_tracking_passed_the_walk_failure(
     ended = "blend 0, tracked by differential IK: the tracked path ends 2.95 rad from the end"
     assert _split_reason([walk, ended], True) == walk  # tracking did not pass it
     assert _split_reason(["blend 0: peaks {'Ow': 2}"], True) == "blend 0: peaks {'Ow': 2}"
+
+
+def test_a_part_whose_wrist_crosses_the_singularity_is_split_at_the_crossing(arm):
+    """q6 changes sign along the corridor (q5, q7 flip by π between the wrist's IK branches
+    on either side): a walk that ended on the other branch, or peaks, split where q6 is
+    nearest 0, so each part keeps to one branch; an IK failure's named s still comes first;
+    a q6 that only nears 0 and turns back is no crossing (the turn is taken)."""
+    q = _swinging_corridor(arm)
+    crossing = q.copy()
+    crossing[:, 5] = np.linspace(0.6, -0.4, len(q))  # through q6 = 0 at 60 %
+    found = Corridor(arm, crossing)
+    at = via.split_index(found, 0, "it ends 3.14 rad from the corridor's end configuration")
+    assert abs(crossing[at, 5]) == pytest.approx(float(np.min(np.abs(crossing[:, 5]))))
+    assert 110 <= at <= 130
+    assert via.split_index(found, 0, "peaks {'Ow': 1, 'Pw': 2}") == at
+    named = via.split_index(found, 0, "blend 0: the IK branch jumps at s = 0.300")
+    assert abs(found.s[named] - 0.3) < 0.02
+    # a state check names a detour, not a branch: at the turn, unless every part splits
+    # at its crossing (`AT_CROSSINGS`)
+    checked = "it fails the state check near s = 0.040"
+    assert via.split_index(found, 0, checked) == via._farthest_from_chord(found.q) != at
+    assert via.split_index(found, 0, checked, crossings=True) == at
+    touching = q.copy()
+    touching[:, 5] = 0.02 + 0.5 * np.abs(np.linspace(-1.0, 1.0, len(q)))  # nears 0, turns back
+    near = Corridor(arm, touching)
+    assert via._wrist_crossing(near.q) is None
+    turn = via.split_index(near, 0, "it ends 3.14 rad from the corridor's end configuration")
+    assert turn == via._farthest_from_chord(near.q) and 80 <= turn <= 120
+
+
+def test_a_via_path_refused_where_the_walk_failed_is_tried_once_more_at_the_turn():
+    """The split tries: at the turn or where the walk failed (`_split_reason`), then, if
+    those are refused, by a reason that names no s (`via_path` splits at the wrist's
+    crossing of the singularity, else at the corridor's turn)."""
+    from a2ml_tamp.backends.rrt.solver import _split_reasons
+
+    walk = "blend 0: the IK branch jumps at s = 0.256"
+    reasons = _split_reasons([walk, "blend 0, tracked by differential IK: it fails the check"])
+    assert [r for _, r in reasons] == [walk, walk, via.AT_CROSSINGS]
+    assert via._FAILING_S.search(via.AT_CROSSINGS) is None
+    arm = load_arm("coman_right_arm")
+    found = Corridor(arm, _swinging_corridor(arm))
+    assert via._wrist_crossing(found.q) is None
+    assert 80 <= via.split_index(found, 0, via.AT_CROSSINGS) <= 120

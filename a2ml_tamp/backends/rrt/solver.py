@@ -63,7 +63,7 @@ from a2ml_tamp.backends.rrt.path_timing import (
     time_optimal_duration,
 )
 from a2ml_tamp.backends.rrt.space import ConstrainedSpace, segment_is_all_goal
-from a2ml_tamp.backends.rrt.via_path import ViaPath, via_path, via_trajectory
+from a2ml_tamp.backends.rrt.via_path import AT_CROSSINGS, ViaPath, via_path, via_trajectory
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Kind, Segment, Space, StateVariable, progress
 from a2ml_tamp.motion.state_values import goal_value, residuals, state_of, state_values
@@ -203,6 +203,17 @@ def _split_reason(tried: list[str], at_turn: bool) -> str:
         return tracked[-1].split(": ", 1)[-1]
     named = [r for r in tried if _no_walk(r) and "s = " in r]  # where the walk failed
     return (named or tried)[0]
+
+
+def _split_reasons(tried: list[str]) -> list[tuple[bool, str]]:
+    """The (at_turn, reason) of `_via_trajectory`'s split tries in turn: `_split_reason` at
+    the turn and where the walk failed, then `AT_CROSSINGS` (where the wrist crosses the
+    singularity, in every part, else at the turn), whatever s the walk named."""
+    return [
+        (True, _split_reason(tried, True)),
+        (False, _split_reason(tried, False)),
+        (True, AT_CROSSINGS),
+    ]
 
 
 class _CorridorBells:
@@ -1201,7 +1212,8 @@ class RrtSolver:
         the corridor (`via_path`), where every whole-corridor try failed (`tried`, the
         reasons; the corridor is split first at its turn where a try tracked past the IK
         walk's failure failed by peaks only, and if that via path is refused, at the first
-        walk failure's s; else `via_path` splits at the corridor's turn): validated
+        walk failure's s; else `via_path` splits at the corridor's turn; where those are
+        refused, once more by `via_path.AT_CROSSINGS`, whatever s the walk named): validated
         (stretched for the limits if need be), at most `CORRIDOR_SLOWDOWN` slower in all than
         the spline's bell (`bells.spline_timing`), and described in `smoothing` (its "via":
         the via states' times and s, the number of movements); None, the reason appended to
@@ -1209,11 +1221,12 @@ class RrtSolver:
         if not tried or time.perf_counter() > self._deadline:
             return None
         refused: list[str] = []
-        for at_turn in (True, False):  # past a walk failure that tracking passed: the turn
+        reasons: list[str] = []
+        for at_turn, reason in _split_reasons(tried):
+            if reason in reasons:
+                continue  # the same splits as a try before
+            reasons.append(reason)
             self._split_at_turn = at_turn
-            reason = _split_reason(tried, at_turn)
-            if not at_turn and reason == _split_reason(tried, True) and refused:
-                break  # the same splits as the try before
             chosen = self._via_checked(arm, world, found, valid, radii, bells, reason)
             if isinstance(chosen, str):
                 refused.append(chosen)

@@ -5,10 +5,14 @@ The whole corridor's A²ML path (`corridor_path`) can fail for a reason of the c
 itself: it changes IK branch, a joint limit binds, or the obstacle makes a variable swing
 out and back. Then the corridor is split at one of its own configurations: where the IK
 walk failed, the knot nearest the s it names ("no IK … at s = …", "the IK branch jumps at
-s = …"); otherwise (a state check or a peak count failed: the straight path left the
-corridor's detour) the knot farthest in joint space from the chord between the part's
-ends, Douglas–Peucker's split (the turning point of a swing out and back), else the
-middle. Then the A²ML
+s = …"); otherwise, where the part's wrist crosses the singularity (its q6 changes sign:
+q5 and q7 flip by π between the IK branches on either side, and a straight orientation
+path, which misses the singular configurations, stays on one branch, so its walk ends
+"… rad from the corridor's end configuration" or its wrist swings round) the knot nearest
+q6 = 0, so that each part keeps to one branch; otherwise (a state check or a peak count
+failed: the straight path left the corridor's detour) the knot farthest in joint space
+from the chord between the part's ends, Douglas–Peucker's split (the turning point of a
+swing out and back), else the middle. Then the A²ML
 path of each part is built alone (a `Corridor` of that part's configurations: every part
 starts and ends at configurations of the found path, so on its IK branch and
 collision-free), recursively, into at most `MAX_MOVEMENTS` parts of at least
@@ -51,6 +55,21 @@ as its share of the found corridor's configurations of the whole's: as dense in 
 until the goal peaks were also counted between the knots, `corridor_path.BETWEEN_KNOTS`:
 most of a via path's parts were built at the floor, twice as dense as the whole.)"""
 
+WRIST_JOINT = 5
+"""The index of q6, the wrist's middle joint: at q6 = 0 the wrist is singular, and q5, q7
+flip by π between the IK branches on either side."""
+WRIST_FLIP = 0.05
+"""[rad] how far the corridor's q6 must reach on either side of 0 to cross the wrist
+singularity."""
+
+OTHER_BRANCH = ("rad from the corridor's end configuration", "peaks")
+"""The reasons of a part whose walk ended on the other wrist branch, or whose goal variables
+have more than one peak (as where the wrist swings round near the singularity): split where
+its wrist crosses the singularity, if it does."""
+AT_CROSSINGS = "split where the wrist crosses the singularity"
+"""A reason that names no s and splits the corridor, and every part of it, where its wrist
+crosses the singularity (where it does; else at its turn)."""
+
 _FAILING_S = re.compile(r"s = (-?[0-9.]+)")
 IK_FAILURES = ("no IK within the limits", "the IK branch jumps")
 """The IK walk's failures, which name the s where the corridor leaves the walk's reach."""
@@ -70,20 +89,34 @@ class ViaPath:
         return len(self.parts)
 
 
-def split_index(part: Corridor, first: int, reason: str) -> int | None:
+def split_index(part: Corridor, first: int, reason: str, crossings: bool = False) -> int | None:
     """The index (in the found corridor, `part` its configurations from `first` on) of the
-    configuration to split `part` at (module docstring), at least `MIN_PART_POINTS` from
-    either end; None if the part is too short."""
+    configuration to split `part` at (module docstring; where its wrist crosses the
+    singularity only for `OTHER_BRANCH`, `AT_CROSSINGS` or with `crossings`), at least
+    `MIN_PART_POINTS` from either end; None if the part is too short."""
     count = len(part.s)
     if count < 2 * MIN_PART_POINTS:
         return None
     named = _FAILING_S.search(reason)
+    at_crossing = crossings or AT_CROSSINGS in reason or any(t in reason for t in OTHER_BRANCH)
+    crossing = _wrist_crossing(part.q) if at_crossing else None
     if named is not None and any(text in reason for text in IK_FAILURES):
         j = int(np.argmin(np.abs(part.s - float(named.group(1)))))
+    elif crossing is not None:
+        j = crossing
     else:
         j = _farthest_from_chord(part.q)
     j = min(max(j, MIN_PART_POINTS - 1), count - MIN_PART_POINTS)
     return first + j
+
+
+def _wrist_crossing(q: np.ndarray) -> int | None:
+    """The index of the configuration nearest the wrist singularity (q6 = 0) where the
+    corridor's q6 changes sign by more than `WRIST_FLIP` on either side, else None."""
+    wrist = q[:, WRIST_JOINT]
+    if float(np.max(wrist)) < WRIST_FLIP or float(np.min(wrist)) > -WRIST_FLIP:
+        return None
+    return int(np.argmin(np.abs(wrist)))
 
 
 def _farthest_from_chord(q: np.ndarray) -> int:
@@ -108,7 +141,8 @@ def via_path(
     failed for `reason`: `build` gives a part's A²ML path or why none; or why no split into
     at most `max_movements` (`MAX_MOVEMENTS`) parts gives every part one."""
     allowed = MAX_MOVEMENTS if max_movements is None else max_movements
-    parts = _split(arm, found, found, 0, len(found.s) - 1, build, reason, allowed)
+    crossings = AT_CROSSINGS in reason
+    parts = _split(arm, found, found, 0, len(found.s) - 1, build, reason, (allowed, crossings))
     if isinstance(parts, str):
         return parts
     return ViaPath(tuple(parts))
@@ -122,29 +156,31 @@ def _split(
     last: int,
     build: Build,
     reason: str,
-    allowed: int,
+    bound: tuple[int, bool],
 ) -> list[tuple[int, int, CorridorPath]] | str:
     """The parts of `part`, the configurations first..last of `found`, whose own A²ML path
-    failed for `reason`, split in two (each part split again while `allowed` parts
-    remain)."""
+    failed for `reason`, split in two (each part split again while `bound`'s allowed parts
+    remain; with its `crossings`, each where its wrist crosses the singularity if it
+    does: `split_index`)."""
+    allowed, crossings = bound
     if allowed < 2:
         return f"no more than {allowed} movement there ({reason})"
-    middle = split_index(part, first, reason)
+    middle = split_index(part, first, reason, crossings)
     if middle is not None and len(part.s) != last - first + 1:  # the part dropped a point
         middle = (first + last) // 2
     if middle is None:
         return f"too few configurations to split ({reason})"
-    left = _piece(arm, found, first, middle, build, allowed - 1)
+    left = _piece(arm, found, first, middle, build, (allowed - 1, crossings))
     if isinstance(left, str):
         return left
-    right = _piece(arm, found, middle, last, build, allowed - len(left))
+    right = _piece(arm, found, middle, last, build, (allowed - len(left), crossings))
     if isinstance(right, str):
         return right
     return left + right
 
 
 def _piece(
-    arm: Arm, found: Corridor, first: int, last: int, build: Build, allowed: int
+    arm: Arm, found: Corridor, first: int, last: int, build: Build, bound: tuple[int, bool]
 ) -> list[tuple[int, int, CorridorPath]] | str:
     """The configurations first..last of `found` as one part if its A²ML path passes,
     else split (`_split`)."""
@@ -154,7 +190,7 @@ def _piece(
     built = build(part)
     if not isinstance(built, str):
         return [(first, last, built)]
-    return _split(arm, found, part, first, last, build, built, allowed)
+    return _split(arm, found, part, first, last, build, built, bound)
 
 
 def via_trajectory(
