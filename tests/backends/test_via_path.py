@@ -245,3 +245,23 @@ def test_a_via_path_refused_where_the_walk_failed_is_tried_once_more_at_the_turn
     found = Corridor(arm, _swinging_corridor(arm))
     assert via._wrist_crossing(found.q) is None
     assert 80 <= via.split_index(found, 0, via.AT_CROSSINGS) <= 120
+
+
+def test_a_part_is_judged_by_its_peaks_when_timed_as_its_movement(arm):
+    """`timed_peaks` times a part's A²ML path as `via_trajectory` times its movement and
+    counts each variable's peaks by the likeness rule: one each along a straight path, two
+    where the path halts halfway (dq/ds = 0 at s = 0.5)."""
+    from scipy.interpolate import CubicSpline
+
+    found = Corridor(arm, _swinging_corridor(arm)[:100])  # out to the swing's turn
+    radii = CollisionWorld(arm, Scene()).motion_radii()
+    straight = corridor_path(arm, Space.CPSA, GOALS, found, lambda x: True, radii, 0.005)
+    assert isinstance(straight, CorridorPath)
+    peaks = via.timed_peaks(arm, found, straight, [*SYMBOLS, "Pw"], 0.01, 0.9)
+    assert peaks == {"Pw": 1, "Ow": 1, "theta_sw": 1}
+    s = np.linspace(0.0, 1.0, 101)
+    halting = s + np.sin(2.0 * np.pi * s) / (2.0 * np.pi)  # at rest in s at s = 0.5
+    q0, q1 = found.q[0], found.q[-1]
+    spline = CubicSpline(s, q0 + np.outer(halting, q1 - q0), axis=0)
+    halted = CorridorPath(spline, 0.0, False, False, {})
+    assert via.timed_peaks(arm, found, halted, ["Pw"], 0.01, 0.9) == {"Pw": 2}

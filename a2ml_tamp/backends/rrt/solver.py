@@ -63,7 +63,13 @@ from a2ml_tamp.backends.rrt.path_timing import (
     time_optimal_duration,
 )
 from a2ml_tamp.backends.rrt.space import ConstrainedSpace, segment_is_all_goal
-from a2ml_tamp.backends.rrt.via_path import AT_CROSSINGS, ViaPath, via_path, via_trajectory
+from a2ml_tamp.backends.rrt.via_path import (
+    AT_CROSSINGS,
+    ViaPath,
+    timed_peaks,
+    via_path,
+    via_trajectory,
+)
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Kind, Segment, Space, StateVariable, progress
 from a2ml_tamp.motion.state_values import goal_value, residuals, state_of, state_values
@@ -1281,9 +1287,28 @@ class RrtSolver:
         radii: np.ndarray,
     ) -> CorridorPath | str:
         """One part's A²ML path for `_via_trajectory` (no duration test: a part is timed
-        alone): the straight one, then, as `PART_TRIES` says, tracked by differential IK
-        where the IK walk failed, else the orientations at their own rate; or the straight
-        one's reason."""
+        alone): the first of `_part_tries` whose goal variables and wrist also have one
+        peak each when the part is timed as its movement (`via_path.timed_peaks`); or the
+        reason of the last refused."""
+        built = self._part_tries(arm, part, valid, radii)
+        if isinstance(built, str):
+            return built
+        symbols = [v.symbol for v in dict.fromkeys([*self._goal_variables, StateVariable.P_W])]
+        timed = timed_peaks(arm, part, built, symbols, self.dt, self.velocity_fraction)
+        if any(p > 1 for p in timed.values()):
+            return f"peaks when timed {timed}"
+        return built
+
+    def _part_tries(
+        self,
+        arm: Arm,
+        part: Corridor,
+        valid: Callable[[np.ndarray], bool],
+        radii: np.ndarray,
+    ) -> CorridorPath | str:
+        """The straight A²ML path of a part, then, as `PART_TRIES` says, tracked by
+        differential IK where the IK walk failed, else the orientations at their own rate;
+        or the straight one's reason."""
         first = self._part_try(arm, part, valid, radii, (0.0, False, False), False)
         if not isinstance(first, str):
             return first

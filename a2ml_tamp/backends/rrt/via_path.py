@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -38,6 +38,8 @@ import numpy as np
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.rrt.corridor_path import Corridor, CorridorPath
 from a2ml_tamp.backends.rrt.path_timing import progress_timed
+from a2ml_tamp.motion.kinematic_series import kinematic_series
+from a2ml_tamp.motion.movements import movement_peaks
 from a2ml_tamp.trajectory import JointTrajectory
 
 MAX_MOVEMENTS = 8
@@ -191,6 +193,26 @@ def _piece(
     if not isinstance(built, str):
         return [(first, last, built)]
     return _split(arm, found, part, first, last, build, built, bound)
+
+
+def timed_peaks(
+    arm: Arm,
+    part: Corridor,
+    path: CorridorPath,
+    symbols: Sequence[str],
+    dt: float,
+    velocity_fraction: float,
+) -> dict[str, int]:
+    """The speed peaks of each of `symbols` (ascii names) when `part`'s A²ML path is timed
+    as its movement is in `via_trajectory` (eq. 9's bell, rest to rest), sampled every `dt`
+    and counted by the likeness rule (`movements.movement_peaks`: the measure the motion
+    report takes). `corridor_path` counts them along s on a coarser grid, where a shallow
+    dip near the top of a long movement's profile can fall between its samples."""
+    ends = (part.q[0], part.q[-1])
+    timing = progress_timed(arm, path.spline, 0.0, dt, velocity_fraction, ends)
+    series = kinematic_series(arm, timing.trajectory)
+    whole = [(0, len(series.t) - 1)]
+    return {symbol: max(movement_peaks(series.speed(symbol), whole)) for symbol in symbols}
 
 
 def via_trajectory(
