@@ -265,3 +265,26 @@ def test_a_part_is_judged_by_its_peaks_when_timed_as_its_movement(arm):
     spline = CubicSpline(s, q0 + np.outer(halting, q1 - q0), axis=0)
     halted = CorridorPath(spline, 0.0, False, False, {})
     assert via.timed_peaks(arm, found, halted, ["Pw"], 0.01, 0.9) == {"Pw": 2}
+
+
+def test_a_part_too_short_to_split_is_built_again_at_twice_the_knots(arm):
+    """A part whose spline has more peaks between its knots than at them, and too few
+    configurations to split, is built once more at twice the knots; other refusals are
+    not retried."""
+    found = Corridor(arm, _swinging_corridor(arm)[:40], knots=20)  # its parts at the floor
+    radii = CollisionWorld(arm, Scene()).motion_radii()
+    knots = []
+
+    def build(part):
+        knots.append(part.knots)
+        if part.knots <= via.MIN_PART_KNOTS:  # as a spline too coarse between its knots
+            return f"{via.BETWEEN} {{'Pw': 2}}"
+        return corridor_path(arm, Space.CPSA, GOALS, part, lambda x: True, radii, 0.005)
+
+    path = via.via_path(arm, found, build, "peaks {'Pw': 2}")
+    assert isinstance(path, via.ViaPath) and path.movements == 2, path
+    assert knots == [via.MIN_PART_KNOTS, 2 * via.MIN_PART_KNOTS] * 2
+    assert all(part.spline.x.size >= 2 * via.MIN_PART_KNOTS for _, _, part in path.parts)
+    knots.clear()
+    refused = via.via_path(arm, found, lambda p: knots.append(p.knots) or "it fails", "peaks")
+    assert isinstance(refused, str) and knots == [via.MIN_PART_KNOTS]

@@ -72,6 +72,10 @@ AT_CROSSINGS = "split where the wrist crosses the singularity"
 """A reason that names no s and splits the corridor, and every part of it, where its wrist
 crosses the singularity (where it does; else at its turn)."""
 
+BETWEEN = "peaks between the knots"
+"""`corridor_path`'s reason where the spline between its knots has more peaks than the
+knots: a part too short to split is built once more at twice the knots."""
+
 _FAILING_S = re.compile(r"s = (-?[0-9.]+)")
 IK_FAILURES = ("no IK within the limits", "the IK branch jumps")
 """The IK walk's failures, which name the s where the corridor leaves the walk's reach."""
@@ -190,6 +194,11 @@ def _piece(
     knots = max(MIN_PART_KNOTS, math.ceil(share * found.knots))
     part = Corridor(arm, found.q[first : last + 1], knots, found.values[first : last + 1])
     built = build(part)
+    if isinstance(built, str) and BETWEEN in built and len(part.s) < 2 * MIN_PART_POINTS:
+        # too short to split: its A²ML path built at twice the knots, the spline between
+        # them closer to the states
+        values = found.values[first : last + 1]
+        built = build(Corridor(arm, found.q[first : last + 1], 2 * knots, values))
     if not isinstance(built, str):
         return [(first, last, built)]
     return _split(arm, found, part, first, last, build, built, bound)
