@@ -55,7 +55,13 @@ from a2ml_tamp.backends.rrt.corridor_path import (
 )
 from a2ml_tamp.backends.rrt.path_smoothing import linear, round_corners, shortcut
 from a2ml_tamp.backends.rrt.space import ConstrainedSpace, segment_is_all_goal
-from a2ml_tamp.backends.rrt.via_path import ViaPath, via_path, via_trajectory
+from a2ml_tamp.backends.rrt.via_path import (
+    AT_CROSSINGS,
+    ViaPath,
+    timed_peaks,
+    via_path,
+    via_trajectory,
+)
 from a2ml_tamp.errors import A2mlError, UnreachableError
 from a2ml_tamp.language import Kind, Segment, Space, StateVariable, progress
 from a2ml_tamp.motion.path_timing import (
@@ -215,6 +221,17 @@ def _split_reason(tried: list[str], at_turn: bool) -> str:
         return tracked[-1].split(": ", 1)[-1]
     named = [r for r in tried if _no_walk(r) and "s = " in r]  # where the walk failed
     return (named or tried)[0]
+
+
+def _split_reasons(tried: list[str]) -> list[tuple[bool, str]]:
+    """The (at_turn, reason) of `_via_trajectory`'s split tries in turn: `_split_reason` at
+    the turn and where the walk failed, then `AT_CROSSINGS` (where the wrist crosses the
+    singularity, in every part, else at the turn), whatever s the walk named."""
+    return [
+        (True, _split_reason(tried, True)),
+        (False, _split_reason(tried, False)),
+        (True, AT_CROSSINGS),
+    ]
 
 
 class _CorridorBells:
@@ -1218,7 +1235,8 @@ class RrtSolver:
         the corridor (`via_path`), where every whole-corridor try failed (`tried`, the
         reasons; the corridor is split first at its turn where a try tracked past the IK
         walk's failure failed by peaks only, and if that via path is refused, at the first
-        walk failure's s; else `via_path` splits at the corridor's turn): validated
+        walk failure's s; else `via_path` splits at the corridor's turn; where those are
+        refused, once more by `via_path.AT_CROSSINGS`, whatever s the walk named): validated
         (stretched for the limits if need be), at most `CORRIDOR_SLOWDOWN` slower in all than
         the spline's bell (`bells.spline_timing`), and described in `smoothing` (its "via":
         the via states' times and s, the number of movements); None, the reason appended to
@@ -1226,11 +1244,12 @@ class RrtSolver:
         if not tried or time.perf_counter() > self._deadline:
             return None
         refused: list[str] = []
-        for at_turn in (True, False):  # past a walk failure that tracking passed: the turn
+        reasons: list[str] = []
+        for at_turn, reason in _split_reasons(tried):
+            if reason in reasons:
+                continue  # the same splits as a try before
+            reasons.append(reason)
             self._split_at_turn = at_turn
-            reason = _split_reason(tried, at_turn)
-            if not at_turn and reason == _split_reason(tried, True) and refused:
-                break  # the same splits as the try before
             chosen = self._via_checked(arm, world, found, valid, radii, bells, reason)
             if isinstance(chosen, str):
                 refused.append(chosen)
@@ -1285,9 +1304,28 @@ class RrtSolver:
         radii: np.ndarray,
     ) -> CorridorPath | str:
         """One part's A²ML path for `_via_trajectory` (no duration test: a part is timed
-        alone): the straight one, then, as `PART_TRIES` says, tracked by differential IK
-        where the IK walk failed, else the orientations at their own rate; or the straight
-        one's reason."""
+        alone): the first of `_part_tries` whose goal variables and wrist also have one
+        peak each when the part is timed as its movement (`via_path.timed_peaks`); or the
+        reason of the last refused."""
+        built = self._part_tries(arm, part, valid, radii)
+        if isinstance(built, str):
+            return built
+        symbols = [v.symbol for v in dict.fromkeys([*self._goal_variables, StateVariable.P_W])]
+        timed = timed_peaks(arm, part, built, symbols, self.dt, self.velocity_fraction)
+        if any(p > 1 for p in timed.values()):
+            return f"peaks when timed {timed}"
+        return built
+
+    def _part_tries(
+        self,
+        arm: Arm,
+        part: Corridor,
+        valid: Callable[[np.ndarray], bool],
+        radii: np.ndarray,
+    ) -> CorridorPath | str:
+        """The straight A²ML path of a part, then, as `PART_TRIES` says, tracked by
+        differential IK where the IK walk failed, else the orientations at their own rate;
+        or the straight one's reason."""
         first = self._part_try(arm, part, valid, radii, (0.0, False, False), False)
         if not isinstance(first, str):
             return first
