@@ -65,6 +65,35 @@ PROBLEMS = (
     "wave_and_point/one_visitor",
     "wave_and_point/two_visitors",
 )
+OTHER_PAIRS = (
+    *(
+        (problem, "human_model_right_arm")
+        for problem in (
+            "push_box/paper_task",
+            "push_box/one_box",
+            "push_box/boxes_swapped",
+            "shelf_pick_place/cup_to_shelf",
+            "shelf_pick_place/swap",
+        )
+    ),
+    *(
+        (problem, "talos_right_arm")
+        for problem in ("push_box/one_box", "push_box/boxes_swapped", "wave_and_point/one_visitor")
+    ),
+    *(
+        (problem, "panda_arm")
+        for problem in (
+            "push_box/paper_task",
+            "push_box/one_box",
+            "push_box/boxes_swapped",
+            "wave_and_point/one_visitor",
+            "wave_and_point/two_visitors",
+        )
+    ),
+)
+"""The other shipped robots' (problem, robot) pairs that solve (the real-robots suite's table
+of shipped problems: the human model, TALOS, the Panda), measured alike and shown apart."""
+OTHERS = Path(__file__).resolve().parent / "motion_quality_other_robots.json"
 BEFORE = Path(__file__).resolve().parent / "motion_quality_before.json"
 AFTER = Path(__file__).resolve().parent / "motion_quality_after.json"
 BEFORE_CORRIDOR = Path(__file__).resolve().parent / "motion_quality_before_corridor.json"
@@ -74,6 +103,7 @@ TIMEOUT_S = 120.0
 
 
 FIGURE = Path(__file__).resolve().parent / "figures" / "motion_limits.png"
+OTHERS_FIGURE = FIGURE.with_name("motion_limits_other_robots.png")
 CURVES: dict[str, dict[str, np.ndarray]] = {}
 """Per (problem @ robot) of the last `measure`s: the ratios to the limits over time, for
 `plot_limits` (kept out of the rows: the JSON stays small)."""
@@ -101,9 +131,16 @@ def limit_curves(arm: Any, traj: Any, steps: Any) -> dict[str, np.ndarray]:
     }
 
 
-def plot_limits(curves: dict[str, dict[str, np.ndarray]], path: Path) -> Path | None:
-    """One panel per (problem, robot): the highest joint velocity and acceleration against
-    their limits over the whole plan, the segments' starts as grey lines."""
+def plot_limits(
+    curves: dict[str, dict[str, np.ndarray]],
+    path: Path,
+    robots: tuple[str, ...] = ROBOTS,
+    problems: tuple[str, ...] = PROBLEMS,
+) -> Path | None:
+    """One panel per (problem, robot) of `problems` × `robots` that has curves: the highest
+    joint velocity and acceleration against their limits over the whole plan, the segments'
+    starts as grey lines."""
+    curves = {k: v for k, v in curves.items() if any(k.endswith(" @ " + r) for r in robots)}
     if not curves:
         return None
     import matplotlib
@@ -111,8 +148,8 @@ def plot_limits(curves: dict[str, dict[str, np.ndarray]], path: Path) -> Path | 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    robots = [r for r in ROBOTS if any(k.endswith(r) for k in curves)]
-    problems = [p for p in PROBLEMS if any(k.startswith(p + " @") for k in curves)]
+    robots = tuple(r for r in robots if any(k.endswith(" @ " + r) for k in curves))
+    problems = tuple(p for p in problems if any(k.startswith(p + " @") for k in curves))
     figure, axes = plt.subplots(
         len(problems), len(robots), figsize=(4.6 * len(robots), 2.1 * len(problems)), squeeze=False
     )
@@ -122,9 +159,10 @@ def plot_limits(curves: dict[str, dict[str, np.ndarray]], path: Path) -> Path | 
             curve = curves.get(f"{problem} @ {robot}")
             ax.set_title(f"{problem} @ {robot.replace('_right_arm', '')}", fontsize=8)
             ax.set_ylim(0.0, 1.1)
-            ax.tick_params(labelsize=7)
             if curve is None:
+                ax.set_axis_off()
                 continue
+            ax.tick_params(labelsize=7)
             for start in curve["starts"]:
                 ax.axvline(start, color="0.88", linewidth=0.6, zorder=0)
             ax.axhline(1.0, color="k", linestyle="--", linewidth=0.7)
@@ -414,13 +452,38 @@ def suite_of(rows: dict[str, Any]) -> harness.SuiteResult:
     return suite
 
 
+def measure_pairs(pairs: tuple[tuple[str, str], ...]) -> dict[str, Any]:
+    rows: dict[str, Any] = {}
+    for problem, robot in pairs:
+        harness.echo(f"[motion] {problem} on {robot}")
+        rows[f"{problem} @ {robot}"] = measure(problem, robot)
+    return rows
+
+
+def add_other_robots(suite: harness.SuiteResult, others: dict[str, Any]) -> None:
+    """The other shipped robots' table and figures (`OTHER_PAIRS`) in `suite`."""
+    suite.tables.append(table("Other shipped robots: the pairs that solve on them", others))
+    suite.notes.append(
+        f"**Other shipped robots:** {totals(others)}; multi-peaked wrist by solver "
+        f"{_by_backend(others)}; multi-peaked goal variable by solver "
+        f"{_by_backend(others, 'variable_peaks')}."
+    )
+
+
 def run(quick: bool, count: int = 1) -> harness.SuiteResult:
     rows = measure_all(ROBOTS, PROBLEMS)
     AFTER.write_text(json.dumps(rows, indent=1, default=float) + "\n")
+    others = measure_pairs(OTHER_PAIRS)
+    OTHERS.write_text(json.dumps(others, indent=1, default=float) + "\n")
     suite = suite_of(rows)
-    figure = plot_limits(CURVES, FIGURE)
-    if figure is not None:
-        suite.figures.append(figure)
+    add_other_robots(suite, others)
+    other_robots = tuple(dict.fromkeys(robot for _, robot in OTHER_PAIRS))
+    for figure in (
+        plot_limits(CURVES, FIGURE),
+        plot_limits(CURVES, OTHERS_FIGURE, other_robots, PROBLEMS),
+    ):
+        if figure is not None:
+            suite.figures.append(figure)
     return suite
 
 
