@@ -160,6 +160,15 @@ class SphericalJoint:
         self._w2p = _dot(self.w2, self.w3)
         self._v3 = _unit_perpendicular(self.w3)
 
+    @property
+    def singular_second(self) -> float | None:
+        """θ₂ (mod π) at which moved axis 3 lies on axis 1, the gimbal singularity where the
+        two solutions meet, for axes 1 and 3 ⟂ axis 2 (every shipped wrist: θ₂ = 0 where
+        axes 1 and 3 coincide at zero, ±π/2 where they are ⟂ there); None otherwise."""
+        if abs(_dot(self.w1, self.w2)) > 1e-6 or abs(self._w2p) > 1e-6:
+            return None
+        return _angle_about(self.w2, self.w3, self.w1) % math.pi
+
     def solve(self, rotation: Mat, preferred_first: float) -> list[tuple[float, float, float]]:
         """All (θ₁, θ₂, θ₃) with e^{ŵ₁θ₁} e^{ŵ₂θ₂} e^{ŵ₃θ₃} = rotation (0, 1 or 2)."""
         w1, w2, w3 = self.w1, self.w2, self.w3

@@ -594,6 +594,14 @@ class Arm:
         solutions.sort(key=lambda q4: float(np.sum((q4 - seed[0:4]) ** 2)))
         return solutions
 
+    @property
+    def wrist_singular_q6(self) -> float | None:
+        """[rad] q6 (mod π) at which axes 5 and 7 lie in line, the wrist singularity where its
+        two IK branches meet (q5, q7 flip by π between them): 0 for Centauro, 0 and π for the
+        Panda (π within its limits), ±π/2 for COMAN and the human arms (at or outside their
+        limits); None for a wrist whose axes 5 and 7 are not both ⟂ axis 6."""
+        return self._ik.wrist.singular_second
+
     def branch_of(self, q: np.ndarray | list[float]) -> tuple[int, int, int]:
         """The IK branch configuration q lies on."""
         q = self._as_q(q)

@@ -5,6 +5,8 @@ configurations, and the recursion stays within its bound."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -204,16 +206,20 @@ def test_a_via_path_is_split_at_the_turn_where_tracking_passed_the_walk_failure(
 
 
 def test_a_part_whose_wrist_crosses_the_singularity_is_split_at_the_crossing(arm):
-    """q6 changes sign along the corridor (q5, q7 flip by π between the wrist's IK branches
-    on either side): a walk that ended on the other branch, or peaks, split where q6 is
-    nearest 0, so each part keeps to one branch; an IK failure's named s still comes first;
-    a q6 that only nears 0 and turns back is no crossing (the turn is taken)."""
+    """q6 passes the arm's singular q6 along the corridor (q5, q7 flip by π between the
+    wrist's IK branches on either side; COMAN's at π/2, where axes 5 and 7 lie in line): a
+    walk that ended on the other branch, or peaks, split where q6 is nearest it, so each
+    part keeps to one branch; an IK failure's named s still comes first; a q6 that only
+    nears it and turns back is no crossing (the turn is taken)."""
+    singular = arm.wrist_singular_q6
+    assert singular == pytest.approx(math.pi / 2)
     q = _swinging_corridor(arm)
     crossing = q.copy()
-    crossing[:, 5] = np.linspace(0.6, -0.4, len(q))  # through q6 = 0 at 60 %
+    crossing[:, 5] = singular + np.linspace(0.6, -0.4, len(q))  # through it at 60 %
     found = Corridor(arm, crossing)
     at = via.split_index(found, 0, "it ends 3.14 rad from the corridor's end configuration")
-    assert abs(crossing[at, 5]) == pytest.approx(float(np.min(np.abs(crossing[:, 5]))))
+    offset = np.abs(crossing[:, 5] - singular)
+    assert offset[at] == pytest.approx(float(np.min(offset)))
     assert 110 <= at <= 130
     assert via.split_index(found, 0, "peaks {'Ow': 1, 'Pw': 2}") == at
     named = via.split_index(found, 0, "blend 0: the IK branch jumps at s = 0.300")
@@ -224,9 +230,9 @@ def test_a_part_whose_wrist_crosses_the_singularity_is_split_at_the_crossing(arm
     assert via.split_index(found, 0, checked) == via._farthest_from_chord(found.q) != at
     assert via.split_index(found, 0, checked, crossings=True) == at
     touching = q.copy()
-    touching[:, 5] = 0.02 + 0.5 * np.abs(np.linspace(-1.0, 1.0, len(q)))  # nears 0, turns back
+    touching[:, 5] = singular + 0.02 + 0.5 * np.abs(np.linspace(-1.0, 1.0, len(q)))  # turns
     near = Corridor(arm, touching)
-    assert via._wrist_crossing(near.q) is None
+    assert via._wrist_crossing(near.q, singular) is None
     turn = via.split_index(near, 0, "it ends 3.14 rad from the corridor's end configuration")
     assert turn == via._farthest_from_chord(near.q) and 80 <= turn <= 120
 
@@ -243,7 +249,7 @@ def test_a_via_path_refused_where_the_walk_failed_is_tried_once_more_at_the_turn
     assert via._FAILING_S.search(via.AT_CROSSINGS) is None
     arm = load_arm("coman_right_arm")
     found = Corridor(arm, _swinging_corridor(arm))
-    assert via._wrist_crossing(found.q) is None
+    assert via._wrist_crossing(found.q, arm.wrist_singular_q6) is None
     assert 80 <= via.split_index(found, 0, via.AT_CROSSINGS) <= 120
 
 
@@ -288,3 +294,26 @@ def test_a_part_too_short_to_split_is_built_again_at_twice_the_knots(arm):
     knots.clear()
     refused = via.via_path(arm, found, lambda p: knots.append(p.knots) or "it fails", "peaks")
     assert isinstance(refused, str) and knots == [via.MIN_PART_KNOTS]
+
+
+def test_the_wrist_crossing_is_where_the_arm_s_wrist_is_singular(arm):
+    """Where axes 5 and 7 lie in line (J_tr's least singular value 0): q6 = 0 or π for
+    Centauro and the Panda (the Panda's π within its limits, 0 just outside), ±π/2 for
+    COMAN; a q6 through 0 is a crossing for Centauro, none for COMAN, and a q6 through π is
+    the Panda's."""
+    panda, centauro = load_arm("panda_arm"), load_arm("centauro_right_arm")
+    for each, singular in ((arm, math.pi / 2), (panda, 0.0), (centauro, 0.0)):
+        assert each.wrist_singular_q6 == pytest.approx(singular)
+        low, high = np.asarray(each.lower), np.asarray(each.upper)
+        q = low + np.array([0.37, 0.61, 0.29, 0.55, 0.42, 0.0, 0.66]) * (high - low)  # generic
+        for q6, in_line in ((singular, True), (singular + math.pi, True), (singular + 0.8, False)):
+            q[5] = q6
+            least = float(np.linalg.svd(each.jacobian_hat(q), compute_uv=False)[-1])
+            assert (least < 1e-9) is in_line
+    through_zero = np.zeros((50, 7))
+    through_zero[:, 5] = np.linspace(0.4, -0.4, 50)
+    assert via._wrist_crossing(through_zero, arm.wrist_singular_q6) is None
+    assert via._wrist_crossing(through_zero, centauro.wrist_singular_q6) in (24, 25)
+    through_pi = through_zero.copy()
+    through_pi[:, 5] += math.pi
+    assert via._wrist_crossing(through_pi, panda.wrist_singular_q6) in (24, 25)

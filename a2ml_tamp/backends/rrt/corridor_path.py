@@ -117,6 +117,7 @@ class Corridor:
         values: Sequence[Values] | None = None,
     ) -> None:
         self.knots = knots
+        self.wrist_singular_q6 = arm.wrist_singular_q6  # where its wrist's branches meet
         q = np.asarray(q, dtype=float)
         if values is None or len(values) != len(q):
             values = [state_values(arm, qi) for qi in q]

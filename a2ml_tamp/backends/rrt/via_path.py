@@ -5,11 +5,13 @@ The whole corridor's A²ML path (`corridor_path`) can fail for a reason of the c
 itself: it changes IK branch, a joint limit binds, or the obstacle makes a variable swing
 out and back. Then the corridor is split at one of its own configurations: where the IK
 walk failed, the knot nearest the s it names ("no IK … at s = …", "the IK branch jumps at
-s = …"); otherwise, where the part's wrist crosses the singularity (its q6 changes sign:
-q5 and q7 flip by π between the IK branches on either side, and a straight orientation
-path, which misses the singular configurations, stays on one branch, so its walk ends
-"… rad from the corridor's end configuration" or its wrist swings round) the knot nearest
-q6 = 0, so that each part keeps to one branch; otherwise (a state check or a peak count
+s = …"); otherwise, where the part's wrist crosses the singularity (its q6 passes the
+arm's `Arm.wrist_singular_q6`, mod π, where axes 5 and 7 lie in line: q5 and q7 flip by π
+between the IK branches on either side, and a straight orientation path, which misses the
+singular configurations, stays on one branch, so its walk ends "… rad from the corridor's
+end configuration" or its wrist swings round) the knot nearest it, so that each part
+keeps to one branch (Centauro's at q6 = 0; the Panda's at q6 = π, inside its limits);
+otherwise (a state check or a peak count
 failed: the straight path left the corridor's detour) the knot farthest in joint space
 from the chord between the part's ends, Douglas–Peucker's split (the turning point of a
 swing out and back), else the middle. Then the A²ML
@@ -58,11 +60,11 @@ until the goal peaks were also counted between the knots, `corridor_path.BETWEEN
 most of a via path's parts were built at the floor, twice as dense as the whole.)"""
 
 WRIST_JOINT = 5
-"""The index of q6, the wrist's middle joint: at q6 = 0 the wrist is singular, and q5, q7
-flip by π between the IK branches on either side."""
+"""The index of q6, the wrist's middle joint: at the arm's `wrist_singular_q6` (mod π) the
+wrist is singular, and q5, q7 flip by π between the IK branches on either side."""
 WRIST_FLIP = 0.05
-"""[rad] how far the corridor's q6 must reach on either side of 0 to cross the wrist
-singularity."""
+"""[rad] how far the corridor's q6 must reach on either side of the singular q6 to cross
+the wrist singularity."""
 
 OTHER_BRANCH = ("rad from the corridor's end configuration", "peaks")
 """The reasons of a part whose walk ended on the other wrist branch, or whose goal variables
@@ -105,7 +107,7 @@ def split_index(part: Corridor, first: int, reason: str, crossings: bool = False
         return None
     named = _FAILING_S.search(reason)
     at_crossing = crossings or AT_CROSSINGS in reason or any(t in reason for t in OTHER_BRANCH)
-    crossing = _wrist_crossing(part.q) if at_crossing else None
+    crossing = _wrist_crossing(part.q, part.wrist_singular_q6) if at_crossing else None
     if named is not None and any(text in reason for text in IK_FAILURES):
         j = int(np.argmin(np.abs(part.s - float(named.group(1)))))
     elif crossing is not None:
@@ -116,13 +118,17 @@ def split_index(part: Corridor, first: int, reason: str, crossings: bool = False
     return first + j
 
 
-def _wrist_crossing(q: np.ndarray) -> int | None:
-    """The index of the configuration nearest the wrist singularity (q6 = 0) where the
-    corridor's q6 changes sign by more than `WRIST_FLIP` on either side, else None."""
-    wrist = q[:, WRIST_JOINT]
-    if float(np.max(wrist)) < WRIST_FLIP or float(np.min(wrist)) > -WRIST_FLIP:
+def _wrist_crossing(q: np.ndarray, singular: float | None) -> int | None:
+    """The index of the configuration nearest the wrist singularity (q6 = `singular` mod π)
+    where the corridor's q6 passes it by more than `WRIST_FLIP` on either side, else None
+    (always for a wrist without one: `singular` None)."""
+    if singular is None:
         return None
-    return int(np.argmin(np.abs(wrist)))
+    side = np.sin(q[:, WRIST_JOINT] - singular)  # its sign: the side of the singular q6
+    flip = math.sin(WRIST_FLIP)
+    if float(np.max(side)) < flip or float(np.min(side)) > -flip:
+        return None
+    return int(np.argmin(np.abs(side)))
 
 
 def _farthest_from_chord(q: np.ndarray) -> int:
