@@ -3,7 +3,8 @@
 tolerances, no thrashing; a reached QP motion whose variables progress unevenly rebuilt
 as the A²ML path through its own path, else as two movements through where a collision
 damper let go of it), a thrashing search given other seeds, a QP
-stalled against its soft holds tried again with them given way, until one finishes it."""
+stalled against its soft holds tried again with them given way (by the RRT where they give
+way on another IK branch), until one finishes it."""
 
 from __future__ import annotations
 
@@ -23,7 +24,11 @@ from a2ml_tamp.execution.acceptance import (
 )
 from a2ml_tamp.execution.contact_exit import through_contact_exit
 from a2ml_tamp.execution.qp_as_corridor import qp_as_corridor
-from a2ml_tamp.execution.soft_holds import accept_soft_holds, relax_soft_holds
+from a2ml_tamp.execution.soft_holds import (
+    accept_soft_holds,
+    relax_soft_holds,
+    relaxed_completion,
+)
 from a2ml_tamp.execution.soft_paths import followed_in_one_bell, reached_in_one_bell
 from a2ml_tamp.execution.solver_choice import SolverCache
 from a2ml_tamp.language import Segment
@@ -67,17 +72,18 @@ class SegmentOutcome:
 
 def solve_segment(task: SegmentTask, order: list[str], solvers: SolverCache) -> SegmentOutcome:
     """The solvers of `order` tried in turn on `task` until one finishes the segment. A QP
-    that stalls while holding soft holds is tried once more with them given way (`_retry`)."""
+    that stalls while holding soft holds is tried once more with them given way (`_retry`,
+    `_retried`)."""
     attempts: list[tuple[str, str, str]] = []
     result: SegmentResult | None = None
     used = order[0]
-    tries: list[tuple[str, int, np.ndarray | None]] = [(name, 0, None) for name in order]
+    tries: list[tuple[str, int, Retry | None]] = [(name, 0, None) for name in order]
     while tries:
-        name, reseed, stalled_at = tries.pop(0)
+        name, reseed, retry = tries.pop(0)
         remaining = min(task.deadline - time.perf_counter(), task.segment_budget)
         if remaining <= MIN_ATTEMPT_TIME:
             break
-        target, soft = _target(task, name, stalled_at)
+        target, soft = _target(task, name) if retry is None else (retry.target, frozenset())
         if target is None:
             continue
         result = solvers.get(name, soft).solve(
@@ -96,14 +102,22 @@ def solve_segment(task: SegmentTask, order: list[str], solvers: SolverCache) -> 
         thrashing = result.status is SegmentStatus.THRASHING and name == "rrt"
         if thrashing and reseed < THRASHING_RESEARCHES:  # another search may do better
             tries.insert(0, (name, reseed + 1, None))
-        elif _retry(task, name, stalled_at, result):
-            tries.insert(0, (name, reseed, result.q_final))
+        elif _retry(task, name, retry is not None, result):
+            again = _retried(task, result.q_final, order)
+            if again is not None:
+                tries.insert(0, (again[0], reseed, again[1]))
     return SegmentOutcome(result=result, backend=used, attempts=tuple(attempts))
 
 
-def _retry(
-    task: SegmentTask, name: str, stalled_at: np.ndarray | None, result: SegmentResult
-) -> bool:
+@dataclass(frozen=True)
+class Retry:
+    """A retry's segment: its soft holds given way, at the completion `q`."""
+
+    target: Segment
+    q: np.ndarray
+
+
+def _retry(task: SegmentTask, name: str, retried: bool, result: SegmentResult) -> bool:
     """Whether the QP is tried again with the soft holds given way: it stalled (a joint limit
     between its soft-held values and its goals) on its first try of a segment with soft
     holds. Its goals then become the completion nearest the configuration the decomposition
@@ -115,27 +129,41 @@ def _retry(
     j_arm2_2. Nearest the stall alone is not enough: the Panda's drop of push_box then
     ended where its MS2 could not turn the swivel to G3 past panda_joint5.)"""
     stalled = result.status is SegmentStatus.STALLED and len(result.trajectory) > 1
-    return name == "qp" and stalled_at is None and bool(task.soft) and stalled
+    return name == "qp" and not retried and bool(task.soft) and stalled
 
 
-def _target(
-    task: SegmentTask, name: str, stalled_at: np.ndarray | None
-) -> tuple[Segment | None, frozenset[Any]]:
+def _retried(
+    task: SegmentTask, stalled_at: np.ndarray, order: list[str]
+) -> tuple[str, Retry] | None:
+    """The solver and segment of the retry (`_retry`): the soft holds given way at the
+    completion nearest the predicted end, else nearest where the QP stalled (None: no such
+    completion, the retry is skipped); by the QP when the completion lies on the start's IK
+    branch (`Arm.branch_of`), else by the RRT if it is in `order`: the QP's continuous
+    motion reaches another branch only through a singularity, and goes round it (the
+    Panda's drop of push_box: its completion on the other wrist branch, past q6 = π, J_cs's
+    least singular value 0.002 on the way; joints 5 and 7 swung 4.3 and 4.1 rad, 6.93 rad
+    for 2.31 straight, O_w 8 peaks); the RRT plans in joint space through it, its A²ML
+    path split where the wrist crosses (`via_path`)."""
+    near = stalled_at if task.predicted is None else task.predicted
+    relaxed = relaxed_completion(
+        task.arm, task.world, task.segment, task.soft, near, task.safety_distance
+    )
+    if relaxed is None:
+        return None
+    retry = Retry(*relaxed)
+    same = task.arm.branch_of(retry.q) == task.arm.branch_of(task.q_start)
+    return ("qp" if same or "rrt" not in order else "rrt"), retry
+
+
+def _target(task: SegmentTask, name: str) -> tuple[Segment | None, frozenset[Any]]:
     """The segment a solver is given and its soft holds: as decomposed; the RRT's with the
-    soft holds given way at the completion nearest the start; a QP retry's nearest the
-    predicted end, else where it stalled (None: no such completion, the retry is skipped)."""
+    soft holds given way at the completion nearest the start."""
     if name == "rrt" and task.soft:
         relaxed = relax_soft_holds(
             task.arm, task.world, task.segment, task.soft, task.q_start, task.safety_distance
         )
         return relaxed or task.segment, task.soft
-    if stalled_at is None:
-        return task.segment, task.soft
-    near = stalled_at if task.predicted is None else task.predicted
-    relaxed = relax_soft_holds(
-        task.arm, task.world, task.segment, task.soft, near, task.safety_distance
-    )
-    return relaxed, frozenset()
+    return task.segment, task.soft
 
 
 def _judged(

@@ -67,6 +67,19 @@ def relax_soft_holds(
     at the completion of the segment's goals nearest (in joint space) `q` — the start: what
     the QP's low weights do; for the QP's retry, the predicted end or where it stalled.
     None when there is no such completion (or nothing to relax)."""
+    relaxed = relaxed_completion(arm, world, segment, soft, q, safety_distance)
+    return None if relaxed is None else relaxed[0]
+
+
+def relaxed_completion(
+    arm: Arm,
+    world: CollisionWorld,
+    segment: Segment,
+    soft: frozenset[Any],
+    q: np.ndarray,
+    safety_distance: float,
+) -> tuple[Segment, np.ndarray] | None:
+    """`relax_soft_holds`'s segment and the configuration of its completion."""
     goals = [b for b in segment.basics if b.kind is Kind.GOAL]
     held = [b for b in segment.basics if b.variable in soft]
     others = [b for b in segment.basics if b not in goals and b not in held]
@@ -78,5 +91,6 @@ def relax_soft_holds(
     )
     if not completion.feasible:
         return None
+    assert completion.q is not None  # feasible
     rest = goal_primitive(dict(completion.values)).with_duration(segment.duration)
-    return Segment(Primitive(tuple(goals)), rest)
+    return Segment(Primitive(tuple(goals)), rest), completion.q

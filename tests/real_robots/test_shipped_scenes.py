@@ -148,3 +148,27 @@ def test_the_g1_solves_the_layout_at_coman_scale(domain, problem) -> None:
     assert result.status == "solved", result.message
     assert result.verification["ok"] is True
     assert result.verification["max_acceleration_ratio"] <= 1.0 + 1e-9
+
+
+@pytest.mark.slow
+def test_the_panda_drops_through_its_wrist_singularity_in_joint_space() -> None:
+    """The Panda's drop of push_box: its first QP stalls against the trash-can, and the
+    soft holds give way at the completion nearest the predicted end, on the other wrist
+    branch (past q6 = π): the RRT, not the QP, retries it (the QP went round the
+    singularity: 6.93 rad of joints for 2.31 straight, O_w 8 peaks), and each movement of
+    the segment has one bell per goal variable and of the wrist."""
+    from a2ml_tamp.execution.qp_as_corridor import peaks
+
+    result = solve("push_box", "push_box/one_box", robot="panda_arm", timeout_s=120)
+    assert result.status == "solved", result.message
+    drop = next(step for step in result.steps if str(step.action) == "(drop thing)")
+    assert drop.result is not None
+    first = drop.result.segments[0]
+    assert [(name, status) for name, status, _ in first.attempts] == [
+        ("qp", "stalled"),
+        ("rrt", "reached"),
+    ]
+    q = np.asarray(first.result.trajectory.q)
+    assert result.arm.branch_of(q[0]) != result.arm.branch_of(q[-1])
+    counts = peaks(result.arm, first.result.trajectory, first.segment)
+    assert counts and all(n == 1 for n in counts.values()), counts
