@@ -32,7 +32,12 @@ import numpy as np
 
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentSolver, SegmentStatus
-from a2ml_tamp.execution.qp_as_corridor import excess_peaks, joint_travel, peaks
+from a2ml_tamp.execution.qp_as_corridor import (
+    excess_peaks,
+    joint_travel,
+    peaks,
+    uneven_qp_peaks,
+)
 from a2ml_tamp.language import Primitive, Segment
 from a2ml_tamp.motion.state_values import goal_primitive, state_values
 from a2ml_tamp.motion.timing import initial_state, segment_duration
@@ -86,15 +91,11 @@ def through_contact_exit(
     docstring), described under stats["contact_exit"]; `result` itself when it has one
     bell per variable, no damper held it, `solver` is no QP or the two are not accepted."""
     trajectory = result.trajectory
-    if result.status is not SegmentStatus.REACHED or result.backend != "qp":
-        return result
     safety = getattr(solver, "safety_distance", None)  # the QP's dampers' distance [m]
     if solver.name != "qp" or not isinstance(safety, float) or not segment.all_goal:
         return result
-    if len(trajectory) < 2:
-        return result
-    before = peaks(arm, trajectory, segment)
-    if excess_peaks(before) == 0:
+    before = uneven_qp_peaks(arm, result, segment, min_samples=2)
+    if before is None:
         return result
     q = np.asarray(trajectory.q)
     via_index = contact_exit(q, world, safety)

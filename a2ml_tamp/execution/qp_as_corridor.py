@@ -58,6 +58,19 @@ def joint_travel(trajectory: JointTrajectory) -> float:
     return float(np.sum(np.linalg.norm(np.diff(np.asarray(trajectory.q), axis=0), axis=1)))
 
 
+def uneven_qp_peaks(
+    arm: Arm, result: SegmentResult, segment: Segment, min_samples: int = MIN_SAMPLES
+) -> dict[str, int] | None:
+    """`peaks` of a REACHED QP `result` of at least `min_samples` samples whose variables
+    have peaks beyond one bell each; None for any other result (nothing to mend)."""
+    if result.status is not SegmentStatus.REACHED or result.backend != "qp":
+        return None
+    if len(result.trajectory) < min_samples:
+        return None
+    counts = peaks(arm, result.trajectory, segment)
+    return counts if excess_peaks(counts) > 0 else None
+
+
 def qp_as_corridor(
     arm: Arm,
     world: CollisionWorld,
@@ -72,12 +85,10 @@ def qp_as_corridor(
     `CorridorRebuilder`: the RRT is one); with why in its stats when no rebuilt path is
     accepted."""
     trajectory = result.trajectory
-    if result.status is not SegmentStatus.REACHED or result.backend != "qp":
+    if not isinstance(solver, CorridorRebuilder):
         return result
-    if len(trajectory) < MIN_SAMPLES or not isinstance(solver, CorridorRebuilder):
-        return result
-    before = peaks(arm, trajectory, segment)
-    if excess_peaks(before) == 0:
+    before = uneven_qp_peaks(arm, result, segment)
+    if before is None:
         return result
     path, smoothing = solver.through_path(arm, world, segment, trajectory, time_budget)
     tried = {"peaks_before": before, "seconds": smoothing.get("seconds")}
