@@ -262,13 +262,31 @@ def test_goal_configurations_with_room_from_the_limits_come_first():
     from a2ml_tamp.backends.rrt.solver import GOAL_ROOM, _room_first
 
     arm = load_arm("centauro_right_arm")
+    start = 0.5 * (arm.lower + arm.upper)
     tight = np.array([1.46, -1.29, -2.31, -1.10, -1.84, 0.96, 0.42])
     roomy = np.array([-1.68, -2.20, 0.84, -1.10, -1.84, 0.96, 0.42])
     assert arm.upper[0] - tight[0] < GOAL_ROOM
-    ordered = _room_first(arm, [tight, roomy])
+    ordered = _room_first(arm, [tight, roomy], start)
     assert [q is roomy for q in ordered] == [True, False]
     also_roomy = roomy + 0.01
-    assert [q is roomy for q in _room_first(arm, [roomy, also_roomy])] == [True, False]
+    assert [q is roomy for q in _room_first(arm, [roomy, also_roomy], start)] == [True, False]
+
+
+def test_a_joint_the_start_holds_near_its_limit_has_room_at_the_goal_as_far_from_it():
+    """A goal as close to a limit as the start (within ROOM_SLACK) keeps its place: the
+    action did not bring the joint there (the Panda's raise-hand after push_box's drop,
+    panda_joint7 0.084 rad from its limit at the start, 0.083 at the nearest goal; the roomy
+    goal turned panda_joint5 and panda_joint7 by π each). Closer than that, it goes last."""
+    from a2ml_tamp.backends.rrt.solver import ROOM_SLACK, _room_first
+
+    arm = load_arm("panda_arm")
+    start = np.array([0.272, -1.757, -1.872, -3.065, 0.546, 3.459, 2.813])
+    near = np.array([1.534, -1.026, -0.870, -1.485, 0.5445, 3.460, 2.8144])
+    turned = np.array([1.534, -1.026, -0.870, -1.485, -2.597, 2.823, -0.327])
+    assert [q is near for q in _room_first(arm, [near, turned], start)] == [True, False]
+    closer = near.copy()
+    closer[6] = start[6] + 2 * ROOM_SLACK  # nearer its upper limit than the start
+    assert [q is closer for q in _room_first(arm, [closer, turned], start)] == [False, True]
 
 
 def test_a_swivel_goal_beyond_pi_is_a_coordinate_within_the_angle_bounds():

@@ -172,3 +172,25 @@ def test_the_panda_drops_through_its_wrist_singularity_in_joint_space() -> None:
     assert result.arm.branch_of(q[0]) != result.arm.branch_of(q[-1])
     counts = peaks(result.arm, first.result.trajectory, first.segment)
     assert counts and all(n == 1 for n in counts.values()), counts
+
+
+@pytest.mark.slow
+def test_the_panda_raises_its_hand_after_the_drop_without_turning_its_wrist() -> None:
+    """The Panda's raise-hand of push_box starts with panda_joint7 0.084 rad from its
+    limit: its RRT segment goes to the goal configuration that keeps the wrist, as close to
+    the limit as the start (the roomy one turned panda_joint5 and panda_joint7 by π each,
+    and θ_sw had two bells), and each movement has one bell per goal variable and of the
+    wrist."""
+    from a2ml_tamp.execution.qp_as_corridor import peaks
+
+    result = solve("push_box", "push_box/one_box", robot="panda_arm", timeout_s=120)
+    assert result.status == "solved", result.message
+    raise_hand = next(step for step in result.steps if str(step.action) == "(raise-hand)")
+    assert raise_hand.result is not None
+    sampled = [rec for rec in raise_hand.result.segments if rec.result.backend == "rrt"]
+    assert sampled, [rec.result.backend for rec in raise_hand.result.segments]
+    for record in sampled:
+        q = np.asarray(record.result.trajectory.q)
+        assert np.max(np.abs(q[-1, [4, 6]] - q[0, [4, 6]])) < 0.5, q[[0, -1]]
+        counts = peaks(result.arm, record.result.trajectory, record.segment)
+        assert counts and all(n == 1 for n in counts.values()), counts

@@ -90,14 +90,20 @@ class _DensePath:
     x: list[np.ndarray] | None  # the constrained coordinates of each q, if any
 
 
-def _room_first(arm: Arm, goals: list[np.ndarray]) -> list[np.ndarray]:
+def _room_first(arm: Arm, goals: list[np.ndarray], start: np.ndarray) -> list[np.ndarray]:
     """The goal configurations (nearest the start first) with those that keep GOAL_ROOM
     from every joint limit before the others, each group in its order: the next action
     starts where this one ends, and a goal at a limit leaves it no room (Centauro's second
     reach of shelf_pick_place/swap ended with j_arm2_1 0.14 rad from its limit, and lifting
-    the cup 8 cm from there needed more; the other branch, 0.55 rad clear, lifts it)."""
-    lower, upper = arm.lower + GOAL_ROOM, arm.upper - GOAL_ROOM
-    roomy = [bool(np.all(q >= lower) and np.all(q <= upper)) for q in goals]
+    the cup 8 cm from there needed more; the other branch, 0.55 rad clear, lifts it). A
+    joint the start already holds within GOAL_ROOM of a limit has room at the goal if it
+    stays as far from it as at the start, within `ROOM_SLACK`: the action did not bring it
+    there, and the far branch costs a wrist turn (the Panda's raise-hand from push_box's
+    drop starts with panda_joint7 0.084 rad from its limit; the goal 0.083 rad from it keeps
+    the wrist, the roomy one turns panda_joint5 and panda_joint7 by π each)."""
+    start_room = np.minimum(start - arm.lower, arm.upper - start)
+    needed = np.minimum(GOAL_ROOM, start_room - ROOM_SLACK)
+    roomy = [bool(np.all(np.minimum(q - arm.lower, arm.upper - q) >= needed)) for q in goals]
     return [q for q, r in zip(goals, roomy, strict=True) if r] + [
         q for q, r in zip(goals, roomy, strict=True) if not r
     ]
@@ -155,6 +161,7 @@ def _contact(world: CollisionWorld, q: np.ndarray) -> str:
 
 SAFETY_DISTANCE = 0.01
 GOAL_ROOM = 0.25  # [rad] from every joint limit: a goal configuration the next action can leave
+ROOM_SLACK = 0.01  # [rad] closer to a limit than the start that still counts as the start's room
 """[m] the clearance a joint-space path keeps by default (the decomposition's safety distance)."""
 MARGIN_COST = 1.05
 """The path that keeps the clearance margin is taken when at most this factor longer (in
@@ -702,7 +709,7 @@ class RrtSolver:
                 "goal_configurations": 0,
                 "reason": "the goal is reachable only outside the joint limits",
             }
-        goals = _room_first(arm, [c.q for c in candidates if not world.in_collision(c.q)])
+        goals = _room_first(arm, [c.q for c in candidates if not world.in_collision(c.q)], q_start)
         info: dict[str, Any] = {
             "goal_configurations": len(goals),
             "goal_branches": len(candidates),
