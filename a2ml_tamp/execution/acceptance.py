@@ -12,6 +12,7 @@ import numpy as np
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.language import Segment
+from a2ml_tamp.motion.thrashing import THRASHING_FACTOR, THRASHING_SLACK, joint_travel_bound
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.scene.validate import stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
@@ -62,10 +63,6 @@ def slowed_down(
     )
 
 
-THRASHING_FACTOR = 5.0
-"""A segment whose joint path ∫|q̇|dt is longer than THRASHING_FACTOR × its straight joint
-distance |q_end − q_start| + THRASHING_SLACK is thrashing: not reached, whatever its end."""
-THRASHING_SLACK = 1.0  # [rad]
 WRIST_DETOUR_FACTOR = 4.0
 """… and so is one whose wrist travels more than WRIST_DETOUR_FACTOR × its displacement +
 WRIST_DETOUR_SLACK (the room an obstacle detour may take)."""
@@ -94,7 +91,7 @@ def not_thrashing(arm: Arm, world: CollisionWorld, result: SegmentResult) -> Seg
     if not result.done or len(result.trajectory) < 2:
         return result
     lengths = path_lengths(arm, result.trajectory)
-    joint_bound = THRASHING_FACTOR * lengths["joint_straight"] + THRASHING_SLACK
+    joint_bound = joint_travel_bound(lengths["joint_straight"])
     wrist_bound = WRIST_DETOUR_FACTOR * lengths["wrist_displacement"] + WRIST_DETOUR_SLACK
     faults = []
     if lengths["joint_path"] > joint_bound:

@@ -322,10 +322,34 @@ def test_tries_that_build_the_same_path_are_run_once(arm, monkeypatch):
     monkeypatch.setattr(
         rrt, "CORRIDOR_TRIES", ((0.0, False, True), (0.0, True, True), (0.0, True, False))
     )
+    monkeypatch.setattr(rrt, "OTHER_SEARCHES", 0)  # one search's corridor, its tries once each
     result = _around_the_bar(arm, _bar_world(arm))
     assert calls == [(0.0, False, True), (0.0, True, False)]
     corridor = result.stats["smoothing"]["corridor"]
     assert "the same path as blend 0, orientations at their own rate" in corridor
+
+
+def test_a_corridor_no_a2ml_path_passes_is_searched_again_with_the_next_seeds(monkeypatch):
+    """Where no A²ML path through the found corridor passes, OTHER_SEARCHES more searches
+    (the next seeds) are made and their corridors tried; with none passing either, the
+    first search's trajectory is kept, every search's peaks in its stats."""
+    arm = load_arm("coman_right_arm")
+    seeds = []
+    search = rrt.RrtSolver._search
+
+    def counted(self, problem, space, seed, *args):
+        seeds.append(seed)
+        return search(self, problem, space, seed, *args)
+
+    monkeypatch.setattr(rrt.RrtSolver, "_search", counted)
+    monkeypatch.setattr(rrt, "corridor_path", lambda *args, **kwargs: "refused by the test")
+    monkeypatch.setattr(rrt, "via_path", lambda *args, **kwargs: "refused by the test")
+    result = _around_the_bar(arm, _bar_world(arm))
+    assert result.status is SegmentStatus.REACHED
+    assert seeds == [seeds[0] + k for k in range(1 + rrt.OTHER_SEARCHES)]
+    other = result.stats["smoothing"]["other_searches"]
+    assert [entry.split(":")[0] for entry in other] == [f"seed {s}" for s in seeds]
+    assert result.stats["smoothing"]["corridor"].startswith("the found path")
 
 
 def test_a_spline_whose_bell_is_one_per_goal_variable_is_kept_without_a_corridor(arm, monkeypatch):

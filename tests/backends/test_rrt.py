@@ -54,6 +54,41 @@ def test_adapter_plans_around_a_thin_wall_and_reproduces():
         plan(problem, planner="astar")
 
 
+@pytest.mark.slow
+def test_the_simplified_path_does_not_depend_on_the_machines_speed():
+    """The found path is simplified by whole rounds of OMPL's simplifier, not for a time:
+    with the checks made slower once the search is done (a machine that got busy: here
+    from the second simplification, `before_simplifying`), the same seed gives the same
+    path. (Simplified for a time, as before, the slow run's path had other states.)"""
+    import dataclasses
+    import time
+
+    def free(x):  # three 2 cm walls: a path that zig-zags
+        return not (
+            (abs(x[0]) < 0.01 and x[1] < 0.8) or (abs(abs(x[0]) - 0.25) < 0.01 and x[1] > -0.8)
+        )
+
+    def problem(pause):
+        slow = [False]
+
+        def motion(a, b):
+            if slow[0]:
+                time.sleep(pause)
+            n = int(np.ceil(np.linalg.norm(b - a) / 0.005)) + 1
+            return all(free(a + (b - a) * t) for t in np.linspace(0, 1, n))
+
+        box = [RealInterval([-1, -1], [1, 1])]
+        base = SamplingProblem(box, np.array([-0.5, 0.0]), [np.array([0.5, 0.0])], free, motion)
+        return dataclasses.replace(base, before_simplifying=lambda: slow.__setitem__(0, True))
+
+    fast = plan(problem(0.0), seed=5, time_budget=10.0)
+    slow = plan(problem(4e-3), seed=5, time_budget=10.0)
+    assert fast.found and slow.found
+    assert slow.simplification_time > 2 * fast.simplification_time
+    assert len(fast.path) == len(slow.path)
+    assert all(np.array_equal(a, b) for a, b in zip(fast.path, slow.path, strict=True))
+
+
 def test_adapter_reports_exhaustion_within_budget():
     blocked = SamplingProblem(
         [RealInterval([-1, -1], [1, 1])],

@@ -5,7 +5,8 @@ rotations (as unit quaternions x, y, z, w) — and give plain-Python callbacks o
 numpy vectors: state validity and motion validity. The adapter owns every OMPL object
 (OMPL 2.0's nanobind bindings differ from older examples: states come from
 `space.allocState()`, compound sub-states are indexed, some introspection calls are
-missing), runs the planner within a time budget, simplifies the path with the same
+missing), runs the planner within a time budget, simplifies the path by whole rounds of
+OMPL's simplifier (units of work, not of time: the same path on any machine) with the same
 motion check (so shortcuts keep whatever the callbacks enforce), and returns data.
 
 Failure is a result: `SamplingResult.status` says whether a path was found, and the
@@ -254,27 +255,23 @@ class _Run:
         """A path's states as flat vectors."""
         return [self.codec.read(path.getState(i)) for i in range(path.getStateCount())]
 
-    def simplify(self, result: SamplingResult, time_budget: float) -> None:
-        """The found path shortcut for about as long as the search took (at least 0.1 s),
-        never more than the budget has left; with `before_simplifying`, the search's path
-        simplified a second time with the stricter checks (`result.path`), the first
-        simplification kept as `result.tight_path`."""
-        remaining = float(time_budget) - result.planning_time
-        allowance = min(remaining, max(0.1, result.planning_time))
-        if allowance <= 0.0:
-            return
+    def simplify(self, result: SamplingResult) -> None:
+        """The found path simplified by rounds of OMPL's simplifier (`simplified`); with
+        `before_simplifying`, the search's path simplified a second time with the stricter
+        checks (`result.path`), the first simplification kept as `result.tight_path`."""
         setup = self.setup
         started = time.perf_counter()
         strict = self.problem.before_simplifying
-        found = og.PathGeometric(setup.getSolutionPath()) if strict is not None else None
-        setup.simplifySolution(allowance)
-        spent = time.perf_counter() - started
-        second = min(allowance, float(time_budget) - result.planning_time - spent)
-        if strict is not None and found is not None and second > 0.0:
-            result.tight_path = self.states(setup.getSolutionPath())
+        solution = setup.getSolutionPath()
+        found = og.PathGeometric(solution) if strict is not None else None
+        simplified(setup.getPathSimplifier(), solution)
+        if strict is not None and found is not None:
+            result.tight_path = self.states(solution)
             strict()
-            setup.getPathSimplifier().simplify(found, second)
+            simplified(setup.getPathSimplifier(), found)
             result.path = self.states(found)
+        else:
+            result.path = self.states(solution)
         result.simplification_time = time.perf_counter() - started
 
     def count(self, result: SamplingResult) -> None:
@@ -284,6 +281,33 @@ class _Run:
         result.invalid_states = counters.invalid_states
         result.motions_checked = counters.motions
         result.invalid_motions = counters.invalid_motions
+
+
+SIMPLIFY_ROUNDS = 5
+"""The most rounds of OMPL's simplifier a found path gets (`simplified`)."""
+ROUND_GAIN = 0.01
+"""A round that shortens the path by less than this share of its length is the last."""
+
+
+def simplified(simplifier: og.PathSimplifier, path: og.PathGeometric) -> None:
+    """`path` simplified in place by rounds of OMPL's simplifier (shortcuts, B-spline
+    smoothing, vertex reduction and collapse), each round whole, until one shortens it by
+    less than `ROUND_GAIN` or `SIMPLIFY_ROUNDS` have run. A round is the unit of work, not
+    a time allowance: a time-limited simplification ends at another point on a busier
+    machine, and the path, the segment after it and the plan with it differ from run to
+    run. The goal is not re-sampled (`findBetterGoal` runs only while the termination
+    condition is false): the goal configuration is the solver's choice."""
+    ended = ob.PlannerTerminationCondition(_ended)
+    for _ in range(SIMPLIFY_ROUNDS):
+        before = path.length()
+        simplifier.simplify(path, ended, True)
+        if path.length() > (1.0 - ROUND_GAIN) * before:
+            break
+
+
+def _ended() -> bool:
+    """A termination condition that holds from the start (`simplified`)."""
+    return True
 
 
 def plan(
@@ -314,13 +338,13 @@ def plan(
     run.set_planner(planner)
     setup = run.setup
     started = time.perf_counter()
-    # the budget covers search and simplification: search first, simplify with what is left
+    # the budget covers the search; the simplification's one round is left the rest
     status = setup.solve(float(time_budget) * (0.8 if simplify else 1.0))
     result.planning_time = time.perf_counter() - started
     status_text = str(status)
     if setup.haveExactSolutionPath() and status_text == "Exact solution":
         if simplify:
-            run.simplify(result, time_budget)
+            run.simplify(result)
         if not result.path:
             result.path = run.states(setup.getSolutionPath())
         result.status = "exact"

@@ -73,6 +73,7 @@ from a2ml_tamp.motion.path_timing import (
     time_optimal_duration,
 )
 from a2ml_tamp.motion.state_values import goal_value, residuals, state_of, state_values
+from a2ml_tamp.motion.thrashing import joint_travel_bound
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.scene.validate import ValidationReport, stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
@@ -153,6 +154,18 @@ def _travel(trajectory: JointTrajectory) -> float:
     return float(np.sum(np.linalg.norm(np.diff(np.asarray(trajectory.q), axis=0), axis=1)))
 
 
+def _thrashing_unlike(trajectory: JointTrajectory, smoothed: JointTrajectory | None) -> str | None:
+    """Why a via path is refused where its joints travel past the thrashing bound
+    (`motion.thrashing`) and the smoothed found path's do not (that one is then kept, and
+    other searches tried: a via path at the bound failed COMAN's retreat from the low shelf
+    of shelf_pick_place/swap, 7.92 rad for a straight 1.27); else None."""
+    q = np.asarray(trajectory.q)
+    bound = joint_travel_bound(float(np.linalg.norm(q[-1] - q[0])))
+    if _travel(trajectory) <= bound or (smoothed is not None and _travel(smoothed) > bound):
+        return None
+    return f"the joints travel {_travel(trajectory):.2f} rad, past the thrashing bound {bound:.2f}"
+
+
 def _contact(world: CollisionWorld, q: np.ndarray) -> str:
     """The closest pair at q and its distance [mm] (negative: penetration)."""
     distance, index = world.closest_pair(q)
@@ -160,9 +173,18 @@ def _contact(world: CollisionWorld, q: np.ndarray) -> str:
 
 
 SAFETY_DISTANCE = 0.01
-GOAL_ROOM = 0.25  # [rad] from every joint limit: a goal configuration the next action can leave
-ROOM_SLACK = 0.01  # [rad] closer to a limit than the start that still counts as the start's room
 """[m] the clearance a joint-space path keeps by default (the decomposition's safety distance)."""
+GOAL_ROOM = 0.25
+"""[rad] from every joint limit: a goal configuration the next action can leave."""
+ROOM_SLACK = 0.01
+"""[rad] how much closer to a limit than the start a goal joint may be and still count as
+having the start's room (`_room_first`)."""
+OTHER_SEARCHES = 2
+"""Searches with the next seeds, within the segment's budget, where the found path's bell
+has more than one peak in a goal variable and no A²ML path through it passes
+(`_searched_trajectory`): the first whose A²ML path passes is taken, else the first found.
+(On the shipped problems, one corridor in 25 turns where no split into via states gives
+one bell per movement; another search's corridor did.)"""
 MARGIN_COST = 1.05
 """The path that keeps the clearance margin is taken when at most this factor longer (in
 joint space) than the one simplified to collision-free only."""
@@ -195,6 +217,17 @@ PART_TRIES = "straight; then tracked by differential IK if its walk failed, else
 shipped problems every part that passes any of `CORRIDOR_TRIES` and `TRACKED_TRIES` passes
 one of these, at under half their cost."""
 _NO_WALK = ("no IK within the limits", "the IK branch jumps", "rad from the corridor's end")
+
+
+def _uneven_found_path(stats: dict[str, Any]) -> dict[str, int] | None:
+    """The goal peaks of a joint-space spline's bell kept as it was, several in a goal
+    variable because no A²ML path through it passed; else None."""
+    smoothing = stats.get("smoothing") or {}
+    peaks = smoothing.get("spline_goal_peaks")
+    kept = str(smoothing.get("corridor", "")).startswith("the found path")
+    if kept and peaks and any(p > 1 for p in peaks.values()):
+        return dict(peaks)
+    return None
 
 
 def _no_walk(reason: str) -> bool:
@@ -438,13 +471,13 @@ class RrtSolver:
                 stats=stats,
             )
         budget = max(0.05, time_budget - (time.perf_counter() - started))
-        result = self._search(problem, space, seed, budget, started + time_budget, stats)
-        if not result.found:
-            return self._not_found(result, q_start, budget, time_budget, started, stats)
         nominal = float(segment.duration)  # type: ignore[arg-type]
-        trajectory, report, checked = self._path_trajectory(
-            arm, world, result, problem, space, radii, q_start, nominal, stats
+        searched = self._searched_trajectory(
+            arm, world, problem, space, radii, q_start, nominal, seed, stats
         )
+        if isinstance(searched, ompl_adapter.SamplingResult):
+            return self._not_found(searched, q_start, budget, time_budget, started, stats)
+        trajectory, report, checked, stats = searched
         stats["validation"] = report.to_data()
         stats["solve_time"] = time.perf_counter() - started
         return self._outcome(arm, segment, space, trajectory, report, mode, checked, stats)
@@ -454,13 +487,65 @@ class RrtSolver:
         and goal variables, no validated trajectory yet, no clearance margin yet."""
         self._deadline = deadline
         self._world = world
-        self._validated: tuple[JointTrajectory, ValidationReport] | None = None
         self._space: Space = segment.space
         self._goal_variables: list[StateVariable] = [
             b.variable for b in segment.basics if b.kind is Kind.GOAL
         ]
+        self._new_search()
+
+    def _new_search(self) -> None:
+        """The state one search and its smoothing keep: no validated trajectory yet, no
+        clearance margin yet."""
+        self._validated: tuple[JointTrajectory, ValidationReport] | None = None
         self._margin = self._path_margin = 0.0  # the checks' margin [m], the path's
         self._split_at_turn = True  # a via part tracked past its walk's failure: at the turn
+
+    def _searched_trajectory(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        problem: ompl_adapter.SamplingProblem,
+        space: ConstrainedSpace | None,
+        radii: np.ndarray,
+        q_start: np.ndarray,
+        nominal: float,
+        seed: int,
+        stats: dict[str, Any],
+    ) -> (
+        tuple[JointTrajectory, ValidationReport, int, dict[str, Any]] | ompl_adapter.SamplingResult
+    ):
+        """The trajectory of the path found (`_search`, `_path_trajectory`), its report,
+        its configurations' count and its stats; or the first search's result where it
+        found none. Where the found path's bell has several peaks in a goal variable and no
+        A²ML path through it passed, up to `OTHER_SEARCHES` more searches (seeds `seed` + 1,
+        …) within the deadline: the first whose A²ML path passes, else the first found."""
+        first: tuple[JointTrajectory, ValidationReport, int, dict[str, Any]] | None = None
+        uneven: list[str] = []
+        for extra in range(1 + OTHER_SEARCHES):
+            if extra and time.perf_counter() > self._deadline:
+                break
+            self._new_search()
+            tried = dict(stats)
+            budget = max(0.05, self._deadline - time.perf_counter())
+            result = self._search(problem, space, seed + extra, budget, self._deadline, tried)
+            if not result.found:
+                if first is None:
+                    stats.update(tried)
+                    return result
+                continue
+            trajectory, report, checked = self._path_trajectory(
+                arm, world, result, problem, space, radii, q_start, nominal, tried
+            )
+            peaks = _uneven_found_path(tried)
+            if report.ok and peaks is None:
+                if uneven:
+                    tried["smoothing"]["other_searches"] = uneven
+                return trajectory, report, checked, tried
+            first = first or (trajectory, report, checked, tried)
+            uneven.append(f"seed {seed + extra}: the found path's bell has peaks {peaks}")
+        assert first is not None
+        first[3].setdefault("smoothing", {})["other_searches"] = uneven
+        return first
 
     def _problem(
         self,
@@ -1293,6 +1378,9 @@ class RrtSolver:
         if slow is not None and _travel(trajectory) > VIA_DETOUR * _travel(slow.trajectory):
             travel, smooth = _travel(trajectory), _travel(slow.trajectory)
             return f"the joints travel {travel:.2f} rad, {smooth:.2f} smoothed"
+        thrashing = _thrashing_unlike(trajectory, None if slow is None else slow.trajectory)
+        if thrashing is not None:
+            return thrashing
         report = validate_trajectory(arm, world, trajectory)
         stretch = stretched_for_limits(arm, world, trajectory, report)
         if stretch is not None:
