@@ -183,8 +183,9 @@ OTHER_SEARCHES = 2
 """Searches with the next seeds, within the segment's budget, where the found path's bell
 has more than one peak in a goal variable and no A²ML path through it passes
 (`_searched_trajectory`): the first whose A²ML path passes is taken, else the first found.
-(On the shipped problems, one corridor in 25 turns where no split into via states gives
-one bell per movement; another search's corridor did.)"""
+(Measured on the motion benchmark: Centauro's raise-hand of push_box/boxes_swapped and its
+reaches of the can and the cup in shelf_pick_place/swap turn where no split into via
+states gives one bell per movement; the second or third search's corridor did.)"""
 MARGIN_COST = 1.05
 """The path that keeps the clearance margin is taken when at most this factor longer (in
 joint space) than the one simplified to collision-free only."""
@@ -491,13 +492,14 @@ class RrtSolver:
         self._goal_variables: list[StateVariable] = [
             b.variable for b in segment.basics if b.kind is Kind.GOAL
         ]
+        self._path_margin = 0.0  # [m] the path's clearance margin (the problem sets it)
         self._new_search()
 
     def _new_search(self) -> None:
-        """The state one search and its smoothing keep: no validated trajectory yet, no
-        clearance margin yet."""
+        """The state one search and its smoothing keep: no validated trajectory yet, the
+        checks' margin not yet the path's (the search is collision-free only)."""
         self._validated: tuple[JointTrajectory, ValidationReport] | None = None
-        self._margin = self._path_margin = 0.0  # the checks' margin [m], the path's
+        self._margin = 0.0  # [m] the checks' margin
         self._split_at_turn = True  # a via part tracked past its walk's failure: at the turn
 
     def _searched_trajectory(
