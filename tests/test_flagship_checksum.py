@@ -23,7 +23,7 @@ from a2ml_tamp.facade import solve
 
 pytestmark = pytest.mark.slow  # a full solve: 6-12 s here
 
-FLAGSHIP_SHA256 = "7869e41a54f8aa8a8ab8f0b7709b7c3fdf9595701b8f4454afb3c4383053a48b"
+FLAGSHIP_SHA256 = "5bc7215ffe770a933002ed7947b1eedc5e67d0465b1bb4ba7d033f61231e0ad5"
 WALL_CLOCK_SOLVERS = frozenset({"rrt"})  # their interior samples depend on the time taken
 
 

@@ -324,9 +324,11 @@ def test_tries_that_build_the_same_path_are_run_once(arm, monkeypatch):
     )
     monkeypatch.setattr(rrt, "OTHER_SEARCHES", 0)  # one search's corridor, its tries once each
     result = _around_the_bar(arm, _bar_world(arm))
-    assert calls == [(0.0, False, True), (0.0, True, False)]
     corridor = result.stats["smoothing"]["corridor"]
-    assert "the same path as blend 0, orientations at their own rate" in corridor
+    # once with the clearance margin, once collision-free only: each distinct try once a pass
+    assert "; collision-free only: " in corridor
+    assert calls == [(0.0, False, True), (0.0, True, False)] * 2
+    assert corridor.count("the same path as blend 0, orientations at their own rate") == 2
 
 
 def test_a_corridor_no_a2ml_path_passes_is_searched_again_with_the_next_seeds(monkeypatch):

@@ -283,9 +283,12 @@ class _Run:
         result.invalid_motions = counters.invalid_motions
 
 
-SIMPLIFY_ROUNDS = 5
-"""The most rounds of OMPL's simplifier a found path gets (`simplified`)."""
-ROUND_GAIN = 0.01
+SIMPLIFY_ROUNDS = 3
+"""The most rounds of OMPL's simplifier a found path gets (`simplified`). (Measured on the
+Panda's push_box/paper_task, whose meshes make each check dear: the first round shortens a
+path by 30-67 %, the second by 3-26 %, the third by 1-12 %, later ones by under 3 %, at
+0.06-0.36 s a round.)"""
+ROUND_GAIN = 0.05
 """A round that shortens the path by less than this share of its length is the last."""
 
 

@@ -1157,7 +1157,7 @@ class RrtSolver:
             stats["smoothing"]["seconds"] = time.perf_counter() - began
             return timing.trajectory
         stats["smoothing"]["spline_goal_peaks"] = peaks
-        corridor = self._corridor_trajectory(
+        corridor = self._corridor_within_margin_or_not(
             arm,
             world,
             spline(np.linspace(0.0, 1.0, CORRIDOR_POINTS)),
@@ -1169,6 +1169,43 @@ class RrtSolver:
         )
         stats["smoothing"]["seconds"] = time.perf_counter() - began
         return timing.trajectory if corridor is None else corridor
+
+    def _corridor_within_margin_or_not(
+        self,
+        arm: Arm,
+        world: CollisionWorld,
+        corridor: np.ndarray,
+        valid: Callable[[np.ndarray], bool],
+        radii: np.ndarray,
+        nominal: float,
+        timing: BellTiming,
+        stats: dict[str, Any],
+    ) -> JointTrajectory | None:
+        """The A²ML path through the corridor (`_corridor_trajectory`) with the clearance
+        margin; where none passes, collision-free only (as `_joint_spline` does for the
+        spline): a retreat starts against the board it leaves, and a straight variable
+        comes closer than the margin there (Centauro's retreat from the high shelf of
+        shelf_pick_place/swap, 'it fails the state check near s = 0.016'); or None."""
+        chosen = self._corridor_trajectory(
+            arm, world, corridor, valid, radii, nominal, timing, stats
+        )
+        margin = self._margin
+        if chosen is not None or margin <= 0.0 or time.perf_counter() > self._deadline:
+            return chosen
+        with_margin = stats["smoothing"].get("corridor")
+        self._margin = 0.0
+        chosen = self._corridor_trajectory(
+            arm, world, corridor, valid, radii, nominal, timing, stats
+        )
+        if chosen is None:
+            self._margin = margin
+            stats["smoothing"]["corridor"] = (
+                f"{with_margin}; collision-free only: {stats['smoothing'].get('corridor')}"
+            )
+            return None
+        stats["smoothing"]["corridor_margin_dropped"] = with_margin
+        stats["clearance_margin_kept"] = False
+        return chosen
 
     def _joint_spline(
         self,
