@@ -81,6 +81,15 @@ OTHER_PAIRS = (
         for problem in ("push_box/one_box", "push_box/boxes_swapped", "wave_and_point/one_visitor")
     ),
     *(
+        (problem, "g1_right_arm")
+        for problem in (
+            "push_box/paper_task",
+            "push_box/one_box",
+            "wave_and_point/one_visitor",
+            "wave_and_point/two_visitors",
+        )
+    ),
+    *(
         (problem, "panda_arm")
         for problem in (
             "push_box/paper_task",
@@ -92,7 +101,10 @@ OTHER_PAIRS = (
     ),
 )
 """The other shipped robots' (problem, robot) pairs that solve (the real-robots suite's table
-of shipped problems: the human model, TALOS, the Panda), measured alike and shown apart."""
+of shipped problems: the human model, TALOS, the G1, the Panda), measured alike and shown
+apart. (The G1's push_box/boxes_swapped ends in a geometric failure, and the shelf scenes'
+start configuration collides with its table; iCub, Romeo and the simple humanoid solve none
+of the shipped problems, sized for COMAN's reach and larger.)"""
 OTHERS = Path(__file__).resolve().parent / "motion_quality_other_robots.json"
 BEFORE = Path(__file__).resolve().parent / "motion_quality_before.json"
 AFTER = Path(__file__).resolve().parent / "motion_quality_after.json"
