@@ -520,7 +520,8 @@ class RrtSolver:
         its configurations' count and its stats; or the first search's result where it
         found none. Where the found path's bell has several peaks in a goal variable and no
         A²ML path through it passed, up to `OTHER_SEARCHES` more searches (seeds `seed` + 1,
-        …) within the deadline: the first whose A²ML path passes, else the first found."""
+        …) within the deadline: the first whose A²ML path passes, else the first found that
+        validates, else the first found."""
         first: tuple[JointTrajectory, ValidationReport, int, dict[str, Any]] | None = None
         uneven: list[str] = []
         for extra in range(1 + OTHER_SEARCHES):
@@ -543,7 +544,8 @@ class RrtSolver:
                 if uneven:
                     tried["smoothing"]["other_searches"] = uneven
                 return trajectory, report, checked, tried
-            first = first or (trajectory, report, checked, tried)
+            if first is None or (report.ok and not first[1].ok):  # a validated one first
+                first = (trajectory, report, checked, tried)
             uneven.append(f"seed {seed + extra}: the found path's bell has peaks {peaks}")
         assert first is not None
         first[3].setdefault("smoothing", {})["other_searches"] = uneven
