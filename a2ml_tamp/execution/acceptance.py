@@ -12,7 +12,13 @@ import numpy as np
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentStatus
 from a2ml_tamp.language import Segment
-from a2ml_tamp.motion.thrashing import THRASHING_FACTOR, THRASHING_SLACK, joint_travel_bound
+from a2ml_tamp.motion.thrashing import (
+    THRASHING_FACTOR,
+    THRASHING_SLACK,
+    joint_path,
+    joint_travel_bound,
+    straight_distance,
+)
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.scene.validate import stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
@@ -74,12 +80,10 @@ THRASHING_RESEARCHES = 2
 def path_lengths(arm: Arm, trajectory: JointTrajectory) -> dict[str, float]:
     """The joint path ∫|q̇|dt [rad] (the trapezoid rule on the samples' velocities), the
     straight joint distance [rad], the wrist's path and displacement [m] (FK at the samples)."""
-    t, q, qd = trajectory.t, trajectory.q, trajectory.qd
-    joint = float(np.trapezoid(np.linalg.norm(qd, axis=1), t)) if len(t) > 1 else 0.0
-    wrist = np.array([arm.pose(qi).P_w for qi in q])
+    wrist = np.array([arm.pose(qi).P_w for qi in trajectory.q])
     return {
-        "joint_path": joint,
-        "joint_straight": float(np.linalg.norm(q[-1] - q[0])),
+        "joint_path": joint_path(trajectory),
+        "joint_straight": straight_distance(trajectory),
         "wrist_path": float(np.sum(np.linalg.norm(np.diff(wrist, axis=0), axis=1))),
         "wrist_displacement": float(np.linalg.norm(wrist[-1] - wrist[0])),
     }

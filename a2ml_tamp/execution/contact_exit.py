@@ -34,12 +34,12 @@ from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import SegmentResult, SegmentSolver, SegmentStatus
 from a2ml_tamp.execution.qp_as_corridor import (
     excess_peaks,
-    joint_travel,
     peaks,
     uneven_qp_peaks,
 )
 from a2ml_tamp.language import Primitive, Segment
 from a2ml_tamp.motion.state_values import goal_primitive, state_values
+from a2ml_tamp.motion.thrashing import joint_travel
 from a2ml_tamp.motion.timing import initial_state, segment_duration
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.trajectory import JointTrajectory

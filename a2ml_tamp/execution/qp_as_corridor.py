@@ -21,8 +21,6 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any
 
-import numpy as np
-
 from a2ml_tamp.arm import Arm
 from a2ml_tamp.backends.base import (
     CorridorRebuilder,
@@ -51,11 +49,6 @@ def peaks(arm: Arm, trajectory: JointTrajectory, segment: Segment) -> dict[str, 
 def excess_peaks(counts: dict[str, int]) -> int:
     """The peaks beyond one bell per variable."""
     return sum(max(0, n - 1) for n in counts.values())
-
-
-def joint_travel(trajectory: JointTrajectory) -> float:
-    """[rad] the joints' path length."""
-    return float(np.sum(np.linalg.norm(np.diff(np.asarray(trajectory.q), axis=0), axis=1)))
 
 
 def uneven_qp_peaks(

@@ -89,6 +89,33 @@ def test_the_simplified_path_does_not_depend_on_the_machines_speed():
     assert all(np.array_equal(a, b) for a, b in zip(fast.path, slow.path, strict=True))
 
 
+def test_no_simplification_round_begins_past_the_budget():
+    """A round is whole, but none begins once the plan's budget is spent: the found path
+    comes back as the search left it (a later deadline shortens it)."""
+    from ompl import geometric as og
+
+    from a2ml_tamp.backends.rrt import ompl_adapter
+
+    free = lambda x: not (abs(x[0]) < 0.01 and x[1] < 0.8)  # noqa: E731  a 2 cm wall
+
+    def motion(a, b):
+        n = int(np.ceil(np.linalg.norm(b - a) / 0.005)) + 1
+        return all(free(a + (b - a) * t) for t in np.linspace(0, 1, n))
+
+    box = [RealInterval([-1, -1], [1, 1])]
+    problem = SamplingProblem(box, np.array([-0.5, 0.0]), [np.array([0.5, 0.0])], free, motion)
+    run = ompl_adapter._Run(problem, 2)
+    run.set_ends([np.array([0.5, 0.0])])
+    run.set_planner("rrt")
+    assert str(run.setup.solve(2.0)) == "Exact solution"
+    found = run.setup.getSolutionPath()
+    late, spent = og.PathGeometric(found), og.PathGeometric(found)
+    ompl_adapter.simplified(run.setup.getPathSimplifier(), spent, deadline=0.0)
+    assert [list(x) for x in run.states(spent)] == [list(x) for x in run.states(found)]
+    ompl_adapter.simplified(run.setup.getPathSimplifier(), late, deadline=float("inf"))
+    assert late.length() < found.length()
+
+
 def test_adapter_reports_exhaustion_within_budget():
     blocked = SamplingProblem(
         [RealInterval([-1, -1], [1, 1])],

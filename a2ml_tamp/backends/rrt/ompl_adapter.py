@@ -255,20 +255,21 @@ class _Run:
         """A path's states as flat vectors."""
         return [self.codec.read(path.getState(i)) for i in range(path.getStateCount())]
 
-    def simplify(self, result: SamplingResult) -> None:
-        """The found path simplified by rounds of OMPL's simplifier (`simplified`); with
-        `before_simplifying`, the search's path simplified a second time with the stricter
-        checks (`result.path`), the first simplification kept as `result.tight_path`."""
+    def simplify(self, result: SamplingResult, deadline: float) -> None:
+        """The found path simplified by rounds of OMPL's simplifier (`simplified`, none
+        begun past `deadline`, perf_counter); with `before_simplifying`, the search's path
+        simplified a second time with the stricter checks (`result.path`), the first
+        simplification kept as `result.tight_path`."""
         setup = self.setup
         started = time.perf_counter()
         strict = self.problem.before_simplifying
         solution = setup.getSolutionPath()
         found = og.PathGeometric(solution) if strict is not None else None
-        simplified(setup.getPathSimplifier(), solution)
+        simplified(setup.getPathSimplifier(), solution, deadline)
         if strict is not None and found is not None:
             result.tight_path = self.states(solution)
             strict()
-            simplified(setup.getPathSimplifier(), found)
+            simplified(setup.getPathSimplifier(), found, deadline)
             result.path = self.states(found)
         else:
             result.path = self.states(solution)
@@ -292,16 +293,20 @@ ROUND_GAIN = 0.05
 """A round that shortens the path by less than this share of its length is the last."""
 
 
-def simplified(simplifier: og.PathSimplifier, path: og.PathGeometric) -> None:
+def simplified(simplifier: og.PathSimplifier, path: og.PathGeometric, deadline: float) -> None:
     """`path` simplified in place by rounds of OMPL's simplifier (shortcuts, B-spline
     smoothing, vertex reduction and collapse), each round whole, until one shortens it by
-    less than `ROUND_GAIN` or `SIMPLIFY_ROUNDS` have run. A round is the unit of work, not
-    a time allowance: a time-limited simplification ends at another point on a busier
-    machine, and the path, the segment after it and the plan with it differ from run to
-    run. The goal is not re-sampled (`findBetterGoal` runs only while the termination
-    condition is false): the goal configuration is the solver's choice."""
+    less than `ROUND_GAIN` or `SIMPLIFY_ROUNDS` have run; none is begun past `deadline`
+    (perf_counter: the plan's budget). A round is the unit of work, not a time allowance: a
+    time-limited simplification ends at another point on a busier machine, and the path,
+    the segment after it and the plan with it differ from run to run (only a budget spent
+    before the rounds are done ends them early). The goal is not re-sampled
+    (`findBetterGoal` runs only while the termination condition is false): the goal
+    configuration is the solver's choice."""
     ended = ob.PlannerTerminationCondition(_ended)
     for _ in range(SIMPLIFY_ROUNDS):
+        if time.perf_counter() > deadline:
+            break
         before = path.length()
         simplifier.simplify(path, ended, True)
         if path.length() > (1.0 - ROUND_GAIN) * before:
@@ -341,13 +346,14 @@ def plan(
     run.set_planner(planner)
     setup = run.setup
     started = time.perf_counter()
-    # the budget covers the search; the simplification's one round is left the rest
+    # the budget covers search and simplification: search first, simplify by whole rounds
+    # begun while some is left
     status = setup.solve(float(time_budget) * (0.8 if simplify else 1.0))
     result.planning_time = time.perf_counter() - started
     status_text = str(status)
     if setup.haveExactSolutionPath() and status_text == "Exact solution":
         if simplify:
-            run.simplify(result)
+            run.simplify(result, started + float(time_budget))
         if not result.path:
             result.path = run.states(setup.getSolutionPath())
         result.status = "exact"

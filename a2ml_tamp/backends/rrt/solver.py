@@ -73,7 +73,12 @@ from a2ml_tamp.motion.path_timing import (
     time_optimal_duration,
 )
 from a2ml_tamp.motion.state_values import goal_value, residuals, state_of, state_values
-from a2ml_tamp.motion.thrashing import joint_travel_bound
+from a2ml_tamp.motion.thrashing import (
+    joint_path,
+    joint_travel,
+    joint_travel_bound,
+    straight_distance,
+)
 from a2ml_tamp.scene import CollisionWorld, validate_trajectory
 from a2ml_tamp.scene.validate import ValidationReport, stretched_for_limits
 from a2ml_tamp.trajectory import JointTrajectory
@@ -149,21 +154,15 @@ def _max_rates(trajectory: JointTrajectory) -> np.ndarray:
     )
 
 
-def _travel(trajectory: JointTrajectory) -> float:
-    """[rad] the joints' path length through the samples."""
-    return float(np.sum(np.linalg.norm(np.diff(np.asarray(trajectory.q), axis=0), axis=1)))
-
-
 def _thrashing_unlike(trajectory: JointTrajectory, smoothed: JointTrajectory | None) -> str | None:
     """Why a via path is refused where its joints travel past the thrashing bound
     (`motion.thrashing`) and the smoothed found path's do not (that one is then kept, and
     other searches tried: a via path at the bound failed COMAN's retreat from the low shelf
     of shelf_pick_place/swap, 7.92 rad for a straight 1.27); else None."""
-    q = np.asarray(trajectory.q)
-    bound = joint_travel_bound(float(np.linalg.norm(q[-1] - q[0])))
-    if _travel(trajectory) <= bound or (smoothed is not None and _travel(smoothed) > bound):
+    bound, travel = joint_travel_bound(straight_distance(trajectory)), joint_path(trajectory)
+    if travel <= bound or (smoothed is not None and joint_path(smoothed) > bound):
         return None
-    return f"the joints travel {_travel(trajectory):.2f} rad, past the thrashing bound {bound:.2f}"
+    return f"the joints travel {travel:.2f} rad, past the thrashing bound {bound:.2f}"
 
 
 def _contact(world: CollisionWorld, q: np.ndarray) -> str:
@@ -242,8 +241,8 @@ def _longer_than(trajectory: JointTrajectory, reference: JointTrajectory) -> str
     far; or None."""
     if trajectory.duration > CORRIDOR_SLOWDOWN * max(reference.duration, 1e-9):
         return f"{trajectory.duration:.2f} s against the other solver's {reference.duration:.2f} s"
-    if _travel(trajectory) > VIA_DETOUR * _travel(reference):
-        travel, theirs = _travel(trajectory), _travel(reference)
+    travel, theirs = joint_travel(trajectory), joint_travel(reference)
+    if travel > VIA_DETOUR * theirs:
         return f"the joints travel {travel:.2f} rad, {theirs:.2f} by the other solver"
     return None
 
@@ -1416,8 +1415,9 @@ class RrtSolver:
         slow = bells.spline_timing
         if slow is not None and trajectory.duration > CORRIDOR_SLOWDOWN * slow.duration:
             return f"{trajectory.duration:.2f} s against the spline's {slow.duration:.2f} s"
-        if slow is not None and _travel(trajectory) > VIA_DETOUR * _travel(slow.trajectory):
-            travel, smooth = _travel(trajectory), _travel(slow.trajectory)
+        travel = joint_travel(trajectory)
+        smooth = None if slow is None else joint_travel(slow.trajectory)
+        if smooth is not None and travel > VIA_DETOUR * smooth:
             return f"the joints travel {travel:.2f} rad, {smooth:.2f} smoothed"
         thrashing = _thrashing_unlike(trajectory, None if slow is None else slow.trajectory)
         if thrashing is not None:
